@@ -1,0 +1,29 @@
+# The user's verbs. Every target that builds first makes sure the Debian packages are there.
+BUILD_DIR ?= build
+JOBS ?= $(shell nproc)
+# CI builds with warnings as errors; a user's build only warns.
+WERROR ?= $(if $(CI),ON,OFF)
+CMAKE_FLAGS ?=
+
+.PHONY: deps configure build test reproduce bench clean
+
+deps:
+	@bash scripts/install-deps.sh
+
+configure: deps
+	@cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release -DHLPM_WERROR=$(WERROR) $(CMAKE_FLAGS) >/dev/null
+
+build: configure
+	@cmake --build $(BUILD_DIR) -j $(JOBS)
+
+test: build
+	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+
+reproduce: build
+	@bash scripts/reproduce.sh $(BUILD_DIR)/hlpm
+
+bench: build
+	@bash scripts/bench.sh $(BUILD_DIR)
+
+clean:
+	rm -rf $(BUILD_DIR)

@@ -1,0 +1,53 @@
+# The solver core: knows nothing of files, scenes or rendering.
+add_library(hlpm_core STATIC
+  core/lattice.cpp
+  core/materials.cpp
+  core/body.cpp
+  core/axial_bonds.cpp
+  core/damping.cpp
+  core/prescribed_motion.cpp
+  core/stable_step.cpp
+  core/crack_tracker.cpp
+  core/simulation.cpp
+  core/run_loop.cpp
+)
+target_include_directories(hlpm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hlpm_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE hlpm_warnings hlpm_fp)
+# GCC 12 reports false "may be used uninitialized" inside its own avx512fintrin.h for Eigen's
+# AVX-512 paths; the tracker's small least-squares fit is the only user.
+set_source_files_properties(core/crack_tracker.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+if(HLPM_VECTOR_REPORT)
+  set_source_files_properties(core/axial_bonds.cpp PROPERTIES COMPILE_OPTIONS "-fopt-info-vec-optimized")
+endif()
+
+# Scene files: TOML -> validated definition -> assembled simulation.
+add_library(hlpm_scene STATIC
+  scene/toml_reader.cpp
+  scene/scene_loader.cpp
+  scene/assemble.cpp
+)
+target_include_directories(hlpm_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hlpm_scene PUBLIC hlpm_core tomlplusplus::tomlplusplus PRIVATE hlpm_warnings hlpm_fp)
+
+# Outputs: CSV, JSON, run directories.
+add_library(hlpm_io STATIC
+  io/run_directory.cpp
+  io/csv_writer.cpp
+  io/run_recorder.cpp
+)
+target_include_directories(hlpm_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hlpm_io PUBLIC hlpm_core hlpm_scene nlohmann_json::nlohmann_json PRIVATE hlpm_warnings)
+
+add_library(hlpm_cli_lib STATIC
+  cli/commands.cpp
+  cli/progress.cpp
+  cli/run_command.cpp
+  cli/calibrate_command.cpp
+)
+target_include_directories(hlpm_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hlpm_cli_lib PUBLIC hlpm_io CLI11::CLI11 PRIVATE hlpm_warnings)
+target_compile_definitions(hlpm_cli_lib PRIVATE HLPM_EXPERIMENTS_DIR="${PROJECT_SOURCE_DIR}/experiments")
+
+add_executable(hlpm cli/main.cpp)
+target_link_libraries(hlpm PRIVATE hlpm_cli_lib hlpm_warnings)
+set_target_properties(hlpm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

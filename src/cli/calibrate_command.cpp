@@ -1,0 +1,111 @@
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.hpp"
+#include "core/stable_step.hpp"
+#include "core/units.hpp"
+#include "scene/assemble.hpp"
+#include "scene/scene_loader.hpp"
+
+namespace hlpm::cli {
+
+namespace {
+
+struct Row {
+  std::string name;
+  MaterialSpec spec;
+  double r0;
+};
+
+// SPEC 3.1, Table 2 of the paper: r0 = 0.2 cm, rho = 2.0 g/cm^3 (SPEC 6.1's choice).
+std::vector<Row> paper_materials() {
+  std::vector<Row> rows;
+  const struct {
+    const char* name;
+    double p, q, E;
+  } table[] = {{"ductile", 3, 5, 15.457}, {"intermediate", 5, 10, 69.557}, {"brittle", 7, 14, 150.706}};
+  for (const auto& t : table) {
+    MaterialSpec m;
+    m.name = t.name;
+    m.p = t.p;
+    m.q = t.q;
+    m.youngs_modulus_GPa = t.E;
+    m.density_g_cm3 = 2.0;
+    rows.push_back({t.name, m, 0.2});
+  }
+  return rows;
+}
+
+}  // namespace
+
+int calibrate_command(const CalibrateOptions& options) {
+  std::vector<Row> rows;
+  if (options.scene.empty()) {
+    rows = paper_materials();
+  } else {
+    try {
+      const Scene s = load_scene(resolve_scene(options.scene));
+      for (const auto& m : s.materials) rows.push_back({m.name, m, s.spacing_cm});
+    } catch (const std::exception& e) {
+      std::cerr << e.what() << "\n";
+      return kExitBadInput;
+    }
+  }
+
+  nlohmann::ordered_json out;
+  out["materials"] = nlohmann::ordered_json::array();
+  if (!options.json)
+    std::printf("%-14s %-7s %-6s %-11s %-11s %-9s %-7s %-14s %-14s %-11s\n", "material", "(p,q)", "r0_cm", "G", "H",
+                "E_GPa", "rd/r0", "sigma_TS_MPa", "paper_conv_MPa", "dt_stable_s");
+  for (const Row& r : rows) {
+    const Material m = material_from_spec(r.spec, r.r0);
+    const double mass = particle_mass(m.density, r.r0);
+    const double dt = lattice_time_step(m.stiffness_at_rest(), mass);
+    nlohmann::ordered_json j;
+    j["name"] = r.name;
+    if (m.law == BondLawKind::LennardJones) {
+      const LennardJonesParams& lj = m.lennard_jones;
+      j["p"] = lj.p;
+      j["q"] = lj.q;
+      j["r0_cm"] = r.r0;
+      j["G"] = lj.G;
+      j["H"] = lj.H;
+      j["E_GPa"] = lj.youngs_modulus() / units::dyn_per_cm2_per_GPa;
+      j["necking_ratio"] = lj.necking_length() / lj.r0;
+      j["sigma_TS_MPa"] = lj.tensile_strength() / units::dyn_per_cm2_per_MPa;
+      j["sigma_TS_paper_MPa"] = lj.tensile_strength_paper_MPa();
+      j["dt_stable_s"] = dt;
+      if (!options.json)
+        std::printf("%-14s (%g,%g)%*s %-6g %-11.4e %-11.4e %-9.3f %-7.4f %-14.1f %-14.3f %-11.4e\n", r.name.c_str(),
+                    lj.p, lj.q, lj.p >= 10 || lj.q >= 10 ? 0 : 1, "", r.r0, lj.G, lj.H,
+                    lj.youngs_modulus() / units::dyn_per_cm2_per_GPa, lj.necking_length() / lj.r0,
+                    lj.tensile_strength() / units::dyn_per_cm2_per_MPa, lj.tensile_strength_paper_MPa(), dt);
+    } else {
+      j["law"] = "linear_brittle";
+      j["r0_cm"] = r.r0;
+      j["S0_dyn_per_cm"] = m.linear.S0;
+      j["E_GPa"] = *r.spec.youngs_modulus_GPa;
+      j["failure_strain"] = m.failure_strain();
+      j["sigma_TS_MPa"] = r.spec.tensile_strength_MPa;
+      j["dt_stable_s"] = dt;
+      if (!options.json)
+        std::printf("%-14s linear  %-6g S0=%-11.4e E=%-7.3f eps_max=%-9.4g sigma_TS=%-8.1f dt=%-11.4e\n",
+                    r.name.c_str(), r.r0, m.linear.S0, *r.spec.youngs_modulus_GPa, m.failure_strain(),
+                    r.spec.tensile_strength_MPa, dt);
+    }
+    out["materials"].push_back(j);
+  }
+  if (options.json) {
+    std::cout << out.dump(2) << "\n";
+  } else {
+    std::printf(
+        "\nsigma_TS = |F(rd)|/r0^2 (consistent, SPEC 3.1); paper_conv = |F(rd)|/rd^2 with the paper's factor-10 unit\n"
+        "slip, as printed in its Table 2. dt_stable = 2/sqrt(6 S0/m), the triangular lattice's limit at rest\n"
+        "stiffness (Eq. 21's single-spring limit is sqrt(6) = 2.45 times larger and unsafe); a run's step also\n"
+        "allows for compression (time.max_compression).\n");
+  }
+  return kExitOk;
+}
+
+}  // namespace hlpm::cli

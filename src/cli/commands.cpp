@@ -1,0 +1,79 @@
+#include "cli/commands.hpp"
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+#include "scene/scene_loader.hpp"
+
+namespace hlpm::cli {
+
+namespace fs = std::filesystem;
+
+std::string experiments_dir() {
+  if (const char* env = std::getenv("HLPM_EXPERIMENTS")) return env;
+  return HLPM_EXPERIMENTS_DIR;
+}
+
+std::string resolve_scene(const std::string& arg) {
+  if (fs::exists(arg)) return arg;
+  const fs::path named = fs::path(experiments_dir()) / (arg + ".toml");
+  if (arg.find('/') == std::string::npos && fs::exists(named)) return named.string();
+  return arg;  // the loader reports it as unreadable
+}
+
+int list_command() {
+  std::vector<fs::path> files;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(experiments_dir(), ec))
+    if (e.path().extension() == ".toml") files.push_back(e.path());
+  if (ec) {
+    std::cerr << "hlpm: " << experiments_dir() << ": " << ec.message() << "\n";
+    return kExitBadInput;
+  }
+  std::sort(files.begin(), files.end());
+  for (const auto& f : files) {
+    try {
+      const Scene s = load_scene(f.string());
+      std::cout << s.name << std::string(s.name.size() < 30 ? 30 - s.name.size() : 1, ' ') << s.description << "\n";
+    } catch (const std::exception& e) {
+      std::cout << f.stem().string() << "  (invalid: " << e.what() << ")\n";
+    }
+  }
+  return kExitOk;
+}
+
+int main(int argc, char** argv) {
+  CLI::App app{"hlpm: dynamic fracture with the hybrid lattice particle model"};
+  app.require_subcommand(1);
+
+  RunOptions run;
+  CLI::App* run_cmd = app.add_subcommand("run", "Run a scene (a file, or a predefined experiment's name)");
+  run_cmd->add_option("scene", run.scene, "Scene file or experiment name")->required();
+  run_cmd->add_option("--out", run.out, "Run directory (default: out/<scene name>)");
+  run_cmd->add_option("--threads", run.threads, "Worker threads (outputs are identical for any count)")
+      ->check(CLI::Range(1, 1024));
+  run_cmd->add_flag("--force", run.force, "Replace an existing run directory");
+  run_cmd->add_flag("--quiet", run.quiet, "No progress output");
+
+  CalibrateOptions cal;
+  CLI::App* cal_cmd = app.add_subcommand("calibrate", "Print the calibrated material constants and stable steps");
+  cal_cmd->add_option("scene", cal.scene, "Scene whose materials to calibrate (default: the paper's three)");
+  cal_cmd->add_flag("--json", cal.json, "Print JSON");
+
+  app.add_subcommand("list", "List the predefined experiments");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? kExitOk : kExitBadInput;
+  }
+  if (run_cmd->parsed()) return run_command(run);
+  if (cal_cmd->parsed()) return calibrate_command(cal);
+  return list_command();
+}
+
+}  // namespace hlpm::cli

@@ -1,0 +1,37 @@
+#pragma once
+#include <string>
+#include <vector>
+
+namespace hlpm::cli {
+
+// Exit codes of every command.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitSimulationFailed = 1;
+inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitInterrupted = 130;  // SIGINT
+inline constexpr int kExitTerminated = 143;   // SIGTERM
+
+struct RunOptions {
+  std::string scene;
+  std::string out;
+  int threads = 0;  // 0: the OpenMP default
+  bool force = false;
+  bool quiet = false;
+};
+
+struct CalibrateOptions {
+  std::string scene;  // empty: the paper's three LJ materials at r0 = 0.2 cm
+  bool json = false;
+};
+
+int run_command(const RunOptions& options);
+int calibrate_command(const CalibrateOptions& options);
+int list_command();
+
+// A scene argument: a path, or the name of a predefined experiment.
+std::string resolve_scene(const std::string& arg);
+std::string experiments_dir();
+
+int main(int argc, char** argv);
+
+}  // namespace hlpm::cli

@@ -1,0 +1,130 @@
+#include <omp.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "cli/progress.hpp"
+#include "io/run_directory.hpp"
+#include "io/run_recorder.hpp"
+#include "scene/assemble.hpp"
+#include "scene/scene_loader.hpp"
+
+namespace hlpm::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+volatile std::sig_atomic_t g_signal = 0;
+
+extern "C" void on_signal(int sig) {
+  g_signal = sig;
+  g_stop.store(true);
+}
+
+// Fans samples out to the recorder and the progress display.
+class Observers final : public RunObserver {
+ public:
+  Observers(RunObserver& a, RunObserver& b) : a_(a), b_(b) {}
+  void on_sample(const Sample& s, const Simulation& sim) override {
+    a_.on_sample(s, sim);
+    b_.on_sample(s, sim);
+  }
+
+ private:
+  RunObserver& a_;
+  RunObserver& b_;
+};
+
+}  // namespace
+
+int run_command(const RunOptions& options) {
+  Scene scene;
+  Assembly assembly;
+  try {
+    scene = load_scene(resolve_scene(options.scene));
+    assembly = assemble(scene);
+  } catch (const SceneError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "hlpm: " << options.scene << ": " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  if (options.threads > 0) omp_set_num_threads(options.threads);
+  const int threads = omp_get_max_threads();
+
+  const fs::path dir = options.out.empty() ? fs::path("out") / scene.name : fs::path(options.out);
+  try {
+    prepare_run_directory(dir, options.force);
+    write_file_atomically(dir / "scene.toml", scene.source_text);
+  } catch (const std::exception& e) {
+    std::cerr << "hlpm: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+
+  Simulation& sim = *assembly.simulation;
+  RunFacts facts;
+  facts.scene_name = scene.name;
+  facts.particles = sim.body().particle_count;
+  facts.bonds = sim.body().bond_count;
+  facts.dt = sim.time_step();
+  facts.stable_dt = assembly.stable_time_step;
+  facts.step_fraction = scene.step_fraction;
+  facts.threads = threads;
+  facts.effects = assembly.effect_names;
+
+  if (!options.quiet)
+    std::cerr << "hlpm: " << scene.name << ": " << facts.particles << " particles, " << facts.bonds
+              << " bonds, dt = " << facts.dt << " s, " << threads << " thread(s) -> " << dir.string() << "\n";
+
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  int rc = kExitOk;
+  RunSummary summary;
+  std::unique_ptr<RunRecorder> recorder;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    recorder = std::make_unique<RunRecorder>(dir);
+    Progress progress(assembly.control.end_time, facts.particles, options.quiet);
+    Observers observers(*recorder, progress);
+    summary = run(sim, *assembly.tracker, assembly.control, observers, &g_stop);
+    if (!summary.failure.empty()) {
+      facts.status = "failed";
+      facts.failure = summary.failure;
+      std::cerr << "\nhlpm: simulation failed: " << summary.failure << "\n";
+      rc = kExitSimulationFailed;
+    } else if (g_stop.load()) {
+      facts.status = "interrupted";
+      rc = g_signal == SIGTERM ? kExitTerminated : kExitInterrupted;
+    } else {
+      facts.status = "completed";
+    }
+    progress.finish();
+    recorder->close();
+  } catch (const std::exception& e) {
+    std::cerr << "\nhlpm: " << e.what() << "\n";
+    facts.status = "failed";
+    facts.failure = e.what();
+    rc = kExitSimulationFailed;
+  }
+  facts.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  facts.peak_rss_mb = peak_rss_mb();
+  try {
+    const Sample* last = recorder && recorder->has_sample() ? &recorder->last() : nullptr;
+    write_file_atomically(dir / "summary.json", summary_json(summary, facts, last).dump(2) + "\n");
+  } catch (const std::exception& e) {
+    std::cerr << "hlpm: " << e.what() << "\n";
+    return kExitSimulationFailed;
+  }
+  if (!options.quiet) std::cerr << "hlpm: " << facts.status << ": " << dir.string() << "\n";
+  return rc;
+}
+
+}  // namespace hlpm::cli

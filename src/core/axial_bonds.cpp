@@ -1,0 +1,319 @@
+#include "core/axial_bonds.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <variant>
+
+namespace hlpm {
+
+double AxialLaw::rest_length() const {
+  return kind == BondLawKind::LennardJones ? lennard_jones.r0 : linear.r0;
+}
+double AxialLaw::break_length() const {
+  return kind == BondLawKind::LennardJones ? lennard_jones.necking_length() : linear.rt;
+}
+double AxialLaw::compression_limit() const { return kind == BondLawKind::LennardJones ? 0.0 : linear.rc; }
+double AxialLaw::force(double r) const {
+  return kind == BondLawKind::LennardJones ? lennard_jones.force(r) : linear.force(r);
+}
+double AxialLaw::energy(double r) const {
+  if (kind == BondLawKind::LinearBrittle) return linear.potential(r);
+  return lennard_jones.potential(r) - lennard_jones.potential(lennard_jones.r0);
+}
+double AxialLaw::max_stiffness(double r_min) const {
+  if (kind == BondLawKind::LinearBrittle) return linear.S0;
+  // |dF/dr| falls monotonically from r_min to rd, where it is 0.
+  return std::max(std::abs(lennard_jones.stiffness(r_min)), std::abs(lennard_jones.stiffness(lennard_jones.r0)));
+}
+std::string AxialLaw::describe() const {
+  std::ostringstream s;
+  if (kind == BondLawKind::LennardJones)
+    s << "lennard_jones(p=" << lennard_jones.p << ", q=" << lennard_jones.q << ")";
+  else
+    s << "linear_brittle";
+  return s.str();
+}
+
+namespace {
+
+template <int N>
+inline double ipow(double x) {
+  if constexpr (N == 0) return 1.0;
+  else if constexpr (N == 1) return x;
+  else {
+    const double h = ipow<N / 2>(x);
+    if constexpr (N % 2 == 0) return h * h;
+    else return h * h * x;
+  }
+}
+
+// Each law gives F/r (so the force vector is F/r * (dx, dy)) and the intact test on r^2.
+template <int P, int Q>
+struct LennardJonesFixed {
+  double G, H, break2;
+  double force_over_r(double, double inv) const { return (-G * ipow<P>(inv) + H * ipow<Q>(inv)) * inv; }
+  bool intact(double r2) const { return r2 <= break2; }
+};
+
+struct LennardJonesAny {
+  double G, H, p, q, break2;
+  double force_over_r(double r2, double inv) const {
+    const double log_r = 0.5 * std::log(r2);
+    return (-G * std::exp(-p * log_r) + H * std::exp(-q * log_r)) * inv;
+  }
+  bool intact(double r2) const { return r2 <= break2; }
+};
+
+struct LinearBrittle {
+  double S0, r0, break2, compress2;
+  double force_over_r(double, double inv) const { return -S0 * (1.0 - r0 * inv); }
+  bool intact(double r2) const { return (r2 <= break2) & (r2 >= compress2); }
+};
+
+// Integer exponent pairs with their own compiled kernel; any other pair takes LennardJonesAny.
+using KernelLaw = std::variant<LennardJonesFixed<3, 5>, LennardJonesFixed<5, 10>, LennardJonesFixed<7, 14>,
+                               LennardJonesFixed<6, 12>, LennardJonesFixed<4, 8>, LennardJonesFixed<2, 4>,
+                               LennardJonesFixed<1, 2>, LennardJonesFixed<3, 6>, LennardJonesAny, LinearBrittle>;
+
+template <int P, int Q>
+bool try_fixed(const LennardJonesParams& lj, double break2, KernelLaw& out) {
+  if (lj.p != P || lj.q != Q) return false;
+  out = LennardJonesFixed<P, Q>{lj.G, lj.H, break2};
+  return true;
+}
+
+KernelLaw kernel_law(const AxialLaw& law) {
+  const double b = law.break_length();
+  if (law.kind == BondLawKind::LinearBrittle) {
+    const double c = law.compression_limit();
+    return LinearBrittle{law.linear.S0, law.linear.r0, b * b, c * c};
+  }
+  const LennardJonesParams& lj = law.lennard_jones;
+  KernelLaw k = LennardJonesAny{lj.G, lj.H, lj.p, lj.q, b * b};
+  (void)(try_fixed<3, 5>(lj, b * b, k) || try_fixed<5, 10>(lj, b * b, k) || try_fixed<7, 14>(lj, b * b, k) ||
+         try_fixed<6, 12>(lj, b * b, k) || try_fixed<4, 8>(lj, b * b, k) || try_fixed<2, 4>(lj, b * b, k) ||
+         try_fixed<1, 2>(lj, b * b, k) || try_fixed<3, 6>(lj, b * b, k));
+  return k;
+}
+
+// The bond loop: one row of one direction. No branches (the selects become blends) and only
+// integer-sum reductions, so the compiler vectorises it; x and y point at the row's first
+// owner, off at its partner. It counts the bonds that broke and the intact bonds shorter
+// than the compression guard allows (a min reduction over doubles would not vectorise).
+template <class Law>
+void bond_row(const Law& law, const double* __restrict x, const double* __restrict y, std::ptrdiff_t off,
+              std::uint8_t* __restrict alive, double* __restrict fbx, double* __restrict fby, int n,
+              double guard2, double floor2, int& broke, int& compressed) {
+  int newly_broken = 0;
+  int too_short = 0;
+  for (int i = 0; i < n; ++i) {
+    const double dx = x[i + off] - x[i];
+    const double dy = y[i + off] - y[i];
+    const double r2 = dx * dx + dy * dy;
+    // floor2 is far below r2's last bit for any real bond; it only keeps 1/r finite for two
+    // unbonded points that coincide, so that the product with keep = 0 stays 0.
+    const double inv = 1.0 / std::sqrt(r2 + floor2);
+    const int was = alive[i];
+    const int keep = was & static_cast<int>(law.intact(r2));
+    // A product, not a select: GCC 12 does not if-convert the select into a blend here.
+    const double f_over_r = law.force_over_r(r2, inv) * keep;
+    fbx[i] = f_over_r * dx;
+    fby[i] = f_over_r * dy;
+    alive[i] = static_cast<std::uint8_t>(keep);
+    newly_broken += was - keep;
+    too_short += keep & static_cast<int>(r2 < guard2);
+  }
+  broke += newly_broken;
+  compressed += too_short;
+}
+
+}  // namespace
+
+AxialBonds::AxialBonds(std::string name, const TriangularLattice& lattice, const AxialLaw& law,
+                       const std::array<std::vector<std::uint8_t>, kDirections>& members, double min_mass,
+                       double max_compression)
+    : name_(std::move(name)), lattice_(lattice), law_(law), min_mass_(min_mass), max_compression_(max_compression) {
+  // Own only the rows that hold this group's bonds, so a thin layer costs only its rows.
+  int first = lattice.ny, last = -1;
+  for (int d = 0; d < kDirections; ++d)
+    for (int j = 0; j < lattice.ny; ++j)
+      for (int i = 0; i < lattice.nx; ++i)
+        if (members[d][lattice.index(i, j)]) {
+          first = std::min(first, j);
+          last = std::max(last, j);
+        }
+  if (last < 0) first = last = 0;
+  else ++last;
+  row_begin_ = first;
+  row_end_ = last;
+  base_ = lattice.index(0, row_begin_);
+  const std::size_t n = static_cast<std::size_t>(row_end_ - row_begin_) * static_cast<std::size_t>(lattice.nx);
+  for (int d = 0; d < kDirections; ++d) {
+    alive_[d].assign(members[d].begin() + static_cast<std::ptrdiff_t>(base_),
+                     members[d].begin() + static_cast<std::ptrdiff_t>(base_ + n));
+    status_[d] = alive_[d];
+    fbx_[d].assign(n, 0.0);
+    fby_[d].assign(n, 0.0);
+    bond_count_ += static_cast<std::size_t>(std::count(alive_[d].begin(), alive_[d].end(), 1));
+  }
+  row_breaks_.assign(static_cast<std::size_t>(row_end_ - row_begin_), 0);
+  row_compressed_.assign(row_breaks_.size(), 0);
+}
+
+bool AxialBonds::intact(int d, std::size_t k) const {
+  if (k < base_ || k - base_ >= alive_[d].size()) return false;
+  return status_[d][k - base_] == 1;
+}
+
+std::size_t AxialBonds::intact_count() const {
+  std::size_t c = 0;
+  for (int d = 0; d < kDirections; ++d) c += static_cast<std::size_t>(std::count(status_[d].begin(), status_[d].end(), 1));
+  return c;
+}
+
+void AxialBonds::add_forces(ForceContext& ctx) {
+  State& s = ctx.state;
+  const KernelLaw law = kernel_law(law_);
+  const int rows = row_end_ - row_begin_;
+  const double* x = s.x.data();
+  const double* y = s.y.data();
+  const double guard = law_.rest_length() * (1.0 - max_compression_);
+  const double guard2 = guard * guard;
+  const double floor2 = 1e-20 * law_.rest_length() * law_.rest_length();
+
+#pragma omp parallel
+  {
+#pragma omp for schedule(static)
+    for (int r = 0; r < rows; ++r) {
+      const int j = row_begin_ + r;
+      int broke = 0;
+      int compressed = 0;
+      for (int d = 0; d < kDirections; ++d) {
+        const auto dir = static_cast<BondDirection>(d);
+        const auto [first, last] = lattice_.valid_columns(dir, j);
+        if (last <= first) continue;
+        const std::size_t k = lattice_.index(first, j);
+        const std::size_t l = local(k);
+        const std::ptrdiff_t off = lattice_.partner_offset(dir, j);
+        std::visit(
+            [&](const auto& lw) {
+              bond_row(lw, x + k, y + k, off, alive_[d].data() + l, fbx_[d].data() + l, fby_[d].data() + l,
+                       last - first, guard2, floor2, broke, compressed);
+            },
+            law);
+      }
+      row_breaks_[static_cast<std::size_t>(r)] = broke;
+      row_compressed_[static_cast<std::size_t>(r)] = compressed;
+    }
+
+    // Gather: each particle's force is summed in one fixed order (outgoing bonds of E, NE,
+    // NW, then incoming E, NE, NW), whatever the thread count.
+    double* fx = s.fx.data();
+    double* fy = s.fy.data();
+    const int target_begin = row_begin_;
+    const int target_end = std::min(row_end_ + 1, lattice_.ny);
+#pragma omp for schedule(static)
+    for (int t = target_begin; t < target_end; ++t) {
+      const bool owner = t < row_end_;
+      const bool below_owner = t - 1 >= row_begin_;
+      if (owner) {
+        for (int d = 0; d < kDirections; ++d) {
+          const auto [first, last] = lattice_.valid_columns(static_cast<BondDirection>(d), t);
+          const std::size_t k0 = lattice_.index(first, t);
+          const double* bx = fbx_[d].data() + local(k0);
+          const double* by = fby_[d].data() + local(k0);
+          double* gx = fx + k0;
+          double* gy = fy + k0;
+          for (int i = 0; i < last - first; ++i) {
+            gx[i] -= bx[i];
+            gy[i] -= by[i];
+          }
+        }
+      }
+      for (int d = 0; d < kDirections; ++d) {
+        const auto dir = static_cast<BondDirection>(d);
+        const int src = dir == BondDirection::East ? t : t - 1;
+        if (dir == BondDirection::East ? !owner : !below_owner) continue;
+        const auto [first, last] = lattice_.valid_columns(dir, src);
+        const std::size_t k0 = lattice_.index(first, src);
+        const std::ptrdiff_t off = lattice_.partner_offset(dir, src);
+        const double* bx = fbx_[d].data() + local(k0);
+        const double* by = fby_[d].data() + local(k0);
+        double* gx = fx + static_cast<std::ptrdiff_t>(k0) + off;
+        double* gy = fy + static_cast<std::ptrdiff_t>(k0) + off;
+        for (int i = 0; i < last - first; ++i) {
+          gx[i] += bx[i];
+          gy[i] += by[i];
+        }
+      }
+    }
+  }
+
+  bool any_break = false;
+  over_compressed_ = false;
+  for (std::size_t r = 0; r < row_breaks_.size(); ++r) {
+    any_break = any_break || row_breaks_[r] > 0;
+    over_compressed_ = over_compressed_ || row_compressed_[r] > 0;
+  }
+  if (any_break) record_breaks(s, ctx.breaks, s.time);
+}
+
+template <class Visit>
+void AxialBonds::for_each_intact(const State& s, Visit&& visit) const {
+  for (int j = row_begin_; j < row_end_; ++j)
+    for (int d = 0; d < kDirections; ++d) {
+      const auto dir = static_cast<BondDirection>(d);
+      const auto [first, last] = lattice_.valid_columns(dir, j);
+      const std::ptrdiff_t off = lattice_.partner_offset(dir, j);
+      for (int i = first; i < last; ++i) {
+        const std::size_t k = lattice_.index(i, j);
+        if (status_[d][local(k)] != 1) continue;
+        const std::size_t kp = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(k) + off);
+        visit(k, kp, std::hypot(s.x[kp] - s.x[k], s.y[kp] - s.y[k]));
+      }
+    }
+}
+
+double AxialBonds::min_length_ratio(const State& s) const {
+  double shortest = std::numeric_limits<double>::infinity();
+  for_each_intact(s, [&](std::size_t, std::size_t, double r) { shortest = std::min(shortest, r); });
+  return std::isfinite(shortest) ? shortest / law_.rest_length() : 1.0;
+}
+
+void AxialBonds::record_breaks(const State& s, std::vector<BreakEvent>& out, double time) {
+  const std::size_t grid = lattice_.size();
+  for (std::size_t r = 0; r < row_breaks_.size(); ++r) {
+    if (row_breaks_[r] == 0) continue;
+    const int j = row_begin_ + static_cast<int>(r);
+    for (int d = 0; d < kDirections; ++d) {
+      const auto dir = static_cast<BondDirection>(d);
+      const auto [first, last] = lattice_.valid_columns(dir, j);
+      const std::ptrdiff_t off = lattice_.partner_offset(dir, j);
+      for (int i = first; i < last; ++i) {
+        const std::size_t k = lattice_.index(i, j);
+        const std::size_t l = local(k);
+        if (status_[d][l] != 1 || alive_[d][l] != 0) continue;
+        status_[d][l] = 2;
+        const std::size_t kp = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(k) + off);
+        const double length = std::hypot(s.x[kp] - s.x[k], s.y[kp] - s.y[k]);
+        out.push_back({static_cast<std::uint32_t>(static_cast<std::size_t>(d) * grid + k), time, law_.energy(length)});
+      }
+    }
+  }
+}
+
+double AxialBonds::potential_energy(const State& s) const {
+  double total = 0;
+  for_each_intact(s, [&](std::size_t, std::size_t, double r) { total += law_.energy(r); });
+  return total;
+}
+
+double AxialBonds::max_frequency_squared() const {
+  // SPEC 2: the highest mode of a triangular lattice of central springs k is 6k/m.
+  const double k = law_.max_stiffness(law_.rest_length() * (1.0 - max_compression_));
+  return 6.0 * k / min_mass_;
+}
+
+}  // namespace hlpm

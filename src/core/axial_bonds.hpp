@@ -1,0 +1,77 @@
+#pragma once
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/body.hpp"
+#include "core/effect.hpp"
+#include "core/lattice.hpp"
+
+namespace hlpm {
+
+// The law of one group of axial bonds: LJ (SPEC 3.1) or linear elastic-brittle (SPEC 3.2).
+struct AxialLaw {
+  BondLawKind kind = BondLawKind::LennardJones;
+  LennardJonesParams lennard_jones;
+  LinearBrittleParams linear;
+
+  double rest_length() const;
+  double break_length() const;        // beyond it the bond breaks: rd (LJ) or rt (linear)
+  double compression_limit() const;   // below it the bond breaks: rc (linear), 0 if none
+  double force(double r) const;
+  double energy(double r) const;      // phi(r) - phi(r0), erg
+  // Largest |dF/dr| over [r_min, break length] (the LJ law stiffens steeply in compression).
+  double max_stiffness(double r_min) const;
+  std::string describe() const;
+};
+
+// Axial bonds of one law (one material, or one interface pair). The bonds of a lattice
+// direction form one slot per particle, so a row's bonds stream through memory with the
+// partner at a fixed offset; one loop, written once, serves every law.
+class AxialBonds final : public Effect {
+ public:
+  // members[d][k] = 1 for each bond slot of this group. max_compression bounds the
+  // compression (1 - r/r0) the stable step is computed for.
+  AxialBonds(std::string name, const TriangularLattice& lattice, const AxialLaw& law,
+             const std::array<std::vector<std::uint8_t>, kDirections>& members, double min_mass,
+             double max_compression);
+
+  std::string name() const override { return name_; }
+  void add_forces(ForceContext& ctx) override;
+  double potential_energy(const State& s) const override;
+  double max_frequency_squared() const override;
+  bool over_compressed() const override { return over_compressed_; }
+  double min_length_ratio(const State& s) const override;
+
+  const AxialLaw& law() const { return law_; }
+  std::size_t bond_count() const { return bond_count_; }
+  // 1 while the bond in slot (d, k) is intact; for readers of the state (tracker, output).
+  bool intact(int d, std::size_t k) const;
+  // Rebuilds from a bond state (checkpoints): alive[d][k] for each member slot.
+  std::size_t intact_count() const;
+
+ private:
+  std::size_t local(std::size_t k) const { return k - base_; }
+  void record_breaks(const State& s, std::vector<BreakEvent>& out, double time);
+  // Calls visit(k, partner, length) for every intact bond, in slot order.
+  template <class Visit>
+  void for_each_intact(const State& s, Visit&& visit) const;
+
+  std::string name_;
+  TriangularLattice lattice_;
+  AxialLaw law_;
+  double min_mass_ = 0;
+  double max_compression_ = 0;
+  int row_begin_ = 0, row_end_ = 0;  // owner rows [begin, end)
+  std::size_t base_ = 0;             // grid index of the first slot
+  std::size_t bond_count_ = 0;
+  std::array<std::vector<std::uint8_t>, kDirections> alive_;   // the hot loop's mask
+  std::array<std::vector<std::uint8_t>, kDirections> status_;  // 0 no bond, 1 intact, 2 broken
+  std::array<std::vector<double>, kDirections> fbx_, fby_;     // force on the partner, dyn
+  std::vector<int> row_breaks_;
+  std::vector<int> row_compressed_;
+  bool over_compressed_ = false;
+};
+
+}  // namespace hlpm

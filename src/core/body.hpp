@@ -1,0 +1,80 @@
+#pragma once
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/lattice.hpp"
+#include "core/materials.hpp"
+
+namespace hlpm {
+
+enum class BondLawKind : std::uint8_t { LennardJones, LinearBrittle };
+
+// A material as the solver needs it: its axial law, its density and Poisson's ratio.
+struct Material {
+  std::string name;
+  BondLawKind law = BondLawKind::LennardJones;
+  LennardJonesParams lennard_jones;  // when law == LennardJones
+  LinearBrittleParams linear;        // when law == LinearBrittle
+  double density = 0;                // g/cm^3
+  double poisson_ratio = 1.0 / 3.0;
+
+  double stiffness_at_rest() const;  // S0 = |dF/dr|(r0), dyn/cm
+  double failure_strain() const;     // LJ: rd/r0 - 1; linear: rt/r0 - 1
+};
+
+// A rectangle of the body. It holds the particles whose column (position before the odd-row
+// shift of +r0/2) and row lie inside it; so 64 cm at r0 = 0.2 cm gives 321 particles a row.
+struct Region {
+  double x_min = 0, x_max = 0, y_min = 0, y_max = 0;  // cm
+  int material = 0;   // index into BodyDefinition::materials; ignored for holes
+  bool hole = false;  // removes the particles it holds
+};
+
+// A cut: bonds that cross the segment are never created (SPEC 6.1's edge crack). The notch
+// runs from its mouth (start) to its tip (end); the crack tracker seeds the main crack here.
+struct Notch {
+  double x_start = 0, y_start = 0, x_end = 0, y_end = 0;  // cm
+};
+
+// Overrides of the interface-bond rule of SPEC 3.4 (0: use the rule).
+struct InterfaceOverride {
+  double stiffness = 0;       // S0, dyn/cm
+  double failure_strain = 0;  // (rt - r0)/r0
+};
+
+struct BodyDefinition {
+  double spacing = 0;  // r0, cm
+  std::vector<Material> materials;
+  std::vector<Region> regions;  // applied in order; a later region overwrites an earlier one
+  std::vector<Notch> notches;
+  InterfaceOverride interface_override;
+};
+
+// The built body on its lattice grid. Absent grid points (outside every region or in a hole)
+// have material -1 and no bonds.
+struct Body {
+  TriangularLattice lattice;
+  std::vector<Material> materials;
+  InterfaceOverride interface_override;
+  std::vector<std::int16_t> material;                        // per grid point, -1: absent
+  std::array<std::vector<std::uint8_t>, kDirections> bond;   // 1 where an original bond exists
+  std::array<std::vector<std::uint8_t>, kDirections> notch;  // 1 where a notch cut a bond
+  std::vector<std::uint8_t> original_bonds;                  // per particle, 0..6
+  std::vector<Notch> notches;
+  std::size_t particle_count = 0;
+  std::size_t bond_count = 0;
+
+  bool present(std::size_t k) const { return material[k] >= 0; }
+};
+
+// Builds the grid, assigns materials and creates every nearest-neighbour bond not cut by a
+// notch. Throws std::invalid_argument when the definition is inconsistent.
+Body build_body(const BodyDefinition& def);
+
+// Memory the body and its simulation will need, estimated before anything is allocated.
+std::size_t estimate_memory_bytes(const BodyDefinition& def);
+
+}  // namespace hlpm

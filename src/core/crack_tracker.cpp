@@ -1,0 +1,141 @@
+#include "core/crack_tracker.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace hlpm {
+
+CrackTracker::CrackTracker(const Body& body, double mouth_x, double mouth_y, double direction_x, double direction_y)
+    : lattice_(body.lattice), mouth_x_(mouth_x), mouth_y_(mouth_y) {
+  const double norm = std::hypot(direction_x, direction_y);
+  dir_x_ = direction_x / norm;
+  dir_y_ = direction_y / norm;
+  particle_node_.assign(lattice_.size(), -1);
+  for (int j = 0; j < lattice_.ny; ++j)
+    for (int i = 0; i < lattice_.nx; ++i)
+      if (body.present(lattice_.index(i, j)))
+        far_edge_ = std::max(far_edge_, (lattice_.x(i, j) - mouth_x_) * dir_x_ + (lattice_.y(j) - mouth_y_) * dir_y_);
+  // The notch is the seed of the main crack; its bonds never existed, so they never count.
+  const std::size_t n = lattice_.size();
+  for (int d = 0; d < kDirections; ++d)
+    for (std::size_t k = 0; k < n; ++k)
+      if (body.notch[d][k]) attach(static_cast<std::uint32_t>(static_cast<std::size_t>(d) * n + k), false);
+}
+
+CrackTracker::Point CrackTracker::midpoint(std::uint32_t slot) const {
+  const std::size_t n = lattice_.size();
+  const auto d = static_cast<BondDirection>(slot / n);
+  const std::size_t k = slot % n;
+  const int i = static_cast<int>(k % static_cast<std::size_t>(lattice_.nx));
+  const int j = static_cast<int>(k / static_cast<std::size_t>(lattice_.nx));
+  const auto [pi, pj] = lattice_.partner(d, i, j);
+  const double mx = 0.5 * (lattice_.x(i, j) + lattice_.x(pi, pj)) - mouth_x_;
+  const double my = 0.5 * (lattice_.y(j) + lattice_.y(pj)) - mouth_y_;
+  return {mx * dir_x_ + my * dir_y_, -mx * dir_y_ + my * dir_x_};
+}
+
+int CrackTracker::find(int a) const {
+  while (parent_[static_cast<std::size_t>(a)] != a) {
+    parent_[static_cast<std::size_t>(a)] = parent_[static_cast<std::size_t>(parent_[static_cast<std::size_t>(a)])];
+    a = parent_[static_cast<std::size_t>(a)];
+  }
+  return a;
+}
+
+void CrackTracker::unite(int a, int b) {
+  a = find(a);
+  b = find(b);
+  if (a == b) return;
+  // The older node stays the root, which keeps the forest independent of hashing or order.
+  if (b < a) std::swap(a, b);
+  parent_[static_cast<std::size_t>(b)] = a;
+  bonds_[static_cast<std::size_t>(a)] += bonds_[static_cast<std::size_t>(b)];
+}
+
+void CrackTracker::attach(std::uint32_t slot, bool counts) {
+  const int node = static_cast<int>(points_.size());
+  points_.push_back(midpoint(slot));
+  parent_.push_back(node);
+  bonds_.push_back(counts ? 1 : 0);
+  const std::size_t n = lattice_.size();
+  const auto d = static_cast<BondDirection>(slot / n);
+  const std::size_t k = slot % n;
+  const int j = static_cast<int>(k / static_cast<std::size_t>(lattice_.nx));
+  const std::size_t kp = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(k) + lattice_.partner_offset(d, j));
+  for (std::size_t p : {k, kp}) {
+    if (particle_node_[p] >= 0) unite(node, particle_node_[p]);
+    else particle_node_[p] = node;
+  }
+  if (counts) {
+    ++broken_;
+    if (main_node_ < 0) main_node_ = node;  // no notch: the first broken bond seeds the main crack
+  } else if (main_node_ < 0) {
+    main_node_ = node;
+  }
+}
+
+void CrackTracker::add(const BreakEvent& e) { attach(e.slot, true); }
+
+CrackReading CrackTracker::read() const {
+  CrackReading out;
+  out.broken_bonds = broken_;
+  if (main_node_ < 0) return out;
+  out.main_crack = true;
+  const int main_root = find(main_node_);
+  // Bins half a spacing long along the direction give the path its points.
+  const double bin = 0.5 * lattice_.spacing;
+  std::map<long, std::pair<Point, int>> bins;
+  std::map<int, double> reach;  // per other cluster: how far along it reaches
+  double tip_along = -1e300;
+  Point tip{0, 0};
+  for (std::size_t a = 0; a < points_.size(); ++a) {
+    const int root = find(static_cast<int>(a));
+    const Point& p = points_[a];
+    if (root == main_root) {
+      if (p.along > tip_along) {
+        tip_along = p.along;
+        tip = p;
+      }
+      auto& b = bins[std::lround(std::floor(p.along / bin))];
+      b.first.along += p.along;
+      b.first.across += p.across;
+      ++b.second;
+    } else {
+      auto [it, fresh] = reach.try_emplace(root, p.along);
+      if (!fresh) it->second = std::max(it->second, p.along);
+    }
+  }
+  out.clusters = 1 + static_cast<int>(reach.size());
+  for (const auto& [root, along] : reach) out.microcracks_ahead += along > tip_along ? 1 : 0;
+  out.tip_x = mouth_x_ + tip.along * dir_x_ - tip.across * dir_y_;
+  out.tip_y = mouth_y_ + tip.along * dir_y_ + tip.across * dir_x_;
+  out.length_projected = std::max(0.0, tip_along);
+
+  std::vector<Point> path;
+  path.reserve(bins.size());
+  for (const auto& [key, b] : bins) path.push_back({b.first.along / b.second, b.first.across / b.second});
+  double length = 0;
+  Point prev{0, 0};  // the mouth
+  for (const Point& p : path) {
+    length += std::hypot(p.along - prev.along, p.across - prev.across);
+    prev = p;
+  }
+  out.length_path = length;
+  if (path.size() >= 3) {
+    Eigen::MatrixXd A(static_cast<Eigen::Index>(path.size()), 2);
+    Eigen::VectorXd b(static_cast<Eigen::Index>(path.size()));
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      A(static_cast<Eigen::Index>(i), 0) = 1.0;
+      A(static_cast<Eigen::Index>(i), 1) = path[i].along;
+      b(static_cast<Eigen::Index>(i)) = path[i].across;
+    }
+    const Eigen::VectorXd line = A.colPivHouseholderQr().solve(b);
+    const Eigen::VectorXd residual = b - A * line;
+    out.roughness = std::sqrt(residual.squaredNorm() / static_cast<double>(path.size()));
+  }
+  return out;
+}
+
+}  // namespace hlpm

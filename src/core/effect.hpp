@@ -1,0 +1,45 @@
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/lattice.hpp"
+#include "core/state.hpp"
+
+namespace hlpm {
+
+// A bond that broke during a force evaluation (SPEC 3.1: permanently, once r > rd).
+struct BreakEvent {
+  std::uint32_t slot = 0;  // direction * grid size + owning particle
+  double time = 0;         // s
+  double energy = 0;       // phi(r) - phi(r0) the bond took with it, erg
+};
+
+struct ForceContext {
+  State& state;
+  std::vector<BreakEvent>& breaks;  // effects append the bonds they broke
+};
+
+// One physical effect (axial bonds of one law, damping, ...). A simulation holds only the
+// effects its scene needs; an absent effect allocates nothing and is never called.
+class Effect {
+ public:
+  virtual ~Effect() = default;
+  virtual std::string name() const = 0;
+  // Adds this effect's forces at the current positions (and half-step velocities) to fx, fy.
+  virtual void add_forces(ForceContext& ctx) = 0;
+  // Stored energy at the current positions, erg (0 for effects that store none).
+  virtual double potential_energy(const State&) const { return 0.0; }
+  // Energy dissipated over the last step of length dt, erg (damping).
+  virtual double dissipated_last_step() const { return 0.0; }
+  // An upper bound on omega^2 of the fastest mode this effect adds, 1/s^2 (SPEC 2).
+  virtual double max_frequency_squared() const { return 0.0; }
+  // True when the last evaluation found an intact bond shorter than the compression range
+  // the stable step was computed for (SPEC 2).
+  virtual bool over_compressed() const { return false; }
+  // The shortest intact bond now, as a fraction of its rest length (1: no bonds). A scan:
+  // for samples and failure reports, not every step.
+  virtual double min_length_ratio(const State&) const { return 1.0; }
+};
+
+}  // namespace hlpm

@@ -1,0 +1,62 @@
+#include "core/materials.hpp"
+
+#include <cmath>
+
+#include "core/units.hpp"
+
+namespace hlpm {
+
+double LennardJonesParams::force(double r) const { return -G * std::pow(r, -p) + H * std::pow(r, -q); }
+
+double LennardJonesParams::stiffness(double r) const {
+  return p * G * std::pow(r, -(p + 1)) - q * H * std::pow(r, -(q + 1));
+}
+
+double LennardJonesParams::potential(double r) const {
+  // SPEC 3.1: the integral of -F; the paper's Eq. 8 prints the wrong sign on the H term.
+  const double g_term = (p == 1.0) ? G * std::log(r) : G * std::pow(r, 1 - p) / (1 - p);
+  return g_term - H * std::pow(r, 1 - q) / (1 - q);
+}
+
+double LennardJonesParams::necking_length() const { return r0 * std::pow(q / p, 1.0 / (q - p)); }
+
+double LennardJonesParams::youngs_modulus() const { return std::abs(stiffness(r0)) / r0; }
+
+double LennardJonesParams::tensile_strength() const {
+  return std::abs(force(necking_length())) / (r0 * r0);
+}
+
+double LennardJonesParams::tensile_strength_paper_MPa() const {
+  const double rd = necking_length();
+  return std::abs(force(rd)) / (rd * rd) / (10.0 * units::dyn_per_cm2_per_MPa);
+}
+
+LennardJonesParams lennard_jones_from_G(double p, double q, double r0, double G) {
+  LennardJonesParams lj;
+  lj.p = p;
+  lj.q = q;
+  lj.r0 = r0;
+  lj.G = G;
+  lj.H = G * std::pow(r0, q - p);
+  return lj;
+}
+
+LennardJonesParams lennard_jones_from_modulus(double p, double q, double r0, double E_dyn_cm2) {
+  return lennard_jones_from_G(p, q, r0, E_dyn_cm2 * std::pow(r0, p + 2) / (q - p));
+}
+
+LinearBrittleParams linear_brittle_from_modulus(double r0, double E_dyn_cm2, double sigma_TS_dyn_cm2,
+                                                double sigma_C_dyn_cm2) {
+  LinearBrittleParams lb;
+  lb.r0 = r0;
+  lb.S0 = E_dyn_cm2 * r0;
+  lb.rt = r0 * (1.0 + sigma_TS_dyn_cm2 / E_dyn_cm2);
+  lb.rc = sigma_C_dyn_cm2 > 0 ? r0 * (1.0 - sigma_C_dyn_cm2 / E_dyn_cm2) : 0.0;
+  return lb;
+}
+
+double particle_mass(double density_g_cm3, double r0) {
+  return density_g_cm3 * (std::sqrt(3.0) / 2.0) * r0 * r0 * r0;
+}
+
+}  // namespace hlpm

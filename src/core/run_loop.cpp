@@ -1,0 +1,128 @@
+#include "core/run_loop.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hlpm {
+
+namespace {
+
+// Follows the samples for the run's summary and the windowed tip speed.
+class CrackHistory {
+ public:
+  CrackHistory(const RunControl& control, double spacing, double far_edge)
+      : control_(control), spacing_(spacing), far_edge_(far_edge) {}
+
+  void add_breaks(const std::vector<BreakEvent>& breaks, bool main_grew) {
+    if (!breaks.empty() && !summary.first_break_time) summary.first_break_time = breaks.front().time;
+    if (main_grew && !summary.crack_initiation_time) summary.crack_initiation_time = breaks.front().time;
+  }
+
+  void add(Sample& s) {
+    times_.push_back(s.time);
+    lengths_.push_back(s.crack.length_projected);
+    // Backward difference over the speed window (the nearest earlier sample).
+    const double t0 = s.time - control_.speed_window;
+    auto it = std::lower_bound(times_.begin(), times_.end(), t0 - 1e-12 * control_.speed_window);
+    const std::size_t i0 = static_cast<std::size_t>(it - times_.begin());
+    const std::size_t i1 = times_.size() - 1;
+    if (i0 < i1) s.speed = (lengths_[i1] - lengths_[i0]) / (times_[i1] - times_[i0]);
+    summary.max_crack_speed = std::max(summary.max_crack_speed, s.speed);
+    summary.microcracks_max = std::max(summary.microcracks_max, s.crack.microcracks_ahead);
+    summary.roughness = s.crack.roughness;
+    summary.max_abs_balance_error = std::max(summary.max_abs_balance_error, std::abs(s.energy.balance_error()));
+    if (s.grip_force > summary.peak_grip_force) summary.peak_grip_force = s.grip_force;
+    if (!summary.grip_force_drop_time && summary.crack_initiation_time && s.grip_force < 0.1 * summary.peak_grip_force)
+      summary.grip_force_drop_time = s.time;
+    if (summary.crack_initiation_time && !initiated_) {
+      initiated_ = true;
+      initiation_length_ = s.crack.length_projected;
+      initiation_time_ = s.time;
+    }
+    if (!summary.cut_through_time && s.crack.main_crack && s.crack.length_projected >= far_edge_ - spacing_)
+      summary.cut_through_time = s.time;
+    if (initiated_ && (!summary.cut_through_time || *summary.cut_through_time == s.time)) {
+      const double dt = s.time - initiation_time_;
+      if (dt > 0) summary.mean_crack_speed = (s.crack.length_projected - initiation_length_) / dt;
+    }
+  }
+
+  RunSummary summary;
+
+ private:
+  RunControl control_;
+  double spacing_, far_edge_;
+  std::vector<double> times_, lengths_;
+  bool initiated_ = false;
+  double initiation_length_ = 0;  // cm, at the first sample after initiation
+  double initiation_time_ = 0;
+};
+
+double grip_force(const Simulation& sim) {
+  if (sim.motions().empty()) return 0.0;
+  double sum = 0;
+  for (std::size_t m = 0; m < sim.motions().size(); ++m) {
+    const auto r = sim.reaction(m);
+    sum += std::hypot(r[0], r[1]);
+  }
+  return sum / static_cast<double>(sim.motions().size());
+}
+
+}  // namespace
+
+RunSummary run(Simulation& sim, CrackTracker& tracker, const RunControl& control, RunObserver& observer,
+               const std::atomic<bool>* stop_requested) {
+  const double dt = sim.time_step();
+  CrackHistory history(control, sim.body().lattice.spacing, tracker.far_edge());
+  const auto steps_per_sample = std::max<std::int64_t>(1, std::llround(control.sample_interval / dt));
+  std::int64_t last_step = static_cast<std::int64_t>(std::ceil(control.end_time / dt - 1e-9));
+  bool stop_scheduled = false;
+  std::size_t main_bonds_before = 0;
+
+  // One step, and a sample when it is due; false when the run is over.
+  auto advance = [&](std::int64_t k) {
+    const bool interrupted = stop_requested && stop_requested->load(std::memory_order_relaxed);
+    const bool measure = k % steps_per_sample == 0 || k == last_step || interrupted;
+    const double t = sim.state().time;
+    sim.step(measure);
+    for (const BreakEvent& e : sim.last_breaks()) tracker.add(e);
+    const std::size_t main_bonds = tracker.main_crack_bonds();
+    history.add_breaks(sim.last_breaks(), main_bonds > main_bonds_before);
+    main_bonds_before = main_bonds;
+    if (!measure) return true;
+
+    for (const auto& e : sim.effects())
+      history.summary.min_bond_length_ratio =
+          std::min(history.summary.min_bond_length_ratio, e->min_length_ratio(sim.state()));
+    sim.check_finite();
+    Sample s;
+    s.step = k;
+    s.time = t;
+    s.crack = tracker.read();
+    s.energy = sim.energy();
+    s.max_fracture_density = sim.max_fracture_density();
+    s.grip_force = grip_force(sim);
+    history.add(s);
+    observer.on_sample(s, sim);
+
+    if (!stop_scheduled && s.crack.main_crack &&
+        ((control.stop_tip_x && s.crack.tip_x >= *control.stop_tip_x) ||
+         (control.stop_tip_y && s.crack.tip_y >= *control.stop_tip_y))) {
+      stop_scheduled = true;
+      last_step = std::min(last_step, k + static_cast<std::int64_t>(std::ceil(control.stop_delay / dt - 1e-9)));
+    }
+    return !interrupted;
+  };
+
+  try {
+    for (std::int64_t k = sim.state().step; k <= last_step; ++k)
+      if (!advance(k)) break;
+  } catch (const SimulationFailure& e) {
+    history.summary.failure = e.what();
+  }
+  history.summary.steps = sim.state().step;
+  history.summary.end_time = sim.state().time;
+  return history.summary;
+}
+
+}  // namespace hlpm

@@ -1,0 +1,63 @@
+#pragma once
+#include <array>
+#include <atomic>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/crack_tracker.hpp"
+#include "core/simulation.hpp"
+
+namespace hlpm {
+
+// When a run samples and when it stops (SPEC 6.1: 1 ms after the tip reaches x = 63 cm, or 12 ms).
+struct RunControl {
+  double end_time = 0;         // s
+  double sample_interval = 0;  // s
+  double speed_window = 0;     // s, over which the tip speed is taken
+  std::optional<double> stop_tip_x, stop_tip_y;  // cm
+  double stop_delay = 0;       // s
+};
+
+// One sample of the run at an integer time.
+struct Sample {
+  std::int64_t step = 0;
+  double time = 0;  // s
+  CrackReading crack;
+  double speed = 0;  // cm/s, of the projected length over the speed window
+  EnergyReading energy;
+  double max_fracture_density = 0;
+  double grip_force = 0;  // dyn, mean magnitude of the prescribed motions' reactions
+};
+
+// What the crack did over the whole run (summary.json).
+struct RunSummary {
+  std::optional<double> crack_initiation_time;  // s, first bond of the main crack
+  std::optional<double> first_break_time;       // s, first bond broken anywhere
+  std::optional<double> cut_through_time;       // s, tip within r0 of the far edge
+  std::optional<double> grip_force_drop_time;   // s, grip force below 10% of its peak
+  std::optional<double> mean_crack_speed;       // cm/s, initiation to cut-through (or end)
+  double max_crack_speed = 0;                   // cm/s
+  double roughness = 0;                         // cm, at the end
+  int microcracks_max = 0;
+  double peak_grip_force = 0;  // dyn
+  double max_abs_balance_error = 0;
+  double min_bond_length_ratio = 1.0;  // shortest intact bond reached, r/r0
+  std::int64_t steps = 0;
+  double end_time = 0;  // s
+  std::string failure;  // set when the run stopped on a SimulationFailure
+};
+
+class RunObserver {
+ public:
+  virtual ~RunObserver() = default;
+  virtual void on_sample(const Sample& sample, const Simulation& sim) = 0;
+};
+
+// Drives a simulation to its end, sampling at the scene's interval. A stop request (a
+// signal) ends the run after the current step, with a final sample. A SimulationFailure
+// ends it too: the summary so far comes back with the failure's message.
+RunSummary run(Simulation& sim, CrackTracker& tracker, const RunControl& control, RunObserver& observer,
+               const std::atomic<bool>* stop_requested = nullptr);
+
+}  // namespace hlpm

@@ -1,0 +1,174 @@
+#include "core/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace hlpm {
+
+double EnergyReading::balance_error() const {
+  const double scale = std::max({std::abs(external_work), std::abs(initial), 1e-300});
+  return (kinetic + potential + released + dissipated - initial - external_work) / scale;
+}
+
+Simulation::Simulation(Body body, std::vector<std::unique_ptr<Effect>> effects, std::vector<PrescribedMotion> motions,
+                       const SimulationOptions& options)
+    : body_(std::move(body)),
+      effects_(std::move(effects)),
+      motions_(std::move(motions)),
+      options_(options),
+      dt_(options.time_step) {
+  initialise_state();
+  broken_per_particle_.assign(body_.lattice.size(), 0);
+}
+
+void Simulation::initialise_state() {
+  const TriangularLattice& lat = body_.lattice;
+  state_.resize(lat.size());
+  for (int j = 0; j < lat.ny; ++j)
+    for (int i = 0; i < lat.nx; ++i) {
+      const std::size_t k = lat.index(i, j);
+      state_.x[k] = lat.x(i, j);
+      state_.y[k] = lat.y(j);
+      if (!body_.present(k)) continue;
+      const Material& m = body_.materials[static_cast<std::size_t>(body_.material[k])];
+      state_.mass[k] = particle_mass(m.density, lat.spacing);
+      state_.inv_mass_x[k] = state_.inv_mass_y[k] = 1.0 / state_.mass[k];
+    }
+  for (const PrescribedMotion& pm : motions_) pm.apply(state_);
+}
+
+double Simulation::fracture_density(std::size_t k) const {
+  const int original = body_.original_bonds[k];
+  return original > 0 ? static_cast<double>(broken_per_particle_[k]) / original : 0.0;
+}
+
+double Simulation::kinetic_energy() const {
+  double e = 0;
+  for (std::size_t k = 0; k < state_.size(); ++k)
+    e += state_.mass[k] * (state_.vx[k] * state_.vx[k] + state_.vy[k] * state_.vy[k]);
+  return 0.5 * e;
+}
+
+double Simulation::potential_energy() const {
+  double e = 0;
+  for (const auto& eff : effects_) e += eff->potential_energy(state_);
+  return e;
+}
+
+void Simulation::apply_breaks() {
+  const std::size_t n = body_.lattice.size();
+  for (const BreakEvent& b : breaks_) {
+    const auto d = static_cast<BondDirection>(b.slot / n);
+    const std::size_t k = b.slot % n;
+    const int j = static_cast<int>(k / static_cast<std::size_t>(body_.lattice.nx));
+    const std::size_t kp = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(k) + body_.lattice.partner_offset(d, j));
+    for (std::size_t p : {k, kp}) {
+      ++broken_per_particle_[p];
+      max_fracture_density_ = std::max(max_fracture_density_, fracture_density(p));
+    }
+    released_ += b.energy;
+  }
+  broken_bonds_ += breaks_.size();
+}
+
+void Simulation::step(bool measure) {
+  State& s = state_;
+  const std::size_t n = s.size();
+  std::fill(s.fx.begin(), s.fx.end(), 0.0);
+  std::fill(s.fy.begin(), s.fy.end(), 0.0);
+  breaks_.clear();
+  ForceContext ctx{s, breaks_};
+  double dissipated = 0;
+  for (const auto& e : effects_) {
+    e->add_forces(ctx);
+    dissipated += e->dissipated_last_step();
+  }
+  std::sort(breaks_.begin(), breaks_.end(), [](const BreakEvent& a, const BreakEvent& b) { return a.slot < b.slot; });
+  apply_breaks();
+
+  // Compression guard: the step was computed for bonds no shorter than (1 - c) r0 (SPEC 2).
+  for (const auto& e : effects_) {
+    if (e->over_compressed()) {
+      const double ratio = e->min_length_ratio(s);
+      std::ostringstream msg;
+      msg << "step " << s.step << " (t = " << s.time * 1e3 << " ms): a bond of '" << e->name()
+          << "' is compressed to r/r0 = " << ratio << ", below the allowed " << 1.0 - options_.max_compression
+          << " the time step was computed for; likely cause: compression past the allowed range "
+             "(raise time.max_compression, which shortens the step)";
+      throw SimulationFailure(msg.str());
+    }
+  }
+
+  // Work of the prescribed motions by the trapezoid rule over the steps.
+  double power = 0;
+  for (const PrescribedMotion& pm : motions_) power += pm.power(s);
+  if (s.step > 0) external_work_ += 0.5 * (last_power_ + power) * dt_;
+  last_power_ = power;
+
+  double ke_before = 0;
+  if (measure) {
+    ke_before = kinetic_energy();
+    energy_.time = s.time;
+    energy_.potential = potential_energy();
+  }
+
+  // Kick and drift. The first kick is half a step (Eq. 18).
+  const double h = s.step == 0 ? 0.5 * dt_ : dt_;
+  double* __restrict x = s.x.data();
+  double* __restrict y = s.y.data();
+  double* __restrict vx = s.vx.data();
+  double* __restrict vy = s.vy.data();
+  const double* __restrict fx = s.fx.data();
+  const double* __restrict fy = s.fy.data();
+  const double* __restrict imx = s.inv_mass_x.data();
+  const double* __restrict imy = s.inv_mass_y.data();
+  const double dt = dt_;
+  const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(n);
+  if (measure) {
+    for (std::ptrdiff_t k = 0; k < count; ++k) {
+      vx[k] += h * fx[k] * imx[k];
+      vy[k] += h * fy[k] * imy[k];
+    }
+    // v(k) is taken as the mean of the half-step energies (v(0) itself at the first step).
+    const double ke_after = kinetic_energy();
+    energy_.kinetic = s.step == 0 ? ke_before : 0.5 * (ke_before + ke_after);
+    energy_.external_work = external_work_;
+    energy_.released = released_;
+    energy_.dissipated = dissipated_;
+    if (s.step == 0) energy_.initial = energy_.kinetic + energy_.potential;
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t k = 0; k < count; ++k) {
+      x[k] += dt * vx[k];
+      y[k] += dt * vy[k];
+    }
+  } else {
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t k = 0; k < count; ++k) {
+      vx[k] += h * fx[k] * imx[k];
+      vy[k] += h * fy[k] * imy[k];
+      x[k] += dt * vx[k];
+      y[k] += dt * vy[k];
+    }
+  }
+  dissipated_ += dissipated;
+  s.time = static_cast<double>(s.step + 1) * dt_;
+  ++s.step;
+}
+
+void Simulation::check_finite() const {
+  for (std::size_t k = 0; k < state_.size(); ++k) {
+    if (std::isfinite(state_.x[k]) && std::isfinite(state_.y[k]) && std::isfinite(state_.vx[k]) &&
+        std::isfinite(state_.vy[k]))
+      continue;
+    const int i = static_cast<int>(k % static_cast<std::size_t>(body_.lattice.nx));
+    const int j = static_cast<int>(k / static_cast<std::size_t>(body_.lattice.nx));
+    std::ostringstream msg;
+    msg << "step " << state_.step << " (t = " << state_.time * 1e3 << " ms): particle " << k << " (column " << i
+        << ", row " << j << ") has a non-finite position or velocity; likely cause: the time step is too large "
+        << "for the stiffness reached";
+    throw SimulationFailure(msg.str());
+  }
+}
+
+}  // namespace hlpm

@@ -1,0 +1,93 @@
+#pragma once
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/body.hpp"
+#include "core/effect.hpp"
+#include "core/prescribed_motion.hpp"
+#include "core/state.hpp"
+
+namespace hlpm {
+
+// The run cannot go on: a non-finite state, or a bond compressed past the range the time
+// step was computed for. The message names the step, the particle or bond and the likely cause.
+class SimulationFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Energy bookkeeping at an integer time (SPEC 5), erg.
+struct EnergyReading {
+  double time = 0;
+  double kinetic = 0;
+  double potential = 0;
+  double external_work = 0;  // done by grips and loads since t = 0
+  double released = 0;       // taken away by broken bonds
+  double dissipated = 0;     // by damping
+  double initial = 0;        // kinetic + potential at t = 0
+  // (kinetic + potential + released + dissipated - initial - work) / the larger of the
+  // work and the initial energy.
+  double balance_error() const;
+};
+
+struct SimulationOptions {
+  double time_step = 0;         // s
+  double max_compression = 0;   // the guard stops the run below r = (1 - this) r0
+};
+
+// A body, the effects acting on it, and the leapfrog that advances them (SPEC 2):
+//   v(1/2) = v(0) + dt/2 a(0);  v(k+1/2) = v(k-1/2) + dt a(k);  r(k+1) = r(k) + dt v(k+1/2).
+class Simulation {
+ public:
+  Simulation(Body body, std::vector<std::unique_ptr<Effect>> effects, std::vector<PrescribedMotion> motions,
+             const SimulationOptions& options);
+
+  // The initial state: reference positions, velocities 0 (or as set by the caller before the
+  // first step), masses from the materials, prescribed velocities applied.
+  State& state() { return state_; }
+  const State& state() const { return state_; }
+  const Body& body() const { return body_; }
+  const std::vector<std::unique_ptr<Effect>>& effects() const { return effects_; }
+  const std::vector<PrescribedMotion>& motions() const { return motions_; }
+  double time_step() const { return dt_; }
+
+  // Advances one step. With measure, energies at the step's start time are recorded.
+  void step(bool measure);
+  // Bonds broken in the last step, at the step's start time.
+  const std::vector<BreakEvent>& last_breaks() const { return breaks_; }
+  const EnergyReading& energy() const { return energy_; }
+  // Broken over original bonds per particle (Eq. 22).
+  double fracture_density(std::size_t k) const;
+  double max_fracture_density() const { return max_fracture_density_; }
+  std::size_t broken_bonds() const { return broken_bonds_; }
+  // The reaction of each prescribed motion at the last force evaluation, dyn.
+  std::array<double, 2> reaction(std::size_t motion) const { return motions_[motion].reaction(state_); }
+  // Throws SimulationFailure if any coordinate or velocity is non-finite.
+  void check_finite() const;
+
+ private:
+  void initialise_state();
+  void apply_breaks();
+  double kinetic_energy() const;
+  double potential_energy() const;
+
+  Body body_;
+  std::vector<std::unique_ptr<Effect>> effects_;
+  std::vector<PrescribedMotion> motions_;
+  SimulationOptions options_;
+  double dt_;
+  State state_;
+  std::vector<BreakEvent> breaks_;
+  std::vector<std::uint8_t> broken_per_particle_;
+  std::size_t broken_bonds_ = 0;
+  double max_fracture_density_ = 0;
+  EnergyReading energy_;
+  double external_work_ = 0;
+  double last_power_ = 0;
+  double released_ = 0;
+  double dissipated_ = 0;
+};
+
+}  // namespace hlpm

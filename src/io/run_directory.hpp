@@ -1,0 +1,22 @@
+#pragma once
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+namespace hlpm {
+
+// A run directory that cannot be used (exists without --force, not writable).
+class RunDirectoryError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Creates the directory a run writes into. An existing directory is never overwritten unless
+// force is set; then it is removed first.
+std::filesystem::path prepare_run_directory(const std::filesystem::path& dir, bool force);
+
+// Writes a whole file so that a reader never sees half of it: a temporary file beside it,
+// flushed, then renamed over the target.
+void write_file_atomically(const std::filesystem::path& path, const std::string& content);
+
+}  // namespace hlpm

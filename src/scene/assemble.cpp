@@ -1,0 +1,219 @@
+#include "scene/assemble.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "core/axial_bonds.hpp"
+#include "core/damping.hpp"
+#include "core/stable_step.hpp"
+#include "core/units.hpp"
+#include "scene/scene_error.hpp"
+
+namespace hlpm {
+
+Material material_from_spec(const MaterialSpec& spec, double spacing_cm) {
+  Material m;
+  m.name = spec.name;
+  m.density = spec.density_g_cm3;
+  m.poisson_ratio = spec.poisson_ratio;
+  if (spec.law == "lennard_jones") {
+    m.law = BondLawKind::LennardJones;
+    m.lennard_jones = spec.G ? lennard_jones_from_G(spec.p, spec.q, spacing_cm, *spec.G)
+                             : lennard_jones_from_modulus(spec.p, spec.q, spacing_cm,
+                                                          *spec.youngs_modulus_GPa * units::dyn_per_cm2_per_GPa);
+  } else {
+    m.law = BondLawKind::LinearBrittle;
+    m.linear = linear_brittle_from_modulus(spacing_cm, *spec.youngs_modulus_GPa * units::dyn_per_cm2_per_GPa,
+                                           spec.tensile_strength_MPa * units::dyn_per_cm2_per_MPa,
+                                           spec.compressive_strength_MPa * units::dyn_per_cm2_per_MPa);
+  }
+  return m;
+}
+
+BodyDefinition body_definition(const Scene& scene) {
+  BodyDefinition def;
+  def.spacing = scene.spacing_cm;
+  for (const auto& m : scene.materials) def.materials.push_back(material_from_spec(m, scene.spacing_cm));
+  for (const auto& r : scene.regions) {
+    Region reg;
+    reg.x_min = r.x_cm[0];
+    reg.x_max = r.x_cm[1];
+    reg.y_min = r.y_cm[0];
+    reg.y_max = r.y_cm[1];
+    reg.hole = r.hole;
+    for (std::size_t i = 0; i < scene.materials.size(); ++i)
+      if (scene.materials[i].name == r.material) reg.material = static_cast<int>(i);
+    def.regions.push_back(reg);
+  }
+  for (const auto& n : scene.notches) def.notches.push_back({n.from_cm[0], n.from_cm[1], n.to_cm[0], n.to_cm[1]});
+  def.interface_override = {scene.interface_override[0], scene.interface_override[1]};
+  return def;
+}
+
+namespace {
+
+// SPEC 3.4: an interface bond is linear elastic-brittle, two half-bonds in series, failing at
+// the smaller of the two materials' failure strains (unless the scene overrides either).
+AxialLaw interface_law(const Material& a, const Material& b, const InterfaceOverride& o, double r0) {
+  const double sa = a.stiffness_at_rest(), sb = b.stiffness_at_rest();
+  AxialLaw law;
+  law.kind = BondLawKind::LinearBrittle;
+  law.linear.r0 = r0;
+  law.linear.S0 = o.stiffness > 0 ? o.stiffness : 2.0 * sa * sb / (sa + sb);
+  const double strain = o.failure_strain > 0 ? o.failure_strain : std::min(a.failure_strain(), b.failure_strain());
+  law.linear.rt = r0 * (1.0 + strain);
+  law.linear.rc = 0.0;
+  return law;
+}
+
+AxialLaw material_law(const Material& m) {
+  AxialLaw law;
+  law.kind = m.law;
+  law.lennard_jones = m.lennard_jones;
+  law.linear = m.linear;
+  return law;
+}
+
+// The particles of one edge: the top (bottom) row holding any particle, or the first (last)
+// particle of each row.
+std::vector<std::uint32_t> edge_particles(const Body& body, const std::string& edge) {
+  const TriangularLattice& lat = body.lattice;
+  std::vector<std::uint32_t> out;
+  auto row_has = [&](int j) {
+    for (int i = 0; i < lat.nx; ++i)
+      if (body.present(lat.index(i, j))) return true;
+    return false;
+  };
+  if (edge == "top" || edge == "bottom") {
+    int j = edge == "top" ? lat.ny - 1 : 0;
+    const int step = edge == "top" ? -1 : 1;
+    while (j >= 0 && j < lat.ny && !row_has(j)) j += step;
+    for (int i = 0; i < lat.nx; ++i)
+      if (j >= 0 && j < lat.ny && body.present(lat.index(i, j))) out.push_back(static_cast<std::uint32_t>(lat.index(i, j)));
+  } else {
+    for (int j = 0; j < lat.ny; ++j) {
+      for (int t = 0; t < lat.nx; ++t) {
+        const int i = edge == "left" ? t : lat.nx - 1 - t;
+        if (body.present(lat.index(i, j))) {
+          out.push_back(static_cast<std::uint32_t>(lat.index(i, j)));
+          break;
+        }
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+Assembly assemble(const Scene& scene) {
+  const BodyDefinition def = body_definition(scene);
+  const std::size_t bytes = estimate_memory_bytes(def);
+  constexpr std::size_t kMaxBytes = std::size_t{16} << 30;  // of this machine's 24 GiB
+  if (bytes > kMaxBytes) {
+    std::ostringstream s;
+    s << "about " << static_cast<double>(bytes) / (1 << 30) << " GiB";
+    throw SceneError(scene.source_path, 1, "lattice.spacing_cm", s.str(),
+                     "a lattice that fits in 16 GiB (coarser spacing or a smaller body)");
+  }
+  Body body = build_body(def);
+  if (body.particle_count == 0) throw SceneError(scene.source_path, 1, "region", "(empty)", "a body with particles");
+
+  // Axial bonds grouped by the materials they join: one effect per group, so each group
+  // streams only its own rows with its own law.
+  const TriangularLattice& lat = body.lattice;
+  const std::size_t n = lat.size();
+  std::map<std::pair<int, int>, std::array<std::vector<std::uint8_t>, kDirections>> groups;
+  for (int d = 0; d < kDirections; ++d) {
+    const auto dir = static_cast<BondDirection>(d);
+    for (int j = 0; j < lat.last_row(dir); ++j) {
+      const auto [first, last] = lat.valid_columns(dir, j);
+      for (int i = first; i < last; ++i) {
+        const std::size_t k = lat.index(i, j);
+        if (!body.bond[d][k]) continue;
+        const std::size_t kp = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(k) + lat.partner_offset(dir, j));
+        const int a = std::min(body.material[k], body.material[kp]);
+        const int b = std::max(body.material[k], body.material[kp]);
+        auto& members = groups[{a, b}];
+        if (members[0].empty())
+          for (auto& m : members) m.assign(n, 0);
+        members[d][k] = 1;
+      }
+    }
+  }
+
+  std::vector<std::unique_ptr<Effect>> effects;
+  for (const auto& [pair, members] : groups) {
+    const Material& a = body.materials[static_cast<std::size_t>(pair.first)];
+    const Material& b = body.materials[static_cast<std::size_t>(pair.second)];
+    if (a.poisson_ratio < 1.0 / 3.0 - 1e-12 || b.poisson_ratio < 1.0 / 3.0 - 1e-12)
+      throw SceneError(scene.source_path, 1, "material.poisson_ratio", std::to_string(std::min(a.poisson_ratio, b.poisson_ratio)),
+                       "1/3 (angular springs for nu < 1/3 are not in this build)");
+    const bool same = pair.first == pair.second;
+    const AxialLaw law = same ? material_law(a) : interface_law(a, b, body.interface_override, lat.spacing);
+    const std::string name = same ? (a.law == BondLawKind::LennardJones ? "lennard_jones_bonds(" : "linear_bonds(") +
+                                        a.name + ")"
+                                  : "interface_bonds(" + a.name + "|" + b.name + ")";
+    const double min_mass = particle_mass(std::min(a.density, b.density), lat.spacing);
+    effects.push_back(std::make_unique<AxialBonds>(name, lat, law, members, min_mass, scene.max_compression));
+  }
+
+  std::vector<PrescribedMotion> motions;
+  for (const GripSpec& g : scene.grips)
+    motions.emplace_back("grip_" + g.edge, edge_particles(body, g.edge), true, true, g.velocity_cm_s[0],
+                         g.velocity_cm_s[1]);
+
+  Assembly out;
+  out.stable_time_step = stable_time_step(effects);
+  const double dt = scene.step_fraction * out.stable_time_step;
+  if (scene.damping_per_s > 0) effects.push_back(std::make_unique<Damping>(scene.damping_per_s, dt));
+  for (const auto& e : effects) out.effect_names.push_back(e->name());
+  for (const auto& m : motions) out.effect_names.push_back("prescribed_motion(" + m.name() + ")");
+
+  double mouth_x = lat.origin_x, mouth_y = lat.origin_y, dir_x = 1.0, dir_y = 0.0;
+  if (!scene.notches.empty()) {
+    const NotchSpec& notch = scene.notches.front();
+    mouth_x = notch.from_cm[0];
+    mouth_y = notch.from_cm[1];
+    dir_x = notch.to_cm[0] - notch.from_cm[0];
+    dir_y = notch.to_cm[1] - notch.from_cm[1];
+  }
+  if (scene.crack_mouth_cm) std::tie(mouth_x, mouth_y) = std::pair((*scene.crack_mouth_cm)[0], (*scene.crack_mouth_cm)[1]);
+  if (scene.crack_direction) std::tie(dir_x, dir_y) = std::pair((*scene.crack_direction)[0], (*scene.crack_direction)[1]);
+  out.tracker = std::make_unique<CrackTracker>(body, mouth_x, mouth_y, dir_x, dir_y);
+
+  out.simulation = std::make_unique<Simulation>(std::move(body), std::move(effects), std::move(motions),
+                                                SimulationOptions{dt, scene.max_compression});
+
+  // Choice (SPEC 4): optionally start the interior with the grips' linear velocity profile.
+  if (scene.initial_velocity_profile) {
+    const PrescribedMotion* top = nullptr;
+    const PrescribedMotion* bottom = nullptr;
+    for (const auto& m : out.simulation->motions()) {
+      if (m.name() == "grip_top") top = &m;
+      if (m.name() == "grip_bottom") bottom = &m;
+    }
+    if (!top || !bottom)
+      throw SceneError(scene.source_path, 1, "initial.velocity_profile", "true", "needs a top and a bottom grip");
+    State& s = out.simulation->state();
+    const double y0 = s.y[bottom->particles().front()], y1 = s.y[top->particles().front()];
+    for (std::size_t k = 0; k < s.size(); ++k) {
+      if (s.inv_mass_y[k] == 0) continue;
+      const double w = (s.y[k] - y0) / (y1 - y0);
+      s.vx[k] = bottom->vx() + w * (top->vx() - bottom->vx());
+      s.vy[k] = bottom->vy() + w * (top->vy() - bottom->vy());
+    }
+  }
+
+  out.control.end_time = scene.end_ms * units::s_per_ms;
+  out.control.sample_interval = scene.sample_interval_ms * units::s_per_ms;
+  out.control.speed_window = scene.speed_window_ms * units::s_per_ms;
+  out.control.stop_tip_x = scene.stop_tip_x_cm;
+  out.control.stop_tip_y = scene.stop_tip_y_cm;
+  out.control.stop_delay = scene.stop_delay_ms * units::s_per_ms;
+  return out;
+}
+
+}  // namespace hlpm

@@ -1,0 +1,32 @@
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/body.hpp"
+#include "core/crack_tracker.hpp"
+#include "core/run_loop.hpp"
+#include "core/simulation.hpp"
+#include "scene/scene.hpp"
+
+namespace hlpm {
+
+// A material of the scene as the solver needs it, at the scene's spacing (SPEC 3.1, 3.2).
+Material material_from_spec(const MaterialSpec& spec, double spacing_cm);
+BodyDefinition body_definition(const Scene& scene);
+
+// Everything a run needs, built from a validated scene: only the effects the scene names
+// or its materials need are created.
+struct Assembly {
+  std::unique_ptr<Simulation> simulation;
+  std::unique_ptr<CrackTracker> tracker;
+  RunControl control;
+  std::vector<std::string> effect_names;
+  double stable_time_step = 0;  // s, before the scene's fraction
+};
+
+// Throws SceneError for a scene that validates key by key but cannot be built (a material
+// combination the solver lacks, a lattice too large for memory, ...).
+Assembly assemble(const Scene& scene);
+
+}  // namespace hlpm
