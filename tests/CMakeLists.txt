@@ -1,2 +1,31 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
+
+# One Catch2 main for every test executable (Debian's libCatch2WithMain has no benchmarks).
+add_library(hlpm_test_main STATIC test_main.cpp)
+target_link_libraries(hlpm_test_main PUBLIC Catch2::Catch2)
+
+# hlpm_test(NAME SOURCES... LIBS libs...): one executable, its test cases registered with CTest.
+function(hlpm_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE hlpm_test_main ${T_LIBS} hlpm_warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    HLPM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    HLPM_BINARY="$<TARGET_FILE:hlpm>")
+  add_dependencies(${name} hlpm)
+  # -w NoTests: an executable that runs no test fails instead of passing silently.
+  catch_discover_tests(${name} EXTRA_ARGS -w NoTests PROPERTIES TIMEOUT 600)
+endfunction()
+
+hlpm_test(test_core SOURCES
+  core/test_materials.cpp
+  core/test_leapfrog.cpp
+  core/test_stable_step.cpp
+  core/test_bonds.cpp
+  core/test_crack_tracker.cpp
+  core/test_energy.cpp
+  LIBS hlpm_scene)
+hlpm_test(test_scene SOURCES scene/test_validation.cpp LIBS hlpm_scene)
+hlpm_test(test_cli SOURCES cli/test_run.cpp cli/test_bad_input.cpp LIBS hlpm_scene nlohmann_json::nlohmann_json)

@@ -126,13 +126,18 @@ void Simulation::step(bool measure) {
   const double dt = dt_;
   const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(n);
   if (measure) {
+    // Kinetic energy at the integer time as 1/2 m v(k-1/2) . v(k+1/2): with the leapfrog this
+    // makes the energy of a linear lattice an exact invariant, where the mean of the two
+    // half-step energies errs by O((omega dt)^2) on the fastest modes. At the first step v(0)
+    // itself is known. v(k+1/2) = v(k-1/2) + h a gives the product in one pass.
+    double cross = 0;
+    for (std::ptrdiff_t k = 0; k < count; ++k)
+      cross += s.mass[static_cast<std::size_t>(k)] * h * (vx[k] * fx[k] * imx[k] + vy[k] * fy[k] * imy[k]);
     for (std::ptrdiff_t k = 0; k < count; ++k) {
       vx[k] += h * fx[k] * imx[k];
       vy[k] += h * fy[k] * imy[k];
     }
-    // v(k) is taken as the mean of the half-step energies (v(0) itself at the first step).
-    const double ke_after = kinetic_energy();
-    energy_.kinetic = s.step == 0 ? ke_before : 0.5 * (ke_before + ke_after);
+    energy_.kinetic = s.step == 0 ? ke_before : ke_before + 0.5 * cross;
     energy_.external_work = external_work_;
     energy_.released = released_;
     energy_.dissipated = dissipated_;

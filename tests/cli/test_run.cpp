@@ -1,0 +1,121 @@
+// The hlpm command end to end: run directories, outputs, determinism across thread counts.
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include "support.hpp"
+
+using namespace hlpm::test;
+namespace fs = std::filesystem;
+
+namespace {
+const std::string kScene = source_dir() + "/tests/data/small_plate.toml";
+
+int hlpm_cmd(const std::string& args) { return run_shell(hlpm_binary() + " " + args + " >/dev/null 2>&1"); }
+}  // namespace
+
+TEST_CASE("run writes the scene, summary and CSVs with their documented columns", "[cli]") {
+  TempDir tmp("run");
+  const fs::path dir = tmp.path / "plate";
+  REQUIRE(hlpm_cmd("run " + kScene + " --out " + dir.string() + " --quiet") == 0);
+  CHECK(read_file(dir / "scene.toml") == read_file(kScene));
+  const std::string crack = read_file(dir / "crack_tip.csv");
+  CHECK(crack.rfind("time_ms,tip_x_cm,tip_y_cm,length_projected_cm,length_path_cm,speed_m_per_s,broken_bonds,"
+                    "microcracks_ahead,roughness_cm,max_fracture_density\n",
+                    0) == 0);
+  const std::string energy = read_file(dir / "energy.csv");
+  CHECK(energy.rfind("time_ms,kinetic_J,bond_potential_J,external_work_J,released_J,dissipated_J,balance_error", 0) ==
+        0);
+  const auto s = nlohmann::json::parse(read_file(dir / "summary.json"));
+  for (const char* key : {"crack_initiation_time_ms", "cut_through_time_ms", "mean_crack_speed_m_per_s",
+                          "max_crack_speed_m_per_s", "roughness_cm", "microcracks_max", "broken_bonds",
+                          "energy_balance_error", "particles", "bonds", "steps", "dt_s", "threads", "effects",
+                          "wall_time_s", "particle_steps_per_s", "peak_rss_mb"})
+    CHECK(s.contains(key));
+  CHECK(s["status"] == "completed");
+  CHECK(s["particles"] == 61 * 21);
+  // The crack starts and runs through the 12 cm strip within the 2.5 ms.
+  REQUIRE(s["crack_initiation_time_ms"].is_number());
+  CHECK(s["crack_initiation_time_ms"].get<double>() > 0.5);
+  CHECK(s["broken_bonds"].get<int>() > 20);
+  // Each break removes the bond's force within a step, an O(dt) energy error per event: a
+  // few percent here after fracture (0.1% on the full plate), falling as the step falls.
+  CHECK(std::abs(s["energy_balance_error"].get<double>()) < 0.05);
+  // Only the effects the plate needs.
+  CHECK(s["effects"] == nlohmann::json({"lennard_jones_bonds(brittle)", "prescribed_motion(grip_top)",
+                                        "prescribed_motion(grip_bottom)"}));
+}
+
+TEST_CASE("the energy balance error after fracture falls with the time step", "[cli][energy]") {
+  TempDir tmp("balance");
+  std::string text = read_file(kScene);
+  const std::string from = "step_fraction = 0.9";
+  double errors[2];
+  const char* fractions[2] = {"0.9", "0.45"};
+  for (int i = 0; i < 2; ++i) {
+    std::string t = text;
+    t.replace(t.find(from), from.size(), std::string("step_fraction = ") + fractions[i]);
+    const fs::path scene = tmp.path / "plate.toml", dir = tmp.path / fractions[i];
+    write_file(scene, t);
+    REQUIRE(hlpm_cmd("run " + scene.string() + " --out " + dir.string() + " --quiet") == 0);
+    const auto s = nlohmann::json::parse(read_file(dir / "summary.json"));
+    REQUIRE(s["broken_bonds"].get<int>() > 20);
+    errors[i] = std::abs(s["energy_balance_error"].get<double>());
+  }
+  INFO("balance error at 0.9 and 0.45 of the stable step: " << errors[0] << ", " << errors[1]);
+  CHECK(errors[0] < 0.05);
+  CHECK(errors[1] < 0.8 * errors[0]);
+}
+
+TEST_CASE("an existing run directory is never overwritten without --force", "[cli]") {
+  TempDir tmp("force");
+  const fs::path dir = tmp.path / "plate";
+  fs::create_directories(dir);
+  write_file(dir / "precious.txt", "keep me");
+  CHECK(hlpm_cmd("run " + kScene + " --out " + dir.string() + " --quiet") == 2);
+  CHECK(read_file(dir / "precious.txt") == "keep me");
+  CHECK_FALSE(fs::exists(dir / "summary.json"));
+  CHECK(hlpm_cmd("run " + kScene + " --out " + dir.string() + " --quiet --force") == 0);
+  CHECK_FALSE(fs::exists(dir / "precious.txt"));
+  CHECK(fs::exists(dir / "summary.json"));
+}
+
+TEST_CASE("1 and 2 threads write byte-identical CSVs", "[cli][determinism]") {
+  TempDir tmp("threads");
+  const fs::path one = tmp.path / "one", two = tmp.path / "two";
+  REQUIRE(hlpm_cmd("run " + kScene + " --out " + one.string() + " --threads 1 --quiet") == 0);
+  REQUIRE(hlpm_cmd("run " + kScene + " --out " + two.string() + " --threads 2 --quiet") == 0);
+  for (const char* f : {"crack_tip.csv", "energy.csv"}) {
+    INFO(f);
+    const std::string a = read_file(one / f), b = read_file(two / f);
+    CHECK(a.size() > 1000);
+    CHECK(a == b);
+  }
+  const auto s1 = nlohmann::json::parse(read_file(one / "summary.json"));
+  const auto s2 = nlohmann::json::parse(read_file(two / "summary.json"));
+  CHECK(s1["threads"] == 1);
+  CHECK(s2["threads"] == 2);
+  CHECK(s1["broken_bonds"] == s2["broken_bonds"]);
+  CHECK(s1["crack_initiation_time_ms"] == s2["crack_initiation_time_ms"]);
+}
+
+TEST_CASE("list, calibrate and predefined names", "[cli]") {
+  TempDir tmp("list");
+  const fs::path out = tmp.path / "list.txt";
+  REQUIRE(run_shell(hlpm_binary() + " list > " + out.string()) == 0);
+  const std::string list = read_file(out);
+  for (const char* name : {"notched_plate_ductile", "notched_plate_intermediate", "notched_plate_brittle"})
+    CHECK(list.find(name) != std::string::npos);
+
+  const fs::path json = tmp.path / "cal.json";
+  REQUIRE(run_shell(hlpm_binary() + " calibrate --json > " + json.string()) == 0);
+  const auto cal = nlohmann::json::parse(read_file(json));
+  REQUIRE(cal["materials"].size() == 3);
+  for (const auto& m : cal["materials"])
+    for (const char* key : {"name", "p", "q", "r0_cm", "G", "H", "E_GPa", "necking_ratio", "sigma_TS_MPa",
+                            "sigma_TS_paper_MPa", "dt_stable_s"})
+      CHECK(m.contains(key));
+  CHECK(cal["materials"][2]["G"].get<double>() == Approx(1.102e5).epsilon(5e-4));
+  CHECK(hlpm_cmd("calibrate " + kScene) == 0);
+  CHECK(hlpm_cmd("calibrate no_such_scene") == 2);
+  CHECK(hlpm_cmd("frobnicate") == 2);
+}

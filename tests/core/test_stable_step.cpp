@@ -1,0 +1,78 @@
+// The lattice's stable step (SPEC 2): 2/sqrt(6k/m), not Eq. 21's single-spring 2/sqrt(k/m).
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+
+#include "core/stable_step.hpp"
+#include "support.hpp"
+
+using namespace hlpm;
+using namespace hlpm::test;
+
+namespace {
+
+constexpr double kR0 = 0.2, kE = 1.5e12, kRho = 2.0;
+
+// Largest displacement from the reference after running a free lattice with a small random
+// perturbation, relative to the perturbation; infinity when the state went non-finite.
+double growth(double dt, int steps) {
+  // A failure strain of 10: the bonds never break, so only the integrator decides.
+  Body body = grid_body(linear_material(kE, 10.0, kRho, kR0), kR0, 24, 24);
+  auto sim = bonds_only(std::move(body), dt, 0.99);
+  std::mt19937_64 rng(42);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double amplitude = 1e-6 * kR0;
+  State& s = sim->state();
+  const std::vector<double> x0 = s.x, y0 = s.y;
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    s.x[k] += amplitude * u(rng);
+    s.y[k] += amplitude * u(rng);
+  }
+  double worst = 0;
+  for (int k = 0; k < steps; ++k) {
+    sim->step(false);
+    if (k % 50 != 0 && k != steps - 1) continue;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      const double d = std::hypot(s.x[i] - x0[i], s.y[i] - y0[i]);
+      if (!std::isfinite(d)) return std::numeric_limits<double>::infinity();
+      worst = std::max(worst, d);
+    }
+  }
+  return worst / amplitude;
+}
+
+}  // namespace
+
+TEST_CASE("the lattice limit is sqrt(6) times smaller than Eq. 21's", "[stable_step]") {
+  const double m = particle_mass(kRho, kR0), k = kE * kR0;
+  CHECK(single_bond_time_step(k, m) / lattice_time_step(k, m) == Approx(std::sqrt(6.0)));
+  // The assembled effect reports the same limit at rest stiffness.
+  auto sim = bonds_only(grid_body(linear_material(kE, 10.0, kRho, kR0), kR0, 4, 4), 1e-9, 0.0);
+  CHECK(stable_time_step(sim->effects()) == Approx(lattice_time_step(k, m)).epsilon(1e-12));
+}
+
+TEST_CASE("a free lattice below the computed limit stays bounded, above it blows up", "[stable_step]") {
+  const double limit = lattice_time_step(kE * kR0, particle_mass(kRho, kR0));
+  const double below = growth(0.9 * limit, 4000);
+  const double above = growth(1.1 * limit, 4000);
+  INFO("growth at 0.9x: " << below << ", at 1.1x: " << above);
+  CHECK(below < 20.0);
+  CHECK(above > 1e6);
+}
+
+TEST_CASE("Eq. 21's single-bond limit is unsafe on the lattice", "[stable_step]") {
+  const double eq21 = single_bond_time_step(kE * kR0, particle_mass(kRho, kR0));
+  const double g = growth(0.9 * eq21, 2000);
+  INFO("growth at 0.9x Eq. 21's limit: " << g);
+  CHECK(g > 1e6);
+}
+
+TEST_CASE("the LJ step accounts for compression", "[stable_step]") {
+  const auto lj = lennard_jones_from_modulus(7, 14, kR0, kE);
+  AxialLaw law;
+  law.lennard_jones = lj;
+  CHECK(law.max_stiffness(kR0) == Approx(kE * kR0));
+  // At 0.9 r0 the (7,14) bond is 7.4 times stiffer than at rest: the step must shrink.
+  CHECK(law.max_stiffness(0.9 * kR0) / (kE * kR0) == Approx(std::abs(lj.stiffness(0.9 * kR0)) / (kE * kR0)));
+  CHECK(law.max_stiffness(0.9 * kR0) > 7.0 * kE * kR0);
+}
