@@ -3,7 +3,20 @@
 set -euo pipefail
 hlpm=${1:-build/hlpm}
 experiments=(notched_plate_ductile notched_plate_intermediate notched_plate_brittle)
+# Frames every 0.05 ms of simulated time (the renderer's default interval) and a video of
+# each run; the brittle plate also gets the crack-tip close-up alone for its figure.
+frames=(--frames-every 0.05 --video)
 for e in "${experiments[@]}"; do
-  "$hlpm" run "$e" --out "out/$e" --force
+  extra=()
+  [ "$e" = notched_plate_brittle ] && extra=(--closeup-frames)
+  "$hlpm" run "$e" --out "out/$e" --force "${frames[@]}" "${extra[@]}"
 done
 python3 scripts/summary_table.py "${experiments[@]/#/out/}"
+# The beams (SPEC 6.2-6.3): bare, retrofitted on top and at the bottom, and the nu = 0.2 variant.
+beams=(beam_bare beam_retrofit_top beam_retrofit_bottom beam_bare_nu020)
+for e in "${beams[@]}"; do
+  "$hlpm" run "$e" --out "out/$e" --force
+done
+python3 scripts/beam_table.py "${beams[@]/#/out/}"
+# Paper-figure frames into out/figures/ (scripts/figures.py says which frame is which).
+python3 scripts/figures.py out "${experiments[@]}"

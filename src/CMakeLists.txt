@@ -4,6 +4,9 @@ add_library(hlpm_core STATIC
   core/materials.cpp
   core/body.cpp
   core/axial_bonds.cpp
+  core/angular_springs.cpp
+  core/contact.cpp
+  core/calibration.cpp
   core/damping.cpp
   core/prescribed_motion.cpp
   core/stable_step.cpp
@@ -25,6 +28,7 @@ add_library(hlpm_scene STATIC
   scene/toml_reader.cpp
   scene/scene_loader.cpp
   scene/assemble.cpp
+  scene/virtual_test.cpp
 )
 target_include_directories(hlpm_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hlpm_scene PUBLIC hlpm_core tomlplusplus::tomlplusplus PRIVATE hlpm_warnings hlpm_fp)
@@ -34,6 +38,7 @@ add_library(hlpm_io STATIC
   io/run_directory.cpp
   io/csv_writer.cpp
   io/run_recorder.cpp
+  io/load_recorder.cpp
 )
 target_include_directories(hlpm_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hlpm_io PUBLIC hlpm_core hlpm_scene nlohmann_json::nlohmann_json PRIVATE hlpm_warnings)
@@ -43,9 +48,13 @@ add_library(hlpm_cli_lib STATIC
   cli/progress.cpp
   cli/run_command.cpp
   cli/calibrate_command.cpp
+  cli/virtual_test_command.cpp
+  cli/frame_options.cpp
 )
 target_include_directories(hlpm_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hlpm_cli_lib PUBLIC hlpm_io CLI11::CLI11 PRIVATE hlpm_warnings)
+# Frames (render/hlpm_frames): the renderer itself is a module loaded only when frames are asked for.
+target_link_libraries(hlpm_cli_lib PRIVATE hlpm_frames)
 target_compile_definitions(hlpm_cli_lib PRIVATE HLPM_EXPERIMENTS_DIR="${PROJECT_SOURCE_DIR}/experiments")
 
 add_executable(hlpm cli/main.cpp)

@@ -29,3 +29,12 @@ hlpm_test(test_core SOURCES
   LIBS hlpm_scene)
 hlpm_test(test_scene SOURCES scene/test_validation.cpp LIBS hlpm_scene)
 hlpm_test(test_cli SOURCES cli/test_run.cpp cli/test_bad_input.cpp LIBS hlpm_scene nlohmann_json::nlohmann_json)
+hlpm_test(test_render SOURCES render/test_render.cpp render/test_render_cli.cpp LIBS hlpm_render)
+hlpm_test(test_beam SOURCES
+  beam/test_angular_springs.cpp
+  beam/test_interface.cpp
+  beam/test_contact.cpp
+  beam/test_supports_load.cpp
+  beam/test_virtual_test.cpp
+  beam/test_beam_run.cpp
+  LIBS hlpm_scene hlpm_io nlohmann_json::nlohmann_json)

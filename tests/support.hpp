@@ -1,5 +1,6 @@
 #pragma once
 // Small builders shared by the tests: scenes from text, tiny bodies, direct simulations.
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -87,8 +88,10 @@ inline std::unique_ptr<Simulation> bonds_only(Body body, double dt, double max_c
   std::vector<std::unique_ptr<Effect>> effects;
   effects.push_back(std::make_unique<AxialBonds>("bonds", body.lattice, law, body.bond,
                                                  particle_mass(m.density, body.lattice.spacing), max_compression));
-  return std::make_unique<Simulation>(std::move(body), std::move(effects), std::vector<PrescribedMotion>{},
-                                      SimulationOptions{dt, max_compression});
+  SimulationOptions options;
+  options.time_step = dt;
+  options.max_compression = max_compression;
+  return std::make_unique<Simulation>(std::move(body), std::move(effects), std::vector<PrescribedMotion>{}, options);
 }
 
 }  // namespace hlpm::test

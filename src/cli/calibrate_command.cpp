@@ -40,6 +40,8 @@ std::vector<Row> paper_materials() {
 }  // namespace
 
 int calibrate_command(const CalibrateOptions& options) {
+  if (!options.test.empty() || !options.material.empty() || !options.calibration.empty())
+    return virtual_test_command(options);
   std::vector<Row> rows;
   if (options.scene.empty()) {
     rows = paper_materials();

@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -57,11 +58,37 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1024));
   run_cmd->add_flag("--force", run.force, "Replace an existing run directory");
   run_cmd->add_flag("--quiet", run.quiet, "No progress output");
+  run_cmd->add_option("--frames-every", run.frames_every_ms,
+                      "Write DIR/frames/frame_NNNNNN.png every MS of simulated time, and the last state")
+      ->type_name("MS")
+      ->check(CLI::Range(1e-9, 1e6));
+  run_cmd
+      ->add_option_function<std::string>(
+          "--frame-size",
+          [&run](const std::string& text) {
+            int w = 0, h = 0;
+            char x = 0, rest = 0;
+            if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || (x != 'x' && x != 'X') || w < 200 ||
+                w > 8192 || h < 150 || h > 8192)
+              throw CLI::ValidationError("--frame-size", text + ": WxH in pixels, W in [200, 8192], H in [150, 8192]");
+            run.frame_size = std::array<int, 2>{w, h};
+          },
+          "Frame size in pixels (default 1920x1080)")
+      ->type_name("WxH");
+  run_cmd->add_flag("--video", run.video,
+                    "Also assemble DIR/animation.mp4 and DIR/animation.gif with ffmpeg (implies frames)");
+  run_cmd->add_flag("--closeup-frames", run.closeup_frames,
+                    "Also write DIR/frames/closeup_NNNNNN.png, the crack-tip close-up alone (implies frames)");
 
   CalibrateOptions cal;
   CLI::App* cal_cmd = app.add_subcommand("calibrate", "Print the calibrated material constants and stable steps");
   cal_cmd->add_option("scene", cal.scene, "Scene whose materials to calibrate (default: the paper's three)");
   cal_cmd->add_flag("--json", cal.json, "Print JSON");
+  cal_cmd->add_option("--test", cal.test, "Virtual tension test of a material of SCENE: measured E, nu, strength")
+      ->type_name("SCENE");
+  cal_cmd->add_option("--material", cal.material, "The material to test (with --test)")->type_name("NAME");
+  cal_cmd->add_option("--calibration", cal.calibration, "Override the material's calibration (with --test)")
+      ->check(CLI::IsMember({"paper", "lattice-exact"}));
 
   app.add_subcommand("list", "List the predefined experiments");
 

@@ -1,4 +1,6 @@
 #pragma once
+#include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,15 +19,24 @@ struct RunOptions {
   int threads = 0;  // 0: the OpenMP default
   bool force = false;
   bool quiet = false;
+  // Frames (render/): any of these turns them on; the scene's [output] and [render] give the rest.
+  std::optional<double> frames_every_ms;
+  std::optional<std::array<int, 2>> frame_size;  // --frame-size WxH
+  bool video = false;
+  bool closeup_frames = false;
 };
 
 struct CalibrateOptions {
   std::string scene;  // empty: the paper's three LJ materials at r0 = 0.2 cm
   bool json = false;
+  std::string test;         // --test SCENE: the virtual tension test (SPEC 3.3)
+  std::string material;     // --material NAME, with --test
+  std::string calibration;  // --calibration paper|lattice-exact; empty: the scene's setting
 };
 
 int run_command(const RunOptions& options);
 int calibrate_command(const CalibrateOptions& options);
+int virtual_test_command(const CalibrateOptions& options);
 int list_command();
 
 // A scene argument: a path, or the name of a predefined experiment.

@@ -3,14 +3,20 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "cli/commands.hpp"
+#include "cli/frame_options.hpp"
 #include "cli/progress.hpp"
 #include "io/run_directory.hpp"
+#include "io/load_recorder.hpp"
 #include "io/run_recorder.hpp"
+#include "render/frame_recorder.hpp"
+#include "render/video.hpp"
 #include "scene/assemble.hpp"
 #include "scene/scene_loader.hpp"
 
@@ -36,11 +42,26 @@ class Observers final : public RunObserver {
     a_.on_sample(s, sim);
     b_.on_sample(s, sim);
   }
+  void on_breaks(const std::vector<BreakEvent>& breaks, const Simulation& sim) override {
+    a_.on_breaks(breaks, sim);
+    b_.on_breaks(breaks, sim);
+  }
 
  private:
   RunObserver& a_;
   RunObserver& b_;
 };
+
+// Frames written, their share of the run's time, and the video when asked for.
+void report_frames(const render::FrameRecorder& frames, double wall_time_s, const RunOptions& options) {
+  if (!options.quiet)
+    std::fprintf(stderr, "hlpm: %zu frames in %.2f s (%.1f%% of the run's wall time) -> %s\n", frames.frames(),
+                 frames.seconds(), wall_time_s > 0 ? 100.0 * frames.seconds() / wall_time_s : 0.0,
+                 frames.directory().string().c_str());
+  if (!options.video) return;
+  const render::VideoResult video = render::assemble_video(frames.directory().parent_path());
+  if (!options.quiet || !video.made) std::cerr << "hlpm: " << video.note << "\n";
+}
 
 }  // namespace
 
@@ -61,6 +82,13 @@ int run_command(const RunOptions& options) {
   const int threads = omp_get_max_threads();
 
   const fs::path dir = options.out.empty() ? fs::path("out") / scene.name : fs::path(options.out);
+  std::optional<render::FrameOptions> frames;
+  try {
+    frames = frame_options(scene, options, dir, assembly);
+  } catch (const std::exception& e) {
+    std::cerr << "hlpm: " << e.what() << "\n";
+    return kExitBadInput;
+  }
   try {
     prepare_run_directory(dir, options.force);
     write_file_atomically(dir / "scene.toml", scene.source_text);
@@ -89,12 +117,29 @@ int run_command(const RunOptions& options) {
   int rc = kExitOk;
   RunSummary summary;
   std::unique_ptr<RunRecorder> recorder;
+  std::unique_ptr<LoadRecorder> load_recorder;
+  std::unique_ptr<render::FrameRecorder> frame_recorder;
   const auto start = std::chrono::steady_clock::now();
   try {
     recorder = std::make_unique<RunRecorder>(dir);
     Progress progress(assembly.control.end_time, facts.particles, options.quiet);
     Observers observers(*recorder, progress);
-    summary = run(sim, *assembly.tracker, assembly.control, observers, &g_stop);
+    // load_displacement.csv only for a scene with a displacement-controlled load (SPEC 4).
+    std::optional<Observers> with_load;
+    if (assembly.load) {
+      load_recorder = std::make_unique<LoadRecorder>(dir, sim, *assembly.load, assembly.material_names,
+                                                     assembly.material_brittle);
+      with_load.emplace(observers, *load_recorder);
+    }
+    RunObserver& base = with_load ? static_cast<RunObserver&>(*with_load) : observers;
+    // The renderer module and its GL context exist only when frames are asked for.
+    std::optional<Observers> with_frames;
+    if (frames) {
+      frame_recorder = std::make_unique<render::FrameRecorder>(*frames, sim);
+      with_frames.emplace(base, *frame_recorder);
+    }
+    summary = run(sim, *assembly.tracker, assembly.control, with_frames ? static_cast<RunObserver&>(*with_frames) : base, &g_stop);
+    if (frame_recorder) frame_recorder->finish(sim);
     if (!summary.failure.empty()) {
       facts.status = "failed";
       facts.failure = summary.failure;
@@ -108,6 +153,7 @@ int run_command(const RunOptions& options) {
     }
     progress.finish();
     recorder->close();
+    if (load_recorder) load_recorder->close();
   } catch (const std::exception& e) {
     std::cerr << "\nhlpm: " << e.what() << "\n";
     facts.status = "failed";
@@ -115,10 +161,13 @@ int run_command(const RunOptions& options) {
     rc = kExitSimulationFailed;
   }
   facts.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (frame_recorder) report_frames(*frame_recorder, facts.wall_time_s, options);
   facts.peak_rss_mb = peak_rss_mb();
   try {
     const Sample* last = recorder && recorder->has_sample() ? &recorder->last() : nullptr;
-    write_file_atomically(dir / "summary.json", summary_json(summary, facts, last).dump(2) + "\n");
+    nlohmann::ordered_json json = summary_json(summary, facts, last);
+    if (load_recorder) load_recorder->add_to_summary(json);
+    write_file_atomically(dir / "summary.json", json.dump(2) + "\n");
   } catch (const std::exception& e) {
     std::cerr << "hlpm: " << e.what() << "\n";
     return kExitSimulationFailed;

@@ -271,7 +271,7 @@ void AxialBonds::for_each_intact(const State& s, Visit&& visit) const {
         const std::size_t k = lattice_.index(i, j);
         if (status_[d][local(k)] != 1) continue;
         const std::size_t kp = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(k) + off);
-        visit(k, kp, std::hypot(s.x[kp] - s.x[k], s.y[kp] - s.y[k]));
+        visit(k, kp, std::sqrt((s.x[kp] - s.x[k]) * (s.x[kp] - s.x[k]) + (s.y[kp] - s.y[k]) * (s.y[kp] - s.y[k])));
       }
     }
 }
@@ -297,7 +297,7 @@ void AxialBonds::record_breaks(const State& s, std::vector<BreakEvent>& out, dou
         if (status_[d][l] != 1 || alive_[d][l] != 0) continue;
         status_[d][l] = 2;
         const std::size_t kp = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(k) + off);
-        const double length = std::hypot(s.x[kp] - s.x[k], s.y[kp] - s.y[k]);
+        const double length = std::sqrt((s.x[kp] - s.x[k]) * (s.x[kp] - s.x[k]) + (s.y[kp] - s.y[k]) * (s.y[kp] - s.y[k]));
         out.push_back({static_cast<std::uint32_t>(static_cast<std::size_t>(d) * grid + k), time, law_.energy(length)});
       }
     }

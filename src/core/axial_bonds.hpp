@@ -42,6 +42,7 @@ class AxialBonds final : public Effect {
   double potential_energy(const State& s) const override;
   double max_frequency_squared() const override;
   bool over_compressed() const override { return over_compressed_; }
+  void set_compression_allowance(double c) override { max_compression_ = c; }
   double min_length_ratio(const State& s) const override;
 
   const AxialLaw& law() const { return law_; }

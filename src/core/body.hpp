@@ -20,6 +20,7 @@ struct Material {
   LinearBrittleParams linear;        // when law == LinearBrittle
   double density = 0;                // g/cm^3
   double poisson_ratio = 1.0 / 3.0;
+  double angular_stiffness = 0;      // S_phi, dyn (SPEC 3.3); 0: no angular springs
 
   double stiffness_at_rest() const;  // S0 = |dF/dr|(r0), dyn/cm
   double failure_strain() const;     // LJ: rd/r0 - 1; linear: rt/r0 - 1

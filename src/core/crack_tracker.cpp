@@ -7,8 +7,9 @@
 
 namespace hlpm {
 
-CrackTracker::CrackTracker(const Body& body, double mouth_x, double mouth_y, double direction_x, double direction_y)
-    : lattice_(body.lattice), mouth_x_(mouth_x), mouth_y_(mouth_y) {
+CrackTracker::CrackTracker(const Body& body, double mouth_x, double mouth_y, double direction_x, double direction_y,
+                           bool bridge_neighbours)
+    : lattice_(body.lattice), mouth_x_(mouth_x), mouth_y_(mouth_y), bridge_neighbours_(bridge_neighbours) {
   const double norm = std::hypot(direction_x, direction_y);
   dir_x_ = direction_x / norm;
   dir_y_ = direction_y / norm;
@@ -67,6 +68,20 @@ void CrackTracker::attach(std::uint32_t slot, bool counts) {
   for (std::size_t p : {k, kp}) {
     if (particle_node_[p] >= 0) unite(node, particle_node_[p]);
     else particle_node_[p] = node;
+  }
+  if (bridge_neighbours_) {
+    for (std::size_t p : {k, kp}) {
+      const int i = static_cast<int>(p % static_cast<std::size_t>(lattice_.nx));
+      const int row = static_cast<int>(p / static_cast<std::size_t>(lattice_.nx));
+      const int odd = row & 1;
+      const int neighbours[6][2] = {{i - 1, row},           {i + 1, row},           {i - 1 + odd, row + 1},
+                                    {i + odd, row + 1},     {i - 1 + odd, row - 1}, {i + odd, row - 1}};
+      for (const auto& q : neighbours) {
+        if (q[0] < 0 || q[0] >= lattice_.nx || q[1] < 0 || q[1] >= lattice_.ny) continue;
+        const std::int32_t other = particle_node_[lattice_.index(q[0], q[1])];
+        if (other >= 0) unite(node, other);
+      }
+    }
   }
   if (counts) {
     ++broken_;

@@ -24,11 +24,15 @@ struct CrackReading {
 
 // Clusters broken bonds (two are joined when they share a particle; any two bonds of a
 // lattice triangle do) and follows the main crack: the cluster that holds the notch, or,
-// without a notch, the first bond that broke.
+// without a notch, the first bond that broke. With bridge_neighbours, two broken bonds are
+// also joined when a particle of one is a nearest neighbour of a particle of the other: a crack
+// that steps from one row gap to the next across a still-intact bond (a loose chain that
+// carries no load) then stays one crack.
 class CrackTracker {
  public:
   // direction: unit vector the crack is expected to grow along; mouth: where it starts.
-  CrackTracker(const Body& body, double mouth_x, double mouth_y, double direction_x, double direction_y);
+  CrackTracker(const Body& body, double mouth_x, double mouth_y, double direction_x, double direction_y,
+               bool bridge_neighbours = false);
 
   void add(const BreakEvent& e);
   CrackReading read() const;
@@ -53,6 +57,7 @@ class CrackTracker {
   std::vector<Point> points_;                // per node
   mutable std::vector<std::int32_t> parent_; // union-find forest over nodes
   std::vector<std::size_t> bonds_;           // counted bonds per cluster, valid at its root
+  bool bridge_neighbours_ = false;
   std::int32_t main_node_ = -1;
   std::size_t broken_ = 0;
 };

@@ -16,7 +16,7 @@ void Damping::add_forces(ForceContext& ctx) {
     s.fy[k] += gy;
     power -= gx * s.vx[k] + gy * s.vy[k];
   }
-  dissipated_ = power * dt_;
+  dissipated_ = power * ctx.dt;
 }
 
 }  // namespace hlpm

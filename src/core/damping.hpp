@@ -7,7 +7,7 @@ namespace hlpm {
 // half-step velocity v(k-1/2) (explicit). Off unless a scene sets a coefficient.
 class Damping final : public Effect {
  public:
-  Damping(double coefficient_per_s, double dt) : c_(coefficient_per_s), dt_(dt) {}
+  explicit Damping(double coefficient_per_s) : c_(coefficient_per_s) {}
   std::string name() const override { return "damping"; }
   void add_forces(ForceContext& ctx) override;
   double dissipated_last_step() const override { return dissipated_; }
@@ -15,7 +15,6 @@ class Damping final : public Effect {
 
  private:
   double c_;
-  double dt_;
   double dissipated_ = 0;
 };
 

@@ -18,6 +18,7 @@ struct BreakEvent {
 struct ForceContext {
   State& state;
   std::vector<BreakEvent>& breaks;  // effects append the bonds they broke
+  double dt = 0;                    // s, the step that follows this evaluation
 };
 
 // One physical effect (axial bonds of one law, damping, ...). A simulation holds only the
@@ -37,6 +38,8 @@ class Effect {
   // True when the last evaluation found an intact bond shorter than the compression range
   // the stable step was computed for (SPEC 2).
   virtual bool over_compressed() const { return false; }
+  // Widens the compression range (1 - r/r0) the stiffness bound above is taken over.
+  virtual void set_compression_allowance(double) {}
   // The shortest intact bond now, as a fraction of its rest length (1: no bonds). A scan:
   // for samples and failure reports, not every step.
   virtual double min_length_ratio(const State&) const { return 1.0; }

@@ -6,16 +6,34 @@
 
 namespace hlpm {
 
-double LennardJonesParams::force(double r) const { return -G * std::pow(r, -p) + H * std::pow(r, -q); }
+namespace {
+
+// r^e by repeated squaring when e is a small integer (the paper's exponents all are): several
+// times faster than std::pow, which the energy bookkeeping calls for every bond at a sample.
+double power(double r, double e) {
+  if (e != std::floor(e) || std::abs(e) > 64) return std::pow(r, e);
+  long n = static_cast<long>(std::abs(e));
+  double base = e < 0 ? 1.0 / r : r, result = 1.0;
+  while (n) {
+    if (n & 1) result *= base;
+    base *= base;
+    n >>= 1;
+  }
+  return result;
+}
+
+}  // namespace
+
+double LennardJonesParams::force(double r) const { return -G * power(r, -p) + H * power(r, -q); }
 
 double LennardJonesParams::stiffness(double r) const {
-  return p * G * std::pow(r, -(p + 1)) - q * H * std::pow(r, -(q + 1));
+  return p * G * power(r, -(p + 1)) - q * H * power(r, -(q + 1));
 }
 
 double LennardJonesParams::potential(double r) const {
   // SPEC 3.1: the integral of -F; the paper's Eq. 8 prints the wrong sign on the H term.
-  const double g_term = (p == 1.0) ? G * std::log(r) : G * std::pow(r, 1 - p) / (1 - p);
-  return g_term - H * std::pow(r, 1 - q) / (1 - q);
+  const double g_term = (p == 1.0) ? G * std::log(r) : G * power(r, 1 - p) / (1 - p);
+  return g_term - H * power(r, 1 - q) / (1 - q);
 }
 
 double LennardJonesParams::necking_length() const { return r0 * std::pow(q / p, 1.0 / (q - p)); }

@@ -72,28 +72,35 @@ double grip_force(const Simulation& sim) {
 
 RunSummary run(Simulation& sim, CrackTracker& tracker, const RunControl& control, RunObserver& observer,
                const std::atomic<bool>* stop_requested) {
-  const double dt = sim.time_step();
   CrackHistory history(control, sim.body().lattice.spacing, tracker.far_edge());
-  const auto steps_per_sample = std::max<std::int64_t>(1, std::llround(control.sample_interval / dt));
-  std::int64_t last_step = static_cast<std::int64_t>(std::ceil(control.end_time / dt - 1e-9));
+  double end_time = control.end_time;
+  double next_sample = sim.state().time;
   bool stop_scheduled = false;
   std::size_t main_bonds_before = 0;
 
-  // One step, and a sample when it is due; false when the run is over.
-  auto advance = [&](std::int64_t k) {
-    const bool interrupted = stop_requested && stop_requested->load(std::memory_order_relaxed);
-    const bool measure = k % steps_per_sample == 0 || k == last_step || interrupted;
+  // One step, and a sample when one is due (at the first step at or past each multiple of the
+  // interval, and at the last step); false when the run is over. Times are compared with a
+  // margin of a thousandth of a step so that rounding in t never skips or doubles a sample.
+  auto advance = [&]() {
     const double t = sim.state().time;
+    const double margin = 1e-3 * sim.time_step();
+    const bool interrupted = stop_requested && stop_requested->load(std::memory_order_relaxed);
+    const bool last = t >= end_time - margin || interrupted;
+    const bool measure = t >= next_sample - margin || last;
+    const std::int64_t k = sim.state().step;
     sim.step(measure);
     for (const BreakEvent& e : sim.last_breaks()) tracker.add(e);
+    if (!sim.last_breaks().empty()) observer.on_breaks(sim.last_breaks(), sim);
     const std::size_t main_bonds = tracker.main_crack_bonds();
     history.add_breaks(sim.last_breaks(), main_bonds > main_bonds_before);
     main_bonds_before = main_bonds;
     if (!measure) return true;
-
+    while (next_sample <= t + margin) next_sample += control.sample_interval;
     for (const auto& e : sim.effects())
       history.summary.min_bond_length_ratio =
           std::min(history.summary.min_bond_length_ratio, e->min_length_ratio(sim.state()));
+    history.summary.end_time = t;
+
     sim.check_finite();
     Sample s;
     s.step = k;
@@ -109,19 +116,20 @@ RunSummary run(Simulation& sim, CrackTracker& tracker, const RunControl& control
         ((control.stop_tip_x && s.crack.tip_x >= *control.stop_tip_x) ||
          (control.stop_tip_y && s.crack.tip_y >= *control.stop_tip_y))) {
       stop_scheduled = true;
-      last_step = std::min(last_step, k + static_cast<std::int64_t>(std::ceil(control.stop_delay / dt - 1e-9)));
+      end_time = std::min(end_time, t + control.stop_delay);
     }
-    return !interrupted;
+    return !last;
   };
 
   try {
-    for (std::int64_t k = sim.state().step; k <= last_step; ++k)
-      if (!advance(k)) break;
+    while (advance()) {
+    }
   } catch (const SimulationFailure& e) {
     history.summary.failure = e.what();
   }
   history.summary.steps = sim.state().step;
-  history.summary.end_time = sim.state().time;
+  history.summary.step_changes = sim.step_changes();
+  history.summary.final_dt = sim.time_step();
   return history.summary;
 }
 

@@ -44,7 +44,9 @@ struct RunSummary {
   double max_abs_balance_error = 0;
   double min_bond_length_ratio = 1.0;  // shortest intact bond reached, r/r0
   std::int64_t steps = 0;
-  double end_time = 0;  // s
+  double end_time = 0;   // s, of the last sample
+  int step_changes = 0;  // times the compression guard shortened the step
+  double final_dt = 0;   // s
   std::string failure;  // set when the run stopped on a SimulationFailure
 };
 
@@ -52,6 +54,8 @@ class RunObserver {
  public:
   virtual ~RunObserver() = default;
   virtual void on_sample(const Sample& sample, const Simulation& sim) = 0;
+  // The bonds broken by each step that broke any, in slot order (sim is after the step).
+  virtual void on_breaks(const std::vector<BreakEvent>&, const Simulation&) {}
 };
 
 // Drives a simulation to its end, sampling at the scene's interval. A stop request (a

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/stable_step.hpp"
+
 namespace hlpm {
 
 double EnergyReading::balance_error() const {
@@ -17,7 +19,8 @@ Simulation::Simulation(Body body, std::vector<std::unique_ptr<Effect>> effects, 
       effects_(std::move(effects)),
       motions_(std::move(motions)),
       options_(options),
-      dt_(options.time_step) {
+      dt_(options.time_step),
+      compression_(options.max_compression) {
   initialise_state();
   broken_per_particle_.assign(body_.lattice.size(), 0);
 }
@@ -78,7 +81,7 @@ void Simulation::step(bool measure) {
   std::fill(s.fx.begin(), s.fx.end(), 0.0);
   std::fill(s.fy.begin(), s.fy.end(), 0.0);
   breaks_.clear();
-  ForceContext ctx{s, breaks_};
+  ForceContext ctx{s, breaks_, dt_};
   double dissipated = 0;
   for (const auto& e : effects_) {
     e->add_forces(ctx);
@@ -87,23 +90,12 @@ void Simulation::step(bool measure) {
   std::sort(breaks_.begin(), breaks_.end(), [](const BreakEvent& a, const BreakEvent& b) { return a.slot < b.slot; });
   apply_breaks();
 
-  // Compression guard: the step was computed for bonds no shorter than (1 - c) r0 (SPEC 2).
-  for (const auto& e : effects_) {
-    if (e->over_compressed()) {
-      const double ratio = e->min_length_ratio(s);
-      std::ostringstream msg;
-      msg << "step " << s.step << " (t = " << s.time * 1e3 << " ms): a bond of '" << e->name()
-          << "' is compressed to r/r0 = " << ratio << ", below the allowed " << 1.0 - options_.max_compression
-          << " the time step was computed for; likely cause: compression past the allowed range "
-             "(raise time.max_compression, which shortens the step)";
-      throw SimulationFailure(msg.str());
-    }
-  }
+  guard_compression();
 
   // Work of the prescribed motions by the trapezoid rule over the steps.
   double power = 0;
   for (const PrescribedMotion& pm : motions_) power += pm.power(s);
-  if (s.step > 0) external_work_ += 0.5 * (last_power_ + power) * dt_;
+  if (s.step > 0) external_work_ += 0.5 * (last_power_ + power) * previous_dt_;
   last_power_ = power;
 
   double ke_before = 0;
@@ -113,8 +105,10 @@ void Simulation::step(bool measure) {
     energy_.potential = potential_energy();
   }
 
-  // Kick and drift. The first kick is half a step (Eq. 18).
-  const double h = s.step == 0 ? 0.5 * dt_ : dt_;
+  // Kick and drift. The kick spans half the step before and half the step after: dt with a
+  // fixed step, dt/2 at the first step (Eq. 18), and the variable-step leapfrog's mean when
+  // the guard has just shortened the step.
+  const double h = 0.5 * (previous_dt_ + dt_);
   double* __restrict x = s.x.data();
   double* __restrict y = s.y.data();
   double* __restrict vx = s.vx.data();
@@ -142,13 +136,14 @@ void Simulation::step(bool measure) {
     energy_.released = released_;
     energy_.dissipated = dissipated_;
     if (s.step == 0) energy_.initial = energy_.kinetic + energy_.potential;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for simd schedule(static)
     for (std::ptrdiff_t k = 0; k < count; ++k) {
       x[k] += dt * vx[k];
       y[k] += dt * vy[k];
     }
   } else {
-#pragma omp parallel for schedule(static)
+    // simd: the outlined parallel body loses the restrict qualifiers the vectoriser needs.
+#pragma omp parallel for simd schedule(static)
     for (std::ptrdiff_t k = 0; k < count; ++k) {
       vx[k] += h * fx[k] * imx[k];
       vy[k] += h * fy[k] * imy[k];
@@ -157,8 +152,45 @@ void Simulation::step(bool measure) {
     }
   }
   dissipated_ += dissipated;
-  s.time = static_cast<double>(s.step + 1) * dt_;
+  s.time += dt_;
+  previous_dt_ = dt_;
   ++s.step;
+}
+
+void Simulation::guard_compression() {
+  const Effect* worst = nullptr;
+  for (const auto& e : effects_)
+    if (e->over_compressed()) worst = e.get();
+  if (!worst) return;
+  // SPEC 2: the step was computed for bonds no shorter than (1 - c) r0. Past that, an adaptive
+  // run widens c and shortens the step for the rest of the run (never back, which keeps the
+  // run deterministic and the leapfrog symmetric between changes); otherwise it stops.
+  double ratio = 1.0;
+  for (const auto& e : effects_) {
+    const double r = e->min_length_ratio(state_);
+    if (r < ratio) {
+      ratio = r;
+      worst = e.get();
+    }
+  }
+  const double needed = 1.0 - ratio;
+  if (options_.adaptive && needed < options_.compression_limit) {
+    compression_ = std::min(options_.compression_limit, std::max(compression_ + 0.05, needed + 0.05));
+    for (const auto& e : effects_) e->set_compression_allowance(compression_);
+    dt_ = options_.step_fraction * stable_time_step(effects_, options_.particle_sets);
+    ++step_changes_;
+    return;
+  }
+  std::ostringstream msg;
+  msg << "step " << state_.step << " (t = " << state_.time * 1e3 << " ms): a bond of '" << worst->name()
+      << "' is compressed to r/r0 = " << ratio << ", below the " << 1.0 - compression_
+      << " the time step was computed for; likely cause: compression past the allowed range ";
+  if (options_.adaptive)
+    msg << "(beyond the adaptive step's limit r/r0 = " << 1.0 - options_.compression_limit
+        << ": the scene drives the lattice harder than the model holds)";
+  else
+    msg << "(raise time.max_compression, which shortens the step, or set time.adaptive = true)";
+  throw SimulationFailure(msg.str());
 }
 
 void Simulation::check_finite() const {

@@ -33,8 +33,15 @@ struct EnergyReading {
 };
 
 struct SimulationOptions {
-  double time_step = 0;         // s
-  double max_compression = 0;   // the guard stops the run below r = (1 - this) r0
+  double time_step = 0;        // s, the first step
+  double max_compression = 0;  // the step is first computed for bonds down to (1 - this) r0
+  // Past that compression: with adaptive, the allowance widens by at least 0.05 and the step
+  // is recomputed as step_fraction of the stable limit, up to compression_limit; without it,
+  // or past the limit, the run fails.
+  bool adaptive = false;
+  double step_fraction = 1.0;
+  double compression_limit = 0.5;
+  std::vector<int> particle_sets;  // for stable_time_step(effects, sets)
 };
 
 // A body, the effects acting on it, and the leapfrog that advances them (SPEC 2):
@@ -51,7 +58,9 @@ class Simulation {
   const Body& body() const { return body_; }
   const std::vector<std::unique_ptr<Effect>>& effects() const { return effects_; }
   const std::vector<PrescribedMotion>& motions() const { return motions_; }
-  double time_step() const { return dt_; }
+  double time_step() const { return dt_; }  // s, the current step
+  int step_changes() const { return step_changes_; }
+  double compression_allowance() const { return compression_; }
 
   // Advances one step. With measure, energies at the step's start time are recorded.
   void step(bool measure);
@@ -69,6 +78,7 @@ class Simulation {
 
  private:
   void initialise_state();
+  void guard_compression();
   void apply_breaks();
   double kinetic_energy() const;
   double potential_energy() const;
@@ -78,6 +88,9 @@ class Simulation {
   std::vector<PrescribedMotion> motions_;
   SimulationOptions options_;
   double dt_;
+  double previous_dt_ = 0;  // the last drift's step; 0 before the first step
+  double compression_;
+  int step_changes_ = 0;
   State state_;
   std::vector<BreakEvent> breaks_;
   std::vector<std::uint8_t> broken_per_particle_;

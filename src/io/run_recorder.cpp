@@ -77,6 +77,8 @@ nlohmann::ordered_json summary_json(const RunSummary& r, const RunFacts& f, cons
   j["end_time_ms"] = r.end_time / units::s_per_ms;
   j["dt_s"] = f.dt;
   j["dt_stable_s"] = f.stable_dt;
+  j["dt_final_s"] = r.final_dt;
+  j["step_changes"] = r.step_changes;
   j["step_fraction"] = f.step_fraction;
   j["threads"] = f.threads;
   j["effects"] = f.effects;

@@ -2,10 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <sstream>
 
+#include "core/angular_springs.hpp"
 #include "core/axial_bonds.hpp"
+#include "core/calibration.hpp"
+#include "core/contact.hpp"
 #include "core/damping.hpp"
 #include "core/stable_step.hpp"
 #include "core/units.hpp"
@@ -18,17 +22,26 @@ Material material_from_spec(const MaterialSpec& spec, double spacing_cm) {
   m.name = spec.name;
   m.density = spec.density_g_cm3;
   m.poisson_ratio = spec.poisson_ratio;
+  // SPEC 3.3: "lattice-exact" calibrates the bonds with a scaled modulus and keeps the failure
+  // strains; a material given by G keeps its G (its nominal E is what G gives).
+  const bool exact = spec.calibration == "lattice-exact";
+  const double E_nominal = spec.youngs_modulus_GPa
+                               ? *spec.youngs_modulus_GPa * units::dyn_per_cm2_per_GPa
+                               : lennard_jones_from_G(spec.p, spec.q, spacing_cm, *spec.G).youngs_modulus();
+  const double E_bond = exact ? lattice_exact_bond_modulus(E_nominal, spec.poisson_ratio) : E_nominal;
   if (spec.law == "lennard_jones") {
     m.law = BondLawKind::LennardJones;
-    m.lennard_jones = spec.G ? lennard_jones_from_G(spec.p, spec.q, spacing_cm, *spec.G)
-                             : lennard_jones_from_modulus(spec.p, spec.q, spacing_cm,
-                                                          *spec.youngs_modulus_GPa * units::dyn_per_cm2_per_GPa);
+    m.lennard_jones = spec.G && !exact ? lennard_jones_from_G(spec.p, spec.q, spacing_cm, *spec.G)
+                                       : lennard_jones_from_modulus(spec.p, spec.q, spacing_cm, E_bond);
   } else {
     m.law = BondLawKind::LinearBrittle;
-    m.linear = linear_brittle_from_modulus(spacing_cm, *spec.youngs_modulus_GPa * units::dyn_per_cm2_per_GPa,
-                                           spec.tensile_strength_MPa * units::dyn_per_cm2_per_MPa,
-                                           spec.compressive_strength_MPa * units::dyn_per_cm2_per_MPa);
+    const double scale = E_bond / E_nominal;
+    m.linear = linear_brittle_from_modulus(spacing_cm, E_bond, spec.tensile_strength_MPa * units::dyn_per_cm2_per_MPa * scale,
+                                           spec.compressive_strength_MPa * units::dyn_per_cm2_per_MPa * scale);
   }
+  m.angular_stiffness = angular_spring_stiffness(E_nominal, spec.poisson_ratio, spacing_cm);
+  // Round-off in nu = 1/3 must not create springs of stiffness 1e-17 E r0^2.
+  if (m.angular_stiffness < 1e-9 * E_nominal * spacing_cm * spacing_cm) m.angular_stiffness = 0;
   return m;
 }
 
@@ -145,12 +158,10 @@ Assembly assemble(const Scene& scene) {
   }
 
   std::vector<std::unique_ptr<Effect>> effects;
+  std::vector<int> particle_sets;  // per effect: the material whose particles alone it touches, -1: several
   for (const auto& [pair, members] : groups) {
     const Material& a = body.materials[static_cast<std::size_t>(pair.first)];
     const Material& b = body.materials[static_cast<std::size_t>(pair.second)];
-    if (a.poisson_ratio < 1.0 / 3.0 - 1e-12 || b.poisson_ratio < 1.0 / 3.0 - 1e-12)
-      throw SceneError(scene.source_path, 1, "material.poisson_ratio", std::to_string(std::min(a.poisson_ratio, b.poisson_ratio)),
-                       "1/3 (angular springs for nu < 1/3 are not in this build)");
     const bool same = pair.first == pair.second;
     const AxialLaw law = same ? material_law(a) : interface_law(a, b, body.interface_override, lat.spacing);
     const std::string name = same ? (a.law == BondLawKind::LennardJones ? "lennard_jones_bonds(" : "linear_bonds(") +
@@ -158,6 +169,26 @@ Assembly assemble(const Scene& scene) {
                                   : "interface_bonds(" + a.name + "|" + b.name + ")";
     const double min_mass = particle_mass(std::min(a.density, b.density), lat.spacing);
     effects.push_back(std::make_unique<AxialBonds>(name, lat, law, members, min_mass, scene.max_compression));
+    particle_sets.push_back(same ? pair.first : -1);
+  }
+
+  // Angular springs (SPEC 3.3) and contact (SPEC 3.5) come after the axial bonds: they read the
+  // bonds' break events of the same evaluation. Neither exists unless a material or the scene asks.
+  for (std::size_t m = 0; m < body.materials.size(); ++m) {
+    const Material& mat = body.materials[m];
+    if (mat.angular_stiffness <= 0) continue;
+    auto springs = std::make_unique<AngularSprings>("angular_springs(" + mat.name + ")", body, static_cast<int>(m),
+                                                    mat.angular_stiffness, particle_mass(mat.density, lat.spacing),
+                                                    scene.max_compression);
+    if (springs->spring_count() == 0) continue;
+    effects.push_back(std::move(springs));
+    particle_sets.push_back(static_cast<int>(m));
+  }
+  if (scene.contact) {
+    double lightest = std::numeric_limits<double>::max();
+    for (const Material& mat : body.materials) lightest = std::min(lightest, particle_mass(mat.density, lat.spacing));
+    effects.push_back(std::make_unique<Contact>(body, scene.contact_stiffness, scene.contact_skin, lightest));
+    particle_sets.push_back(-1);
   }
 
   std::vector<PrescribedMotion> motions;
@@ -166,9 +197,57 @@ Assembly assemble(const Scene& scene) {
                          g.velocity_cm_s[1]);
 
   Assembly out;
-  out.stable_time_step = stable_time_step(effects);
-  const double dt = scene.step_fraction * out.stable_time_step;
-  if (scene.damping_per_s > 0) effects.push_back(std::make_unique<Damping>(scene.damping_per_s, dt));
+  for (const PatchMotionSpec& pm : scene.patch_motions) {
+    std::vector<std::uint32_t> particles;
+    for (std::uint32_t k : edge_particles(body, pm.edge)) {
+      const double x = lat.x(static_cast<int>(k % static_cast<std::size_t>(lat.nx)),
+                             static_cast<int>(k / static_cast<std::size_t>(lat.nx)));
+      const double tol = 1e-6 * lat.spacing;
+      if (!pm.x_cm || (x >= (*pm.x_cm)[0] - tol && x <= (*pm.x_cm)[1] + tol)) particles.push_back(k);
+    }
+    if (particles.empty()) {
+      std::ostringstream v;
+      if (pm.x_cm) v << "[" << (*pm.x_cm)[0] << ", " << (*pm.x_cm)[1] << "]";
+      throw SceneError(scene.source_path, pm.line, pm.role + ".x_cm", v.str(),
+                       "a range holding at least one particle of the " + pm.edge + " edge");
+    }
+    if (pm.role == "load") {
+      out.load = LoadSetup{};
+      out.load->motion = motions.size();
+      const double speed = std::hypot(pm.velocity_cm_s[0], pm.velocity_cm_s[1]);
+      out.load->direction = {pm.velocity_cm_s[0] / speed, pm.velocity_cm_s[1] / speed};
+      // The deflection is read at the bottom-surface particle nearest the load's mean x.
+      double centre = 0;
+      for (std::uint32_t k : particles) centre += lat.x(static_cast<int>(k % static_cast<std::size_t>(lat.nx)),
+                                                         static_cast<int>(k / static_cast<std::size_t>(lat.nx)));
+      centre /= static_cast<double>(particles.size());
+      double best = std::numeric_limits<double>::max();
+      for (std::uint32_t k : edge_particles(body, "bottom")) {
+        const double dx = std::abs(lat.x(static_cast<int>(k % static_cast<std::size_t>(lat.nx)),
+                                         static_cast<int>(k / static_cast<std::size_t>(lat.nx))) -
+                                   centre);
+        if (dx < best) {
+          best = dx;
+          out.load->bottom_particle = k;
+        }
+      }
+    }
+    motions.emplace_back(pm.role == "load" ? "load" : "support_" + pm.edge + "_" + std::to_string(motions.size()),
+                         std::move(particles), pm.hold_x, pm.hold_y, pm.velocity_cm_s[0], pm.velocity_cm_s[1]);
+  }
+  for (const Material& mat : body.materials) {
+    out.material_names.push_back(mat.name);
+    out.material_brittle.push_back(mat.law == BondLawKind::LinearBrittle);
+  }
+
+  out.stable_time_step = stable_time_step(effects, particle_sets);
+  SimulationOptions simulation_options;
+  simulation_options.time_step = scene.step_fraction * out.stable_time_step;
+  simulation_options.max_compression = scene.max_compression;
+  simulation_options.adaptive = scene.adaptive_step;
+  simulation_options.step_fraction = scene.step_fraction;
+  simulation_options.particle_sets = particle_sets;
+  if (scene.damping_per_s > 0) effects.push_back(std::make_unique<Damping>(scene.damping_per_s));
   for (const auto& e : effects) out.effect_names.push_back(e->name());
   for (const auto& m : motions) out.effect_names.push_back("prescribed_motion(" + m.name() + ")");
 
@@ -182,10 +261,10 @@ Assembly assemble(const Scene& scene) {
   }
   if (scene.crack_mouth_cm) std::tie(mouth_x, mouth_y) = std::pair((*scene.crack_mouth_cm)[0], (*scene.crack_mouth_cm)[1]);
   if (scene.crack_direction) std::tie(dir_x, dir_y) = std::pair((*scene.crack_direction)[0], (*scene.crack_direction)[1]);
-  out.tracker = std::make_unique<CrackTracker>(body, mouth_x, mouth_y, dir_x, dir_y);
+  out.tracker = std::make_unique<CrackTracker>(body, mouth_x, mouth_y, dir_x, dir_y, scene.crack_bridge_neighbours);
 
   out.simulation = std::make_unique<Simulation>(std::move(body), std::move(effects), std::move(motions),
-                                                SimulationOptions{dt, scene.max_compression});
+                                                simulation_options);
 
   // Choice (SPEC 4): optionally start the interior with the grips' linear velocity profile.
   if (scene.initial_velocity_profile) {

@@ -1,5 +1,8 @@
 #pragma once
+#include <array>
+#include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +18,13 @@ namespace hlpm {
 Material material_from_spec(const MaterialSpec& spec, double spacing_cm);
 BodyDefinition body_definition(const Scene& scene);
 
+// The displacement-controlled load of a scene (SPEC 4), for its load-displacement record.
+struct LoadSetup {
+  std::size_t motion = 0;                // index in Simulation::motions()
+  std::array<double, 2> direction{0, -1};  // unit vector of the prescribed motion
+  std::uint32_t bottom_particle = 0;     // bottom-surface particle nearest the load's mean x
+};
+
 // Everything a run needs, built from a validated scene: only the effects the scene names
 // or its materials need are created.
 struct Assembly {
@@ -23,6 +33,9 @@ struct Assembly {
   RunControl control;
   std::vector<std::string> effect_names;
   double stable_time_step = 0;  // s, before the scene's fraction
+  std::optional<LoadSetup> load;
+  std::vector<std::string> material_names;  // as in the body
+  std::vector<bool> material_brittle;       // linear elastic-brittle law (the rest: layers)
 };
 
 // Throws SceneError for a scene that validates key by key but cannot be built (a material

@@ -32,6 +32,7 @@ MaterialSpec read_material(TableReader& t) {
   m.density_g_cm3 = t.required_number("density_g_cm3", open_closed(0, 1e3));
   // nu <= 1/3 keeps the angular-spring stiffness S_phi >= 0 (SPEC 3.3).
   m.poisson_ratio = t.number("poisson_ratio", 1.0 / 3.0, {-1.0, 1.0 / 3.0 + 1e-12, true, false});
+  m.calibration = t.string("calibration", "paper", {"paper", "lattice-exact"});
   if (m.law == "lennard_jones") {
     m.p = t.required_number("p", closed(1, 64));
     m.q = t.required_number("q", closed(1, 128));
@@ -154,6 +155,43 @@ Scene parse_scene(const std::string& text, const std::string& path) {
     s.grips.push_back(g);
   }
 
+  // Roller supports and the point load (SPEC 4): the particles of an edge, optionally only those
+  // with x in x_cm (top and bottom edges).
+  auto read_patch = [&](TableReader& t, PatchMotionSpec& m) {
+    m.line = t.line();
+    m.edge = t.required_string("edge", {"top", "bottom", "left", "right"});
+    m.x_cm = t.optional_pair("x_cm", closed(-kBig, kBig));
+    if (m.x_cm && (*m.x_cm)[1] < (*m.x_cm)[0]) t.fail("x_cm", show(*m.x_cm), "[min, max] with min <= max");
+    if (m.x_cm && m.edge != "top" && m.edge != "bottom")
+      t.fail("x_cm", show(*m.x_cm), "only with edge \"top\" or \"bottom\"");
+  };
+  for (TableReader& t : top.tables("support")) {
+    PatchMotionSpec m;
+    m.role = "support";
+    read_patch(t, m);
+    t.finish();
+    s.patch_motions.push_back(m);
+  }
+  if (top.has("load")) {
+    TableReader t = top.table("load");
+    PatchMotionSpec m;
+    m.role = "load";
+    read_patch(t, m);
+    m.velocity_cm_s = t.required_pair("velocity_cm_s", closed(-1e7, 1e7));
+    if (m.velocity_cm_s[0] == 0.0 && m.velocity_cm_s[1] == 0.0)
+      t.fail("velocity_cm_s", show(m.velocity_cm_s), "a non-zero velocity (displacement control)");
+    m.hold_x = t.boolean("hold_x", true);
+    m.hold_y = true;
+    t.finish();
+    s.patch_motions.push_back(m);
+  }
+
+  TableReader contact = top.table("contact");
+  s.contact = contact.boolean("enabled", false);
+  s.contact_stiffness = contact.number("stiffness_dyn_per_cm", 0.0, closed(0, 1e30));
+  s.contact_skin = contact.number("skin", s.contact_skin, {0.0, 1.0, true, false});
+  contact.finish();
+
   TableReader iface = top.table("interface");
   s.interface_override = {iface.number("stiffness_dyn_per_cm", 0.0, closed(0, 1e30)),
                           iface.number("failure_strain", 0.0, closed(0, 10))};
@@ -162,6 +200,7 @@ Scene parse_scene(const std::string& text, const std::string& path) {
   TableReader time = top.table("time");
   s.step_fraction = time.number("step_fraction", s.step_fraction, open_closed(0, 1));
   s.max_compression = time.number("max_compression", s.max_compression, {0.0, 0.5, false, true});
+  s.adaptive_step = time.boolean("adaptive", s.adaptive_step);
   s.end_ms = time.required_number("end_ms", open_closed(0, kBig));
   time.finish();
 
@@ -184,6 +223,7 @@ Scene parse_scene(const std::string& text, const std::string& path) {
   if (s.crack_direction && std::hypot((*s.crack_direction)[0], (*s.crack_direction)[1]) < 1e-6)
     crack.fail("direction", show(*s.crack_direction), "a non-zero direction");
   s.crack_mouth_cm = crack.optional_pair("mouth_cm", closed(-kBig, kBig));
+  s.crack_bridge_neighbours = crack.string("join", "shared_particle", {"shared_particle", "neighbours"}) == "neighbours";
   s.speed_window_ms = crack.number("speed_window_ms", s.speed_window_ms, open_closed(0, kBig));
   crack.finish();
 
@@ -191,7 +231,38 @@ Scene parse_scene(const std::string& text, const std::string& path) {
   s.sample_interval_ms = output.number("sample_interval_ms", s.sample_interval_ms, open_closed(0, kBig));
   if (s.sample_interval_ms > s.end_ms)
     output.fail("sample_interval_ms", show(s.sample_interval_ms), "at most time.end_ms = " + show(s.end_ms));
+  // Frames are drawn at samples, so they cannot come more often than samples do.
+  s.frames.every_ms = output.optional_number("frames_every_ms", closed(s.sample_interval_ms, s.end_ms));
+  if (const auto size = output.optional_pair("frame_size", closed(150, 8192))) {
+    if ((*size)[0] != std::floor((*size)[0]) || (*size)[1] != std::floor((*size)[1]) || (*size)[0] < 200)
+      output.fail("frame_size", show(*size), "[width, height] in whole pixels, width in [200, 8192], height in [150, 8192]");
+    s.frames.size_px = std::array<int, 2>{static_cast<int>((*size)[0]), static_cast<int>((*size)[1])};
+  }
   output.finish();
+
+  TableReader render = top.table("render");
+  s.frames.layout = render.string("layout", "auto", {"auto", "single", "band_and_closeup"});
+  s.frames.view = render.string("view", "auto", {"auto", "fit", "window", "follow_tip"});
+  s.frames.window_x_cm = render.optional_pair("window_x_cm", closed(-kBig, kBig));
+  s.frames.window_y_cm = render.optional_pair("window_y_cm", closed(-kBig, kBig));
+  if (s.frames.view == "window") {
+    for (const char* key : {"window_x_cm", "window_y_cm"}) {
+      const auto& w = std::string(key) == "window_x_cm" ? s.frames.window_x_cm : s.frames.window_y_cm;
+      if (!w) render.fail(key, "(missing)", "[min, max] in cm, needed by view = \"window\"");
+      if (!((*w)[1] > (*w)[0])) render.fail(key, show(*w), "[min, max] with min < max");
+    }
+  } else if (s.frames.window_x_cm || s.frames.window_y_cm) {
+    render.fail(s.frames.window_x_cm ? "window_x_cm" : "window_y_cm", "(with view = \"" + s.frames.view + "\")",
+                "only with view = \"window\"");
+  }
+  if (s.frames.layout == "band_and_closeup" && s.frames.view == "fit")
+    render.fail("view", "\"fit\"", "\"auto\", \"window\" or \"follow_tip\" (the close-up of band_and_closeup)");
+  s.frames.closeup_width_cm = render.number("closeup_width_cm", 0.0, closed(0, kBig));
+  s.frames.margin_cm = render.optional_number("margin_cm", closed(0, kBig));
+  s.frames.bonds = render.boolean("bonds", false);
+  s.frames.material_outlines = render.string("material_outlines", "auto", {"auto", "on", "off"});
+  s.frames.closeup_frames = render.boolean("closeup_frames", false);
+  render.finish();
 
   top.finish();
   return s;

@@ -149,3 +149,21 @@ TEST_CASE("tracker without a notch seeds the main crack at the first broken bond
   CHECK(reading.length_projected == Approx(0.5 * kPitch));
   CHECK(reading.microcracks_ahead == 1);
 }
+
+TEST_CASE("tracker: a crack stepping between row gaps across an intact bond", "[tracker]") {
+  const Body body = notched_strip();
+  // Gap above row 10 to x = 1.45 (its last bond ends at the row-11 particle at x = 1.5), then
+  // the gap above row 11 from x = 1.75 (its first bond starts at the row-11 particle at 1.7):
+  // the two share no particle; the intact bond 1.5-1.7 of row 11 lies between them.
+  for (bool bridge : {false, true}) {
+    CrackTracker t(body, 0.0, 10.5 * kPitch, 1.0, 0.0, bridge);
+    break_along(t, body, 10, 0.85, 1.45);
+    break_along(t, body, 11, 1.75, 3.05);
+    const CrackReading r = t.read();
+    INFO("bridge_neighbours = " << bridge);
+    CHECK(r.broken_bonds == 7 + 14);
+    CHECK(r.clusters == (bridge ? 1 : 2));
+    CHECK(r.tip_x == Approx(bridge ? 3.05 : 1.45));
+    CHECK(r.microcracks_ahead == (bridge ? 0 : 1));
+  }
+}

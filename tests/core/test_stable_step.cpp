@@ -76,3 +76,74 @@ TEST_CASE("the LJ step accounts for compression", "[stable_step]") {
   CHECK(law.max_stiffness(0.9 * kR0) / (kE * kR0) == Approx(std::abs(lj.stiffness(0.9 * kR0)) / (kE * kR0)));
   CHECK(law.max_stiffness(0.9 * kR0) > 7.0 * kE * kR0);
 }
+
+namespace {
+// Two particles of a (7,14) bond driven together at speed v, with the step of its rest stiffness.
+std::unique_ptr<Simulation> collision(bool adaptive, double v, double fraction) {
+  Body body = grid_body(lj_material(7, 14, kE, kRho, kR0), kR0, 2, 1);
+  const Material m = body.materials.front();
+  AxialLaw law;
+  law.lennard_jones = m.lennard_jones;
+  std::vector<std::unique_ptr<Effect>> effects;
+  effects.push_back(std::make_unique<AxialBonds>("bonds", body.lattice, law, body.bond, particle_mass(kRho, kR0), 0.0));
+  SimulationOptions o;
+  o.step_fraction = fraction;
+  effects.front()->set_compression_allowance(0.05);
+  o.time_step = o.step_fraction * stable_time_step(effects);
+  o.max_compression = 0.05;
+  o.adaptive = adaptive;
+  auto sim = std::make_unique<Simulation>(std::move(body), std::move(effects), std::vector<PrescribedMotion>{}, o);
+  sim->state().vx[0] = v;
+  sim->state().vx[1] = -v;
+  return sim;
+}
+}  // namespace
+
+TEST_CASE("compression past the allowed range: the guard stops, or the adaptive step shortens", "[stable_step]") {
+  // Fast enough to compress the bond past the 5% the first step allows for; the pair closes
+  // by 4% of r0 a step, a violent collision that the leapfrog resolves only roughly at 0.9 of
+  // the limit (12% energy error, 1.5% at 0.45).
+  const double v = 4.0e4;
+  auto fixed = collision(false, v, 0.9);
+  bool failed = false;
+  try {
+    for (int k = 0; k < 20000; ++k) fixed->step(false);
+  } catch (const SimulationFailure& e) {
+    failed = true;
+    const std::string msg = e.what();
+    INFO(msg);
+    CHECK(msg.find("compressed to r/r0") != std::string::npos);
+    CHECK(msg.find("time.max_compression") != std::string::npos);
+  }
+  CHECK(failed);
+
+  // The adaptive run goes through; its energy error is the leapfrog's own and falls with the
+  // step fraction (second order).
+  double error[2];
+  const double fractions[2] = {0.9, 0.45};
+  for (int f = 0; f < 2; ++f) {
+    auto adaptive = collision(true, v, fractions[f]);
+    const double dt0 = adaptive->time_step();
+    adaptive->step(true);
+    const double e0 = adaptive->energy().kinetic + adaptive->energy().potential;
+    double shortest = 1.0, worst = 0.0;
+    for (int k = 1; k < 20000; ++k) {
+      adaptive->step(k % 10 == 0);
+      shortest = std::min(shortest, adaptive->effects().front()->min_length_ratio(adaptive->state()));
+      if (k % 10 == 0) {
+        // The pair rebounds and may break its bond: the energy it took counts.
+        const double e =
+            adaptive->energy().kinetic + adaptive->energy().potential + adaptive->energy().released;
+        worst = std::max(worst, std::abs(e - e0) / e0);
+      }
+    }
+    INFO("fraction " << fractions[f] << ": shortest r/r0 " << shortest << ", step changes "
+                     << adaptive->step_changes() << ", energy error " << worst);
+    CHECK(shortest < 0.95);
+    CHECK(adaptive->step_changes() > 0);
+    CHECK(adaptive->time_step() < dt0);
+    CHECK(std::isfinite(adaptive->state().x[1]));
+    error[f] = worst;
+  }
+  CHECK(error[1] < error[0] / 4);
+}

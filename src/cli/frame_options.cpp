@@ -1,0 +1,52 @@
+#include "cli/frame_options.hpp"
+
+#include <sstream>
+#include <stdexcept>
+
+namespace hlpm::cli {
+
+std::optional<render::FrameOptions> frame_options(const Scene& scene, const RunOptions& options,
+                                                  const std::filesystem::path& run_dir, const Assembly& assembly) {
+  const FramesSpec& f = scene.frames;
+  const bool asked = options.frames_every_ms || f.every_ms || options.video || options.frame_size || options.closeup_frames;
+  if (!asked) return std::nullopt;
+
+  const double every_ms = options.frames_every_ms.value_or(f.every_ms.value_or(render::kDefaultFrameIntervalMs));
+  if (every_ms < scene.sample_interval_ms * (1 - 1e-9)) {
+    std::ostringstream s;
+    s << "--frames-every " << every_ms << ": at least the scene's output.sample_interval_ms = " << scene.sample_interval_ms
+      << " (frames are drawn at samples)";
+    throw std::invalid_argument(s.str());
+  }
+
+  render::FrameOptions o;
+  o.run_dir = run_dir;
+  o.interval = every_ms * 1e-3;
+  o.title = scene.name;
+  o.end_time = assembly.control.end_time;
+  o.closeup_frames = options.closeup_frames || f.closeup_frames;
+  render::RenderSettings& r = o.settings;
+  const auto size = options.frame_size ? options.frame_size : f.size_px;
+  if (size) {
+    r.width = (*size)[0];
+    r.height = (*size)[1];
+  }
+  using render::Layout;
+  using render::ViewMode;
+  r.layout = f.layout == "single" ? Layout::Single : f.layout == "band_and_closeup" ? Layout::BandAndCloseup : Layout::Auto;
+  r.view = f.view == "fit"          ? ViewMode::Fit
+           : f.view == "window"     ? ViewMode::Window
+           : f.view == "follow_tip" ? ViewMode::FollowTip
+                                    : ViewMode::Auto;
+  if (f.window_x_cm && f.window_y_cm)
+    r.window = render::WorldRect{(*f.window_x_cm)[0], (*f.window_y_cm)[0], (*f.window_x_cm)[1], (*f.window_y_cm)[1]};
+  r.closeup_width_cm = f.closeup_width_cm;
+  r.margin_cm = f.margin_cm.value_or(-1.0);
+  r.bonds = f.bonds;
+  r.outlines = f.material_outlines == "on"    ? render::RenderSettings::Outlines::On
+               : f.material_outlines == "off" ? render::RenderSettings::Outlines::Off
+                                              : render::RenderSettings::Outlines::Auto;
+  return o;
+}
+
+}  // namespace hlpm::cli

@@ -1,0 +1,24 @@
+#pragma once
+
+namespace hlpm {
+
+// Elastic constants of the infinite triangular lattice (spacing r0, thickness t = r0) with
+// central springs S0 and angular springs S_phi (U = 1/2 S_phi r0 dphi^2 per adjacent bond pair).
+// Every particle is a centre of inversion, so a uniform strain is an exact equilibrium and the
+// constants follow from the energy of an affine strain:
+//   2D bulk  kappa = sqrt(3)/2 S0   (a dilation changes no angle),
+//   2D shear mu    = sqrt(3)/4 S0 + (3 sqrt(3)/2) S_phi / r0,
+//   E t = 4 kappa mu / (kappa + mu),  nu = (kappa - mu) / (kappa + mu)   (plane stress).
+struct LatticeElasticity {
+  double youngs_modulus = 0;  // dyn/cm^2
+  double poisson_ratio = 0;
+};
+LatticeElasticity lattice_elasticity(double S0, double S_phi, double r0);
+
+// The modulus to calibrate the axial bonds with so that the lattice has modulus E and ratio nu
+// ("lattice-exact", SPEC 3.3): S0 = E r0 / (sqrt(3) (1 - nu)). With that S0, Eq. 17's S_phi is
+// already the exact angular stiffness, so only the bonds change; at nu = 1/3 the factor is
+// sqrt(3)/2, which removes the 2/sqrt(3) excess of the paper's S0 = E r0.
+double lattice_exact_bond_modulus(double youngs_modulus, double poisson_ratio);
+
+}  // namespace hlpm

@@ -1,0 +1,114 @@
+#include "io/load_recorder.hpp"
+
+#include "core/units.hpp"
+
+namespace hlpm {
+
+std::vector<std::string> load_displacement_columns(const std::vector<std::string>& material_names) {
+  std::vector<std::string> c = {"time_ms", "load_displacement_cm", "load_N", "midspan_bottom_deflection_cm"};
+  for (const std::string& m : material_names) c.push_back("broken_bonds_" + m);
+  c.push_back("interface_broken_bonds");
+  return c;
+}
+
+LoadRecorder::LoadRecorder(const std::filesystem::path& dir, const Simulation& sim, const LoadSetup& load,
+                           std::vector<std::string> material_names, std::vector<bool> material_brittle)
+    : csv_(dir / "load_displacement.csv", load_displacement_columns(material_names)),
+      load_(load),
+      names_(std::move(material_names)),
+      brittle_(std::move(material_brittle)) {
+  const State& s = sim.state();
+  const std::uint32_t k = sim.motions()[load_.motion].particles().front();
+  load_x0_ = s.x[k];
+  load_y0_ = s.y[k];
+  bottom_x0_ = s.x[load_.bottom_particle];
+  bottom_y0_ = s.y[load_.bottom_particle];
+  broken_.assign(names_.size(), 0);
+  particle_node_.assign(s.size(), -1);
+}
+
+int LoadRecorder::find(int a) {
+  while (parent_[static_cast<std::size_t>(a)] != a) {
+    parent_[static_cast<std::size_t>(a)] = parent_[static_cast<std::size_t>(parent_[static_cast<std::size_t>(a)])];
+    a = parent_[static_cast<std::size_t>(a)];
+  }
+  return a;
+}
+
+void LoadRecorder::on_breaks(const std::vector<BreakEvent>& breaks, const Simulation& sim) {
+  const Body& body = sim.body();
+  const TriangularLattice& lat = body.lattice;
+  const std::size_t n = lat.size();
+  for (const BreakEvent& e : breaks) {
+    const auto d = static_cast<BondDirection>(e.slot / n);
+    const std::size_t k = e.slot % n;
+    const int j = static_cast<int>(k / static_cast<std::size_t>(lat.nx));
+    const std::size_t kp = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(k) + lat.partner_offset(d, j));
+    const int ma = body.material[k], mb = body.material[kp];
+    const bool inside = ma == mb;
+    if (inside) ++broken_[static_cast<std::size_t>(ma)];
+    else ++interface_broken_;
+
+    const int node = static_cast<int>(parent_.size());
+    parent_.push_back(node);
+    brittle_origin_.push_back(inside && brittle_[static_cast<std::size_t>(ma)] ? 1 : 0);
+    layer_bond_.push_back(inside && !brittle_[static_cast<std::size_t>(ma)] ? 1 : 0);
+    for (std::size_t p : {k, kp}) {
+      if (particle_node_[p] < 0) {
+        particle_node_[p] = node;
+        continue;
+      }
+      int a = find(node), b = find(particle_node_[p]);
+      if (a == b) continue;
+      // The older node stays the root: it holds where the cluster started.
+      if (b < a) std::swap(a, b);
+      parent_[static_cast<std::size_t>(b)] = a;
+      layer_bond_[static_cast<std::size_t>(a)] |= layer_bond_[static_cast<std::size_t>(b)];
+    }
+    const auto root = static_cast<std::size_t>(find(node));
+    entered_ = entered_ || (brittle_origin_[root] && layer_bond_[root]);
+  }
+}
+
+void LoadRecorder::on_sample(const Sample& s, const Simulation& sim) {
+  const State& st = sim.state();
+  const auto& dir = load_.direction;
+  const std::uint32_t k = sim.motions()[load_.motion].particles().front();
+  const double displacement = (st.x[k] - load_x0_) * dir[0] + (st.y[k] - load_y0_) * dir[1];
+  const auto r = sim.reaction(load_.motion);
+  const double load = r[0] * dir[0] + r[1] * dir[1];  // the push along the prescribed motion
+  const std::uint32_t b = load_.bottom_particle;
+  const double deflection = (st.x[b] - bottom_x0_) * dir[0] + (st.y[b] - bottom_y0_) * dir[1];
+
+  std::vector<double> row = {s.time / units::s_per_ms, displacement, load / units::dyn_per_N, deflection};
+  for (std::size_t m : broken_) row.push_back(static_cast<double>(m));
+  row.push_back(static_cast<double>(interface_broken_));
+  csv_.row(row);
+
+  if (load > peak_load_) {
+    peak_load_ = load;
+    peak_displacement_ = displacement;
+  }
+  if (has_sample_) sampled_area_ += 0.5 * (load + last_load_) * (displacement - last_displacement_);
+  last_load_ = load;
+  last_displacement_ = displacement;
+  has_sample_ = true;
+  work_ = s.energy.external_work;
+}
+
+void LoadRecorder::add_to_summary(nlohmann::ordered_json& j) const {
+  const double J = 1.0 / units::erg_per_J;
+  j["peak_load_N"] = peak_load_ / units::dyn_per_N;
+  j["displacement_at_peak_cm"] = peak_displacement_;
+  // Supports hold a component at rest and do no work, so the prescribed motions' work is the
+  // load's: the area under its load-displacement curve at every step, not only at the samples.
+  j["energy_absorbed_J"] = work_ * J;
+  j["energy_absorbed_sampled_J"] = sampled_area_ * J;
+  nlohmann::ordered_json by;
+  for (std::size_t m = 0; m < names_.size(); ++m) by[names_[m]] = broken_[m];
+  j["broken_bonds_by_material"] = by;
+  j["interface_broken_bonds"] = interface_broken_;
+  j["crack_entered_layer"] = entered_;
+}
+
+}  // namespace hlpm

@@ -1,0 +1,63 @@
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/run_loop.hpp"
+#include "io/csv_writer.hpp"
+#include "scene/assemble.hpp"
+
+namespace hlpm {
+
+// time_ms, load_displacement_cm, load_N, midspan_bottom_deflection_cm, broken_bonds_<material>...,
+// interface_broken_bonds.
+std::vector<std::string> load_displacement_columns(const std::vector<std::string>& material_names);
+
+// Writes load_displacement.csv for a scene with a displacement-controlled load (SPEC 4) and
+// follows the damage by material: bonds broken inside each material and across interfaces,
+// and whether a crack that started in a brittle material broke bonds inside a layer (a
+// material with another law). Cracks are clusters of broken bonds joined when they share a
+// particle, as in the crack tracker; a cluster started where its oldest bond broke.
+class LoadRecorder final : public RunObserver {
+ public:
+  LoadRecorder(const std::filesystem::path& dir, const Simulation& sim, const LoadSetup& load,
+               std::vector<std::string> material_names, std::vector<bool> material_brittle);
+  void on_sample(const Sample& s, const Simulation& sim) override;
+  void on_breaks(const std::vector<BreakEvent>& breaks, const Simulation& sim) override;
+  void close() { csv_.close(); }
+
+  // peak_load_N, displacement_at_peak_cm, energy_absorbed_J, broken_bonds_by_material,
+  // interface_broken_bonds, crack_entered_layer.
+  void add_to_summary(nlohmann::ordered_json& j) const;
+
+  double peak_load() const { return peak_load_; }                // dyn
+  double displacement_at_peak() const { return peak_displacement_; }  // cm
+  double energy_absorbed() const { return work_; }               // erg
+  const std::vector<std::size_t>& broken_by_material() const { return broken_; }
+  std::size_t interface_broken() const { return interface_broken_; }
+  bool crack_entered_layer() const { return entered_; }
+
+ private:
+  int find(int a);
+
+  CsvWriter csv_;
+  LoadSetup load_;
+  std::vector<std::string> names_;
+  std::vector<bool> brittle_;
+  double load_x0_, load_y0_, bottom_x0_, bottom_y0_;
+  std::vector<std::size_t> broken_;
+  std::size_t interface_broken_ = 0;
+  std::vector<std::int32_t> particle_node_;
+  std::vector<std::int32_t> parent_;
+  std::vector<std::uint8_t> brittle_origin_, layer_bond_;  // per node, valid at its root
+  bool entered_ = false;
+  double peak_load_ = 0, peak_displacement_ = 0;
+  double work_ = 0;          // erg: the load's work, summed every step by the simulation
+  double sampled_area_ = 0;  // erg: trapezoids over the samples, a check on work_
+  double last_load_ = 0, last_displacement_ = 0;
+  bool has_sample_ = false;
+};
+
+}  // namespace hlpm

@@ -1,0 +1,185 @@
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "render/png_io.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// A 4 x 1 cm notched strip: a run of a few thousand steps.
+const char* kScene = R"(name = "tiny_strip"
+[lattice]
+spacing_cm = 0.2
+[[material]]
+name = "brittle"
+p = 7
+q = 14
+youngs_modulus_GPa = 150.706
+density_g_cm3 = 2.0
+[[region]]
+material = "brittle"
+x_cm = [0.0, 4.0]
+rows = [0, 6]
+[[notch]]
+above_row = 3
+x_cm = [0.0, 0.6]
+[[grip]]
+edge = "top"
+velocity_cm_s = [0.0, 400.0]
+[[grip]]
+edge = "bottom"
+velocity_cm_s = [0.0, -400.0]
+[time]
+end_ms = 0.1
+[output]
+sample_interval_ms = 0.01
+)";
+
+struct Result {
+  int rc;
+  std::string err;
+};
+
+fs::path scene_dir(const std::string& name, const std::string& extra = "") {
+  const fs::path d = fs::temp_directory_path() / ("hlpm_test_render_cli_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  std::ofstream(d / "scene.toml") << kScene << extra;
+  return d;
+}
+
+// Runs hlpm in a clean environment: no DISPLAY, and ld.so listing every library it maps.
+Result run_hlpm(const fs::path& dir, const std::string& args, const std::string& env = "") {
+  const std::string cmd = "env -u DISPLAY LD_DEBUG=files " + env + " '" HLPM_BINARY "' run '" + (dir / "scene.toml").string() +
+                          "' --out '" + (dir / "run").string() + "' --force --threads 1 " + args + " 2> '" + (dir / "stderr.txt").string() +
+                          "' > /dev/null";
+  const int status = std::system(cmd.c_str());
+  std::ifstream in(dir / "stderr.txt");
+  std::string err((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, err};
+}
+
+bool mentions(const std::string& text, const std::string& what) { return text.find(what) != std::string::npos; }
+
+}  // namespace
+
+TEST_CASE("render: a run without frames neither loads the renderer nor links GL", "[render][cli]") {
+  const fs::path d = scene_dir("no_frames");
+  const Result r = run_hlpm(d, "");
+  INFO(r.err.substr(r.err.size() > 2000 ? r.err.size() - 2000 : 0));
+  REQUIRE(r.rc == 0);
+  CHECK_FALSE(mentions(r.err, "libOSMesa"));
+  CHECK_FALSE(mentions(r.err, "libhlpm_render"));
+  CHECK_FALSE(mentions(r.err, "libpng"));
+  CHECK_FALSE(fs::exists(d / "run" / "frames"));
+}
+
+TEST_CASE("render: --frames-every writes frames at the interval and the last state, without a display", "[render][cli]") {
+  const fs::path d = scene_dir("frames");
+  const Result r = run_hlpm(d, "--frames-every 0.02 --frame-size 400x300");
+  INFO(r.err.substr(r.err.size() > 2000 ? r.err.size() - 2000 : 0));
+  REQUIRE(r.rc == 0);
+  // The check above is meaningful: with frames, the renderer and OSMesa are mapped.
+  CHECK(mentions(r.err, "libhlpm_render"));
+  CHECK(mentions(r.err, "libOSMesa"));
+  const fs::path frames = d / "run" / "frames";
+  const auto img = hlpm::render::read_png(frames / "frame_000000.png");
+  CHECK(img.width == 400);
+  CHECK(img.height == 300);
+  // Frames at the first sample at or after each multiple of 0.02 ms, and the last state.
+  std::ifstream index(frames / "frames.csv");
+  std::string header;
+  std::getline(index, header);
+  REQUIRE(mentions(header, "time_ms"));
+  std::vector<double> times;
+  for (std::string line; std::getline(index, line);) {
+    std::stringstream row(line);
+    std::string frame, file, time;
+    std::getline(row, frame, ',');
+    std::getline(row, file, ',');
+    std::getline(row, time, ',');
+    CHECK(fs::exists(frames / file));
+    times.push_back(std::stod(time));
+  }
+  REQUIRE(times.size() >= 6);
+  CHECK(times.front() < 0.011);
+  for (std::size_t i = 1; i + 1 < times.size(); ++i) CHECK(times[i] - times[i - 1] == Approx(0.02).margin(0.0105));
+  CHECK(times.back() > 0.099);
+}
+
+TEST_CASE("render: frames from the scene's output section", "[render][cli]") {
+  const fs::path d = scene_dir("scene_frames", "frames_every_ms = 0.05\nframe_size = [320, 200]\n[render]\nlayout = \"single\"\n");
+  const Result r = run_hlpm(d, "");
+  REQUIRE(r.rc == 0);
+  CHECK(fs::exists(d / "run" / "frames" / "frame_000002.png"));
+  CHECK(hlpm::render::read_png(d / "run" / "frames" / "frame_000000.png").width == 320);
+}
+
+TEST_CASE("render: bad frame settings are input errors", "[render][cli]") {
+  {
+    const fs::path d = scene_dir("bad_size");
+    const Result r = run_hlpm(d, "--frame-size 10x10");
+    CHECK(r.rc == 2);
+    CHECK(mentions(r.err, "--frame-size"));
+  }
+  {
+    const fs::path d = scene_dir("bad_interval");
+    const Result r = run_hlpm(d, "--frames-every 0.001");
+    CHECK(r.rc == 2);
+    CHECK(mentions(r.err, "sample_interval_ms"));
+  }
+  {
+    const fs::path d = scene_dir("bad_key", "frames_every_ms = -1\n");
+    const Result r = run_hlpm(d, "");
+    CHECK(r.rc == 2);
+    const std::string scene = kScene;
+    const auto line = std::count(scene.begin(), scene.end(), '\n') + 1;
+    CHECK(mentions(r.err, "scene.toml:" + std::to_string(line)));
+    CHECK(mentions(r.err, "frames_every_ms"));
+  }
+  {
+    const fs::path d = scene_dir("bad_view", "[render]\nview = \"window\"\n");
+    const Result r = run_hlpm(d, "");
+    CHECK(r.rc == 2);
+    CHECK(mentions(r.err, "window_x_cm"));
+  }
+}
+
+TEST_CASE("render: --video without ffmpeg keeps the frames and says so", "[render][cli]") {
+  const fs::path d = scene_dir("no_ffmpeg");
+  const Result r = run_hlpm(d, "--video --frames-every 0.05 --frame-size 320x200", "HLPM_FFMPEG=/nonexistent/ffmpeg");
+  CHECK(r.rc == 0);
+  CHECK(mentions(r.err, "no video"));
+  CHECK(fs::exists(d / "run" / "frames" / "frame_000000.png"));
+  CHECK_FALSE(fs::exists(d / "run" / "animation.mp4"));
+}
+
+TEST_CASE("render: --video assembles a browser-playable H.264 MP4 and a GIF", "[render][cli]") {
+  if (std::system("command -v ffmpeg > /dev/null 2>&1 && command -v ffprobe > /dev/null 2>&1") != 0) {
+    WARN("ffmpeg or ffprobe not installed: skipped");
+    return;
+  }
+  const fs::path d = scene_dir("video");
+  const Result r = run_hlpm(d, "--video --frames-every 0.01 --frame-size 321x201");
+  INFO(r.err.substr(r.err.size() > 2000 ? r.err.size() - 2000 : 0));
+  REQUIRE(r.rc == 0);
+  REQUIRE(fs::exists(d / "run" / "animation.mp4"));
+  REQUIRE(fs::exists(d / "run" / "animation.gif"));
+  const std::string probe = "ffprobe -v error -select_streams v:0 -show_entries stream=codec_name,pix_fmt,nb_frames -of csv=p=0 '" +
+                            (d / "run" / "animation.mp4").string() + "' > '" + (d / "probe.txt").string() + "'";
+  REQUIRE(std::system(probe.c_str()) == 0);
+  std::ifstream in(d / "probe.txt");
+  std::string line;
+  std::getline(in, line);
+  CHECK(mentions(line, "h264"));
+  CHECK(mentions(line, "yuv420p"));
+}
