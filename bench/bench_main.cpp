@@ -97,6 +97,16 @@ int main(int argc, char** argv) {
   fs::create_directories(out.parent_path());
   const Scene plate = parse_scene(plate_text(), "notched_plate_brittle.toml");
   std::vector<Result> results;
+  // The best of three repetitions: on a shared machine the fastest run is the one least
+  // disturbed by other work; ratios are taken between bests of the same session.
+  auto best_of_3 = [](auto measure) {
+    Result best = measure();
+    for (int i = 0; i < 2; ++i) {
+      const Result r = measure();
+      if (r.wall_s < best.wall_s) best = r;
+    }
+    return best;
+  };
   auto report = [&](const Result& r) {
     results.push_back(r);
     std::printf("%-28s %9zu particles  %d thread(s)  %8lld steps  %8.3f s  %8.1f M particle-steps/s\n",
@@ -106,10 +116,10 @@ int main(int argc, char** argv) {
   };
   for (int threads : {1, 2}) {
     // The plate through initiation and propagation (3 ms), tracking and CSVs on.
-    report(whole_run("plate_brittle_run", plate, threads, 3.0));
-    report(bond_kernel("plate_brittle_bond_kernel", plate, threads, 20000));
-    report(whole_run("lattice_1e5_run", lattice_scene(1e5), threads, 0.05));
-    report(whole_run("lattice_1e6_run", lattice_scene(1e6), threads, 0.01));
+    report(best_of_3([&] { return whole_run("plate_brittle_run", plate, threads, 3.0); }));
+    report(best_of_3([&] { return bond_kernel("plate_brittle_bond_kernel", plate, threads, 20000); }));
+    report(best_of_3([&] { return whole_run("lattice_1e5_run", lattice_scene(1e5), threads, 0.05); }));
+    report(best_of_3([&] { return whole_run("lattice_1e6_run", lattice_scene(1e6), threads, 0.01); }));
   }
   std::FILE* f = std::fopen(out.c_str(), "w");
   if (!f) {

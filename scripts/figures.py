@@ -44,6 +44,11 @@ FIGURES = {
     "notched_plate_ductile": PLATE,
     "notched_plate_intermediate": PLATE,
     "notched_plate_brittle": PLATE + [("4_tip_closeup_propagation", half_broken, "closeup")],
+    # The paper shows the beams at t = 5.6 ms.
+    "beam_bare": [("t5.6ms", at_time(5.6), "frame")],
+    "beam_retrofit_top": [("t5.6ms", at_time(5.6), "frame")],
+    "beam_retrofit_bottom": [("t5.6ms", at_time(5.6), "frame")],
+    "beam_bare_nu020": [("t5.6ms", at_time(5.6), "frame")],
 }
 
 

@@ -15,8 +15,8 @@ python3 scripts/summary_table.py "${experiments[@]/#/out/}"
 # The beams (SPEC 6.2-6.3): bare, retrofitted on top and at the bottom, and the nu = 0.2 variant.
 beams=(beam_bare beam_retrofit_top beam_retrofit_bottom beam_bare_nu020)
 for e in "${beams[@]}"; do
-  "$hlpm" run "$e" --out "out/$e" --force
+  "$hlpm" run "$e" --out "out/$e" --force --frames-every 0.1 --video
 done
 python3 scripts/beam_table.py "${beams[@]/#/out/}"
 # Paper-figure frames into out/figures/ (scripts/figures.py says which frame is which).
-python3 scripts/figures.py out "${experiments[@]}"
+python3 scripts/figures.py out "${experiments[@]}" "${beams[@]}"

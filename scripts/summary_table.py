@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Prints the table of make reproduce from the runs' summary.json files."""
 import json
+import os
 import sys
 
 
@@ -22,7 +23,9 @@ def main(dirs):
         print("".join(c.ljust(16) if i else c.ljust(30) for i, c in enumerate(row)))
     print()
     for d in dirs:
-        print(f"{d}/: summary.json, crack_tip.csv, energy.csv, scene.toml")
+        names = sorted(os.listdir(d))
+        shown = [n + ("/" if os.path.isdir(os.path.join(d, n)) else "") for n in names]
+        print(f"{d}/: " + ", ".join(shown))
 
 
 if __name__ == "__main__":

@@ -305,8 +305,24 @@ void AxialBonds::record_breaks(const State& s, std::vector<BreakEvent>& out, dou
 }
 
 double AxialBonds::potential_energy(const State& s) const {
+  // One pass for the energy and the shortest bond: both are read at every sample.
   double total = 0;
-  for_each_intact(s, [&](std::size_t, std::size_t, double r) { total += law_.energy(r); });
+  double shortest = std::numeric_limits<double>::infinity();
+  if (law_.kind == BondLawKind::LennardJones) {
+    // phi(r0) once, not once a bond.
+    const LennardJonesParams& lj = law_.lennard_jones;
+    const double rest = lj.potential(lj.r0);
+    for_each_intact(s, [&](std::size_t, std::size_t, double r) {
+      total += lj.potential(r) - rest;
+      shortest = std::min(shortest, r);
+    });
+  } else {
+    for_each_intact(s, [&](std::size_t, std::size_t, double r) {
+      total += law_.energy(r);
+      shortest = std::min(shortest, r);
+    });
+  }
+  sampled_min_ratio_ = std::isfinite(shortest) ? shortest / law_.rest_length() : 1.0;
   return total;
 }
 

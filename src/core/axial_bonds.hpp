@@ -44,6 +44,7 @@ class AxialBonds final : public Effect {
   bool over_compressed() const override { return over_compressed_; }
   void set_compression_allowance(double c) override { max_compression_ = c; }
   double min_length_ratio(const State& s) const override;
+  double sampled_min_length_ratio() const override { return sampled_min_ratio_; }
 
   const AxialLaw& law() const { return law_; }
   std::size_t bond_count() const { return bond_count_; }
@@ -73,6 +74,7 @@ class AxialBonds final : public Effect {
   std::vector<int> row_breaks_;
   std::vector<int> row_compressed_;
   bool over_compressed_ = false;
+  mutable double sampled_min_ratio_ = 1.0;  // of the last potential_energy pass
 };
 
 }  // namespace hlpm

@@ -43,6 +43,8 @@ class Effect {
   // The shortest intact bond now, as a fraction of its rest length (1: no bonds). A scan:
   // for samples and failure reports, not every step.
   virtual double min_length_ratio(const State&) const { return 1.0; }
+  // The same, as found by the last potential_energy() (a sample), without another scan.
+  virtual double sampled_min_length_ratio() const { return 1.0; }
 };
 
 }  // namespace hlpm

@@ -98,7 +98,7 @@ RunSummary run(Simulation& sim, CrackTracker& tracker, const RunControl& control
     while (next_sample <= t + margin) next_sample += control.sample_interval;
     for (const auto& e : sim.effects())
       history.summary.min_bond_length_ratio =
-          std::min(history.summary.min_bond_length_ratio, e->min_length_ratio(sim.state()));
+          std::min(history.summary.min_bond_length_ratio, e->sampled_min_length_ratio());
     history.summary.end_time = t;
 
     sim.check_finite();
