@@ -13,19 +13,22 @@ namespace {
 constexpr double kR0 = 0.2;
 const double kPitch = kR0 * std::sqrt(3.0) / 2.0;
 
-// A 20 cm strip of 21 rows with the plate's notch (between rows 10 and 11, to x = 0.8 cm).
-Body notched_strip() {
+// A strip of the brittle material, `rows` rows high, optionally with the plate's notch
+// (between rows 10 and 11, to x = 0.8 cm).
+Body strip(double length, int rows, bool notch) {
   BodyDefinition def;
   def.spacing = kR0;
   def.materials = {lj_material(7, 14, 1.5e12, 2.0, kR0)};
   Region r;
-  r.x_max = 20.0;
-  r.y_max = 20 * kPitch;
+  r.x_max = length;
+  r.y_max = (rows - 1) * kPitch;
   def.regions = {r};
   const double y = 10.5 * kPitch;
-  def.notches = {{0.0, y, 0.8, y}};
+  if (notch) def.notches = {{0.0, y, 0.8, y}};
   return build_body(def);
 }
+
+Body notched_strip() { return strip(20.0, 21, true); }
 
 // The slot of the bond that crosses the gap above row `row` with its midpoint at x.
 std::uint32_t crossing_slot(const Body& body, int row, double x) {
@@ -130,14 +133,7 @@ TEST_CASE("tracker: a zigzag crack and detached microcracks", "[tracker]") {
 }
 
 TEST_CASE("tracker without a notch seeds the main crack at the first broken bond", "[tracker]") {
-  BodyDefinition def;
-  def.spacing = kR0;
-  def.materials = {lj_material(7, 14, 1.5e12, 2.0, kR0)};
-  Region r;
-  r.x_max = 10.0;
-  r.y_max = 10 * kPitch;
-  def.regions = {r};
-  const Body body = build_body(def);
+  const Body body = strip(10.0, 11, false);
   CrackTracker t(body, 5.0, 0.0, 0.0, 1.0);
   CHECK_FALSE(t.read().main_crack);
   t.add({crossing_slot(body, 0, 5.05), 0.0, 0.0});
