@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config   # compiler and build
+  python3                            # the tables and figure picking of make reproduce
   libeigen3-dev                      # small vectors and least-squares fits
   libtomlplusplus-dev                # scene files (TOML)
   libcli11-dev                       # the command line
