@@ -12,6 +12,7 @@ endif()
 option(HLPM_WERROR "Treat warnings as errors (CI)" OFF)
 option(HLPM_NATIVE "Tune for this machine's CPU (-march=native)" ON)
 option(HLPM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HLPM_FUZZ "Build the libFuzzer target of the scene loader (needs clang)" OFF)
 option(HLPM_VECTOR_REPORT "Print the compiler's vectorisation report for the bond kernels" OFF)
 
 # Warnings for every target of the project.
@@ -25,6 +26,12 @@ target_compile_options(hlpm_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
 add_library(hlpm_fp INTERFACE)
 target_compile_options(hlpm_fp INTERFACE -fno-math-errno -ffp-contract=off
   $<$<BOOL:${HLPM_NATIVE}>:-march=native>)
+
+if(HLPM_FUZZ)
+  # Coverage for everything the loader reaches; the fuzzer's own main links only into the target.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 if(HLPM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -40,6 +47,12 @@ find_package(OpenMP REQUIRED)
 add_subdirectory(src)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)
+endif()
+
+if(HLPM_FUZZ)
+  add_executable(fuzz_scene tests/fuzz/fuzz_scene.cpp)
+  target_link_libraries(fuzz_scene PRIVATE hlpm_scene)
+  target_link_options(fuzz_scene PRIVATE -fsanitize=fuzzer)
 endif()
 
 include(CTest)

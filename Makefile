@@ -5,7 +5,7 @@ JOBS ?= $(shell nproc)
 WERROR ?= $(if $(CI),ON,OFF)
 CMAKE_FLAGS ?=
 
-.PHONY: deps configure build test reproduce bench clean
+.PHONY: deps configure build test reproduce bench fuzz sanitize clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -24,6 +24,15 @@ reproduce: build
 
 bench: build
 	@bash scripts/bench.sh $(BUILD_DIR)
+
+fuzz: deps
+	@bash scripts/fuzz.sh
+
+# The whole test suite under AddressSanitizer and UndefinedBehaviorSanitizer.
+sanitize: deps
+	@cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHLPM_SANITIZE=ON -DHLPM_WERROR=$(WERROR) >/dev/null
+	@cmake --build build-asan -j $(JOBS)
+	cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS)
 
 clean:
 	rm -rf $(BUILD_DIR)

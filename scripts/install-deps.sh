@@ -15,6 +15,7 @@ packages=(
   libhdf5-dev hdf5-tools             # snapshots and checkpoints; h5dump checks them
   ffmpeg                             # optional --video assembly
   gnuplot-nox                        # figures and study plots
+  clang libclang-rt-14-dev libomp-14-dev  # make fuzz: libFuzzer and OpenMP for clang
 )
 
 missing=()

@@ -197,10 +197,11 @@ void AxialBonds::add_forces(ForceContext& ctx) {
         const std::size_t k = lattice_.index(first, j);
         const std::size_t l = local(k);
         const std::ptrdiff_t off = lattice_.partner_offset(dir, j);
+        const int count = last - first;  // clang 14 cannot capture structured bindings
         std::visit(
             [&](const auto& lw) {
               bond_row(lw, x + k, y + k, off, alive_[d].data() + l, fbx_[d].data() + l, fby_[d].data() + l,
-                       last - first, guard2, floor2, broke, compressed);
+                       count, guard2, floor2, broke, compressed);
             },
             law);
       }

@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# make fuzz: builds the scene loader's libFuzzer target with clang and runs it for a bounded
+# time (FUZZ_SECONDS, default 600) on a corpus seeded from experiments/.
+set -euo pipefail
+seconds=${FUZZ_SECONDS:-600}
+build=build-fuzz
+CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHLPM_FUZZ=ON -DBUILD_TESTING=OFF >/dev/null
+cmake --build "$build" --target fuzz_scene -j "$(nproc)"
+corpus=out/fuzz/corpus
+mkdir -p "$corpus" out/fuzz/crashes
+cp -n experiments/*.toml tests/data/*.toml "$corpus"/ 2>/dev/null || true
+"$build/fuzz_scene" "$corpus" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 \
+  -artifact_prefix=out/fuzz/crashes/ -print_final_stats=1 2>&1 | tee out/fuzz/fuzz.log | tail -20
