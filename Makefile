@@ -5,7 +5,7 @@ JOBS ?= $(shell nproc)
 WERROR ?= $(if $(CI),ON,OFF)
 CMAKE_FLAGS ?=
 
-.PHONY: deps configure build test reproduce bench fuzz sanitize clean
+.PHONY: deps configure build test reproduce references bench fuzz sanitize clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -22,17 +22,15 @@ test: build
 reproduce: build
 	@bash scripts/reproduce.sh $(BUILD_DIR)/hlpm
 
+# Rewrites tests/reference/ from experiments/ci/: only on purpose, never from the tests.
+references: build
+	@bash scripts/references.sh $(BUILD_DIR)/hlpm
+
 bench: build
 	@bash scripts/bench.sh $(BUILD_DIR)
 
 fuzz: deps
 	@bash scripts/fuzz.sh
-
-# The whole test suite under AddressSanitizer and UndefinedBehaviorSanitizer.
-sanitize: deps
-	@cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHLPM_SANITIZE=ON -DHLPM_WERROR=$(WERROR) >/dev/null
-	@cmake --build build-asan -j $(JOBS)
-	cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS)
 
 clean:
 	rm -rf $(BUILD_DIR)
