@@ -38,9 +38,20 @@ add_library(hlpm_frames STATIC
 )
 target_include_directories(hlpm_frames PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hlpm_frames PUBLIC hlpm_core PRIVATE ${CMAKE_DL_LIBS} hlpm_warnings)
-# Building hlpm builds the module it loads.
+# libhlpm_png.so: PNG reading and writing alone, for `hlpm compare` (no GL).
+add_library(hlpm_png_module MODULE png_module.cpp png_io.cpp)
+target_include_directories(hlpm_png_module PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(hlpm_png_module PRIVATE PNG::PNG hlpm_warnings)
+set_target_properties(hlpm_png_module PROPERTIES
+  OUTPUT_NAME hlpm_png
+  PREFIX lib
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
+
+# Building hlpm builds the modules it loads.
 if(TARGET hlpm)
-  add_dependencies(hlpm hlpm_render_module)
+  add_dependencies(hlpm hlpm_render_module hlpm_png_module)
 endif()
 
 # ms per frame: hlpm_render_bench [NX NY] [WxH] [frames] (scripts/bench_render.sh runs the report's cases)

@@ -39,6 +39,7 @@ add_library(hlpm_io STATIC
   io/csv_writer.cpp
   io/run_recorder.cpp
   io/load_recorder.cpp
+  io/compare.cpp
 )
 target_include_directories(hlpm_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hlpm_io PUBLIC hlpm_core hlpm_scene nlohmann_json::nlohmann_json PRIVATE hlpm_warnings)
@@ -50,6 +51,7 @@ add_library(hlpm_cli_lib STATIC
   cli/calibrate_command.cpp
   cli/virtual_test_command.cpp
   cli/frame_options.cpp
+  cli/compare_command.cpp
 )
 target_include_directories(hlpm_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hlpm_cli_lib PUBLIC hlpm_io CLI11::CLI11 PRIVATE hlpm_warnings)

@@ -92,6 +92,14 @@ int main(int argc, char** argv) {
 
   app.add_subcommand("list", "List the predefined experiments");
 
+  CompareOptions cmp;
+  CLI::App* cmp_cmd = app.add_subcommand("compare", "Compare a run directory with a reference run within tolerances");
+  cmp_cmd->add_option("run", cmp.run, "Run directory")->required();
+  cmp_cmd->add_option("reference", cmp.reference, "Reference run directory")->required();
+  cmp_cmd->add_option("--tolerances", cmp.tolerances, "TOML file overriding the default tolerances")->type_name("FILE");
+  cmp_cmd->add_option("--report", cmp.report, "Where report.md, report.json and diff images go (default RUN/compare)")
+      ->type_name("DIR");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -100,6 +108,7 @@ int main(int argc, char** argv) {
   }
   if (run_cmd->parsed()) return run_command(run);
   if (cal_cmd->parsed()) return calibrate_command(cal);
+  if (cmp_cmd->parsed()) return compare_command(cmp);
   return list_command();
 }
 

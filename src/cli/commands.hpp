@@ -34,7 +34,14 @@ struct CalibrateOptions {
   std::string calibration;  // --calibration paper|lattice-exact; empty: the scene's setting
 };
 
+struct CompareOptions {
+  std::string run, reference;
+  std::string tolerances;  // TOML overrides of the default tolerances; empty: none
+  std::string report;      // empty: RUN/compare
+};
+
 int run_command(const RunOptions& options);
+int compare_command(const CompareOptions& options);  // 0 within tolerance, 1 out, 2 bad input
 int calibrate_command(const CalibrateOptions& options);
 int virtual_test_command(const CalibrateOptions& options);
 int list_command();

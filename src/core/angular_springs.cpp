@@ -1,5 +1,7 @@
 #include "core/angular_springs.hpp"
 
+#include "core/parallel.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -184,7 +186,7 @@ void AngularSprings::add_forces(ForceContext& ctx) {
   const double* x = s.x.data();
   const double* y = s.y.data();
 
-#pragma omp parallel
+#pragma omp parallel if (parallel_worthwhile(lat.size()))
   {
 #pragma omp for schedule(static)
     for (int j = row_begin_; j < row_end_; ++j) {

@@ -1,5 +1,7 @@
 #include "core/axial_bonds.hpp"
 
+#include "core/parallel.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -183,7 +185,7 @@ void AxialBonds::add_forces(ForceContext& ctx) {
   const double guard2 = guard * guard;
   const double floor2 = 1e-20 * law_.rest_length() * law_.rest_length();
 
-#pragma omp parallel
+#pragma omp parallel if (parallel_worthwhile(lattice_.size()))
   {
 #pragma omp for schedule(static)
     for (int r = 0; r < rows; ++r) {

@@ -1,5 +1,7 @@
 #include "core/contact.hpp"
 
+#include "core/parallel.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -26,7 +28,7 @@ bool Contact::needs_rebuild(const State& s) const {
   const double limit2 = 0.25 * skin_ * skin_;
   double worst = 0;
   const std::size_t count = present_.size();
-#pragma omp parallel for schedule(static) reduction(max : worst)
+#pragma omp parallel for schedule(static) reduction(max : worst) if (parallel_worthwhile(count))
   for (std::size_t a = 0; a < count; ++a) {
     const std::size_t k = present_[a];
     const double dx = s.x[k] - x_built_[k], dy = s.y[k] - y_built_[k];
@@ -126,7 +128,7 @@ void Contact::add_forces(ForceContext& ctx) {
   const std::size_t count = present_.size();
   double* fx = s.fx.data();
   double* fy = s.fy.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (parallel_worthwhile(count))
   for (std::size_t a = 0; a < count; ++a) {
     const std::size_t k = present_[a];
     double gx = 0, gy = 0;

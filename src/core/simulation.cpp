@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/parallel.hpp"
 #include "core/stable_step.hpp"
 
 namespace hlpm {
@@ -136,14 +137,14 @@ void Simulation::step(bool measure) {
     energy_.released = released_;
     energy_.dissipated = dissipated_;
     if (s.step == 0) energy_.initial = energy_.kinetic + energy_.potential;
-#pragma omp parallel for simd schedule(static)
+#pragma omp parallel for simd schedule(static) if (parallel_worthwhile(n))
     for (std::ptrdiff_t k = 0; k < count; ++k) {
       x[k] += dt * vx[k];
       y[k] += dt * vy[k];
     }
   } else {
     // simd: the outlined parallel body loses the restrict qualifiers the vectoriser needs.
-#pragma omp parallel for simd schedule(static)
+#pragma omp parallel for simd schedule(static) if (parallel_worthwhile(n))
     for (std::ptrdiff_t k = 0; k < count; ++k) {
       vx[k] += h * fx[k] * imx[k];
       vy[k] += h * fy[k] * imy[k];

@@ -80,22 +80,27 @@ TEST_CASE("an existing run directory is never overwritten without --force", "[cl
 }
 
 TEST_CASE("1 and 2 threads write byte-identical CSVs", "[cli][determinism]") {
-  TempDir tmp("threads");
-  const fs::path one = tmp.path / "one", two = tmp.path / "two";
-  REQUIRE(hlpm_cmd("run " + kScene + " --out " + one.string() + " --threads 1 --quiet") == 0);
-  REQUIRE(hlpm_cmd("run " + kScene + " --out " + two.string() + " --threads 2 --quiet") == 0);
-  for (const char* f : {"crack_tip.csv", "energy.csv"}) {
-    INFO(f);
-    const std::string a = read_file(one / f), b = read_file(two / f);
-    CHECK(a.size() > 1000);
-    CHECK(a == b);
+  // The small plate runs its loops on one thread whatever --threads says; the wide plate is
+  // above that size, so its second run really splits the rows between two threads.
+  for (const std::string& scene : {kScene, source_dir() + "/tests/data/wide_plate.toml"}) {
+    TempDir tmp("threads");
+    const fs::path one = tmp.path / "one", two = tmp.path / "two";
+    REQUIRE(hlpm_cmd("run " + scene + " --out " + one.string() + " --threads 1 --quiet") == 0);
+    REQUIRE(hlpm_cmd("run " + scene + " --out " + two.string() + " --threads 2 --quiet") == 0);
+    for (const char* f : {"crack_tip.csv", "energy.csv"}) {
+      INFO(scene << ": " << f);
+      const std::string a = read_file(one / f), b = read_file(two / f);
+      CHECK(a.size() > 1000);
+      CHECK(a == b);
+    }
+    const auto s1 = nlohmann::json::parse(read_file(one / "summary.json"));
+    const auto s2 = nlohmann::json::parse(read_file(two / "summary.json"));
+    CHECK(s1["threads"] == 1);
+    CHECK(s2["threads"] == 2);
+    CHECK(s1["broken_bonds"].get<int>() > 20);
+    CHECK(s1["broken_bonds"] == s2["broken_bonds"]);
+    CHECK(s1["crack_initiation_time_ms"] == s2["crack_initiation_time_ms"]);
   }
-  const auto s1 = nlohmann::json::parse(read_file(one / "summary.json"));
-  const auto s2 = nlohmann::json::parse(read_file(two / "summary.json"));
-  CHECK(s1["threads"] == 1);
-  CHECK(s2["threads"] == 2);
-  CHECK(s1["broken_bonds"] == s2["broken_bonds"]);
-  CHECK(s1["crack_initiation_time_ms"] == s2["crack_initiation_time_ms"]);
 }
 
 TEST_CASE("list, calibrate and predefined names", "[cli]") {

@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Regenerates tests/reference/<variant>/ from experiments/ci/<variant>.toml. Run deliberately
+# (`make references`) after a change that is meant to move the results, and review the diff:
+# the test suite only ever compares against these files, it never rewrites them.
+set -euo pipefail
+HLPM=${1:-build/hlpm}
+ROOT=$(cd "$(dirname "$0")/.." && pwd)
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+for scene in "$ROOT"/experiments/ci/*.toml; do
+  name=$(basename "$scene" .toml)
+  "$HLPM" run "$scene" --out "$TMP/$name" --threads 2 --quiet
+  dest="$ROOT/tests/reference/$name"
+  rm -rf "$dest"
+  mkdir -p "$dest/frames"
+  # energy.csv is not compared; the rest is what `hlpm compare` reads.
+  for f in scene.toml summary.json crack_tip.csv load_displacement.csv; do
+    if [ -f "$TMP/$name/$f" ]; then cp "$TMP/$name/$f" "$dest/"; fi
+  done
+  cp "$TMP/$name"/frames/frame_*.png "$TMP/$name/frames/frames.csv" "$dest/frames/"
+  echo "references: $dest ($(ls "$dest/frames" | grep -c png) frames)"
+done
+du -sh "$ROOT/tests/reference"
