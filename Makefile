@@ -5,7 +5,7 @@ JOBS ?= $(shell nproc)
 WERROR ?= $(if $(CI),ON,OFF)
 CMAKE_FLAGS ?=
 
-.PHONY: deps configure build test reproduce references bench fuzz sanitize clean
+.PHONY: deps configure build test reproduce references bench fuzz clean
 
 deps:
 	@bash scripts/install-deps.sh
