@@ -6,6 +6,7 @@
 #include "core/stable_step.hpp"
 #include "scene/assemble.hpp"
 #include "scene/scene_loader.hpp"
+#include "support.hpp"
 
 using namespace hlpm;
 
@@ -13,17 +14,19 @@ namespace {
 
 constexpr double r0 = 0.05;
 
+// The beam's linear material at 3 GPa, failure strain 0.02, rho 1.2 (SPEC 6.2).
+Material beam_material() {
+  Material m = test::linear_material(3e10, 0.02, 1.2, r0);
+  m.name = "beam";
+  return m;
+}
+
 // Two particles of the beam material two spacings apart in one row; the hole between them
 // leaves them unbonded.
 Body pair_body() {
   BodyDefinition def;
   def.spacing = r0;
-  Material m;
-  m.name = "beam";
-  m.law = BondLawKind::LinearBrittle;
-  m.linear = linear_brittle_from_modulus(r0, 3e10, 6e8, 0);
-  m.density = 1.2;
-  def.materials.push_back(m);
+  def.materials.push_back(beam_material());
   def.regions.push_back({0.0, 2 * r0, 0.0, 0.0, 0, false});
   def.regions.push_back({0.5 * r0, 1.5 * r0, -1.0, 1.0, 0, true});
   return build_body(def);
@@ -73,12 +76,7 @@ TEST_CASE("beam: contact: unbonded particles driven at each other at ten times t
 TEST_CASE("beam: contact: a bonded pair is left to its bond, once it breaks the faces repel", "[beam][contact]") {
   BodyDefinition def;
   def.spacing = r0;
-  Material m;
-  m.name = "beam";
-  m.law = BondLawKind::LinearBrittle;
-  m.linear = linear_brittle_from_modulus(r0, 3e10, 6e8, 0);
-  m.density = 1.2;
-  def.materials.push_back(m);
+  def.materials.push_back(beam_material());
   def.regions.push_back({0.0, r0, 0.0, 0.0, 0, false});
   Body body = build_body(def);
   REQUIRE(body.bond_count == 1);
