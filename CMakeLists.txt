@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(hlpm VERSION 0.1.0 LANGUAGES CXX)
+project(hlpm VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -42,6 +42,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(OpenMP REQUIRED)
 
 add_subdirectory(src)

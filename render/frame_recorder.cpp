@@ -21,7 +21,27 @@ std::string frame_name(const char* stem, std::size_t n) {
 
 }  // namespace
 
-FrameRecorder::FrameRecorder(const FrameOptions& options, const Simulation& sim)
+WorldRect run_view_bounds(const Simulation& sim, double end_time) {
+  const State& s = sim.state();
+  const Body& body = sim.body();
+  const double r = 0.5 * body.lattice.spacing;
+  WorldRect b{INFINITY, INFINITY, -INFINITY, -INFINITY};
+  auto include = [&](double x, double y) {
+    b.x0 = std::min(b.x0, x - r);
+    b.x1 = std::max(b.x1, x + r);
+    b.y0 = std::min(b.y0, y - r);
+    b.y1 = std::max(b.y1, y + r);
+  };
+  for (std::size_t k = 0; k < s.size(); ++k)
+    if (body.present(k)) include(s.x[k], s.y[k]);
+  const double travel = std::max(0.0, end_time - s.time);
+  for (const PrescribedMotion& m : sim.motions())
+    for (std::uint32_t k : m.particles()) include(s.x[k] + m.vx() * travel, s.y[k] + m.vy() * travel);
+  if (!(b.x1 >= b.x0)) throw RenderError("the body has no particles to render");
+  return b;
+}
+
+FrameRecorder::FrameRecorder(const FrameOptions& options, const Simulation& sim, const Archive* resume)
     : options_(options), dir_(options.run_dir / "frames") {
   if (!(options.interval > 0)) throw RenderError("the frame interval must be positive");
   std::error_code ec;
@@ -35,27 +55,48 @@ FrameRecorder::FrameRecorder(const FrameOptions& options, const Simulation& sim)
     closeup_ = load_frame_renderer(close);
   }
 
-  // One view for the whole run: the body now, and where the grips will have taken their rows.
-  const State& s = sim.state();
-  const Body& body = sim.body();
-  const double r = 0.5 * body.lattice.spacing;
-  bounds_ = {INFINITY, INFINITY, -INFINITY, -INFINITY};
-  auto include = [&](double x, double y) {
-    bounds_.x0 = std::min(bounds_.x0, x - r);
-    bounds_.x1 = std::max(bounds_.x1, x + r);
-    bounds_.y0 = std::min(bounds_.y0, y - r);
-    bounds_.y1 = std::max(bounds_.y1, y + r);
-  };
-  for (std::size_t k = 0; k < s.size(); ++k)
-    if (body.present(k)) include(s.x[k], s.y[k]);
-  const double travel = std::max(0.0, options.end_time - s.time);
-  for (const PrescribedMotion& m : sim.motions())
-    for (std::uint32_t k : m.particles()) include(s.x[k] + m.vx() * travel, s.y[k] + m.vy() * travel);
-  if (!(bounds_.x1 >= bounds_.x0)) throw RenderError("the body has no particles to render");
+  // One view for the whole run.
+  bounds_ = run_view_bounds(sim, options.end_time);
 
-  index_.open(dir_ / "frames.csv", std::ios::trunc);
-  if (!index_) throw RenderError((dir_ / "frames.csv").string() + ": cannot write");
-  index_ << "frame,file,time_ms,tip_x_cm,tip_y_cm,length_projected_cm,broken_bonds,max_fracture_density\n";
+  const fs::path index = dir_ / "frames.csv";
+  if (resume) {
+    const Archive& a = *resume;
+    index_bytes_ = static_cast<std::uintmax_t>(a.get_int("frames/index_bytes"));
+    frames_ = static_cast<std::size_t>(a.get_int("frames/count"));
+    next_frame_ = a.get_int("frames/next");
+    last_step_ = a.get_int("frames/last_step");
+    std::vector<double> c(9);
+    a.get("frames/last_crack", c);
+    last_crack_ = {c[0] != 0, c[1], c[2], c[3], c[4], c[5], static_cast<int>(c[6]), static_cast<int>(c[7]),
+                   static_cast<std::size_t>(c[8])};
+    fs::resize_file(index, index_bytes_, ec);
+    if (ec) throw RenderError(index.string() + ": cannot resume: " + ec.message());
+    // Frames the stopped run wrote after its checkpoint are written again; none may outlive it.
+    for (std::size_t f = frames_;; ++f) {
+      const bool a_frame = fs::remove(dir_ / frame_name("frame", f), ec);
+      const bool a_closeup = fs::remove(dir_ / frame_name("closeup", f), ec);
+      if (!a_frame && !a_closeup) break;
+    }
+    index_.open(index, std::ios::app);
+    if (!index_) throw RenderError(index.string() + ": cannot write");
+    return;
+  }
+  index_.open(index, std::ios::trunc);
+  if (!index_) throw RenderError(index.string() + ": cannot write");
+  const std::string header = "frame,file,time_ms,tip_x_cm,tip_y_cm,length_projected_cm,broken_bonds,max_fracture_density\n";
+  index_ << header << std::flush;
+  index_bytes_ = header.size();
+}
+
+void FrameRecorder::save(Archive& a) const {
+  a.put_int("frames/index_bytes", static_cast<std::int64_t>(index_bytes_));
+  a.put_int("frames/count", static_cast<std::int64_t>(frames_));
+  a.put_int("frames/next", next_frame_);
+  a.put_int("frames/last_step", last_step_);
+  const CrackReading& c = last_crack_;
+  a.put("frames/last_crack", std::vector<double>{c.main_crack ? 1.0 : 0.0, c.tip_x, c.tip_y, c.length_projected,
+                                                 c.length_path, c.roughness, static_cast<double>(c.microcracks_ahead),
+                                                 static_cast<double>(c.clusters), static_cast<double>(c.broken_bonds)});
 }
 
 void FrameRecorder::on_sample(const Sample& sample, const Simulation& sim) {
@@ -121,6 +162,7 @@ void FrameRecorder::write(const CrackReading& crack, const Simulation& sim) {
   std::snprintf(row, sizeof row, "%zu,%s,%.9g,%.9g,%.9g,%.9g,%zu,%.9g\n", frames_, file.c_str(), s.time * 1e3,
                 crack.tip_x, crack.tip_y, crack.length_projected, crack.broken_bonds, sim.max_fracture_density());
   index_ << row << std::flush;
+  index_bytes_ += std::char_traits<char>::length(row);
   if (!index_) throw RenderError((dir_ / "frames.csv").string() + ": write failed");
   ++frames_;
   last_step_ = s.step;

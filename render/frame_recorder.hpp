@@ -26,14 +26,21 @@ struct FrameOptions {
   double end_time = 0;  // s; the fitted view holds the prescribed motions' travel until then
 };
 
+// The region a fitted view holds for a whole run: the body as it starts, and where the
+// prescribed motions will have taken their particles by end_time. Throws RenderError for an
+// empty body.
+WorldRect run_view_bounds(const Simulation& sim, double end_time);
+
 // Feeds the renderer from the run: a frame at the first sample at or after each multiple of
 // the interval, and one of the last state. Each frame is listed in frames/frames.csv with its
 // time and crack reading, so scripts can pick frames by time or crack length.
 class FrameRecorder final : public RunObserver {
  public:
   // Loads the renderer module and creates its GL context. Throws RenderError.
-  FrameRecorder(const FrameOptions& options, const Simulation& sim);
+  // With resume, continues the frames of a stopped run after the last one its checkpoint counts.
+  FrameRecorder(const FrameOptions& options, const Simulation& sim, const Archive* resume = nullptr);
   void on_sample(const Sample& sample, const Simulation& sim) override;
+  void save(Archive& a) const override;
   // The final state, unless the last sample already showed it.
   void finish(const Simulation& sim);
 
@@ -49,6 +56,7 @@ class FrameRecorder final : public RunObserver {
   std::unique_ptr<FrameRenderer> renderer_;
   std::unique_ptr<FrameRenderer> closeup_;
   std::ofstream index_;
+  std::uintmax_t index_bytes_ = 0;  // of frames.csv, all flushed
   WorldRect bounds_;
   std::vector<double> density_;
   std::vector<std::uint32_t> bonds_;

@@ -40,9 +40,14 @@ add_library(hlpm_io STATIC
   io/run_recorder.cpp
   io/load_recorder.cpp
   io/compare.cpp
+  io/h5.cpp
+  io/checkpoint_file.cpp
+  io/snapshot_writer.cpp
+  io/snapshot_reader.cpp
 )
 target_include_directories(hlpm_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hlpm_io PUBLIC hlpm_core hlpm_scene nlohmann_json::nlohmann_json PRIVATE hlpm_warnings)
+target_link_libraries(hlpm_io PUBLIC hlpm_core hlpm_scene nlohmann_json::nlohmann_json HDF5::HDF5 PRIVATE hlpm_warnings)
+target_compile_definitions(hlpm_io PRIVATE HLPM_VERSION="${PROJECT_VERSION}")
 
 add_library(hlpm_cli_lib STATIC
   cli/commands.cpp
@@ -52,6 +57,7 @@ add_library(hlpm_cli_lib STATIC
   cli/virtual_test_command.cpp
   cli/frame_options.cpp
   cli/compare_command.cpp
+  cli/render_command.cpp
 )
 target_include_directories(hlpm_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hlpm_cli_lib PUBLIC hlpm_io CLI11::CLI11 PRIVATE hlpm_warnings)

@@ -39,3 +39,7 @@ hlpm_test(test_beam SOURCES
   beam/test_beam_run.cpp
   LIBS hlpm_scene hlpm_io nlohmann_json::nlohmann_json)
 hlpm_test(test_compare SOURCES compare/test_compare.cpp LIBS hlpm_render hlpm_scene)
+hlpm_test(test_snapshots SOURCES snapshots/test_checkpoint.cpp LIBS hlpm_scene hlpm_io)
+# GCC 12 warns falsely on "literal" + std::string (GCC bug 105329); this file builds its
+# command lines so throughout.
+set_source_files_properties(snapshots/test_checkpoint.cpp PROPERTIES COMPILE_OPTIONS -Wno-restrict)

@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
 
   RunOptions run;
   CLI::App* run_cmd = app.add_subcommand("run", "Run a scene (a file, or a predefined experiment's name)");
-  run_cmd->add_option("scene", run.scene, "Scene file or experiment name")->required();
+  run_cmd->add_option("scene", run.scene, "Scene file or experiment name (with --resume: optional, checked)");
   run_cmd->add_option("--out", run.out, "Run directory (default: out/<scene name>)");
   run_cmd->add_option("--threads", run.threads, "Worker threads (outputs are identical for any count)")
       ->check(CLI::Range(1, 1024));
@@ -79,6 +79,38 @@ int main(int argc, char** argv) {
                     "Also assemble DIR/animation.mp4 and DIR/animation.gif with ffmpeg (implies frames)");
   run_cmd->add_flag("--closeup-frames", run.closeup_frames,
                     "Also write DIR/frames/closeup_NNNNNN.png, the crack-tip close-up alone (implies frames)");
+  run_cmd->add_option("--snapshots-every", run.snapshots_every_ms,
+                      "Write DIR/snapshots.h5 (H5MD) and snapshots.xdmf every MS of simulated time; 0: none")
+      ->type_name("MS")
+      ->check(CLI::Range(0.0, 1e6));
+  run_cmd->add_option("--checkpoint-every", run.checkpoint_every_ms,
+                      "Write DIR/checkpoint.h5 every MS of simulated time; 0: only when stopped by a signal")
+      ->type_name("MS")
+      ->check(CLI::Range(0.0, 1e6));
+  run_cmd->add_option("--resume", run.resume,
+                      "Continue the run in DIR from DIR/checkpoint.h5 (refused if the scene changed)")
+      ->type_name("DIR");
+
+  RenderOptions ren;
+  CLI::App* ren_cmd = app.add_subcommand("render", "Render a frame of a finished run from its snapshots.h5");
+  ren_cmd->add_option("run", ren.run, "Run directory")->required();
+  ren_cmd->add_option("--time", ren.time_ms, "Simulated time, ms: the snapshot nearest to it")->required()
+      ->check(CLI::Range(0.0, 1e9));
+  ren_cmd->add_option("--out", ren.out, "PNG to write (default RUN/render_<time>ms.png)")->type_name("FILE");
+  ren_cmd
+      ->add_option_function<std::string>(
+          "--frame-size",
+          [&ren](const std::string& text) {
+            int w = 0, h = 0;
+            char x = 0, rest = 0;
+            if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || (x != 'x' && x != 'X') || w < 200 ||
+                w > 8192 || h < 150 || h > 8192)
+              throw CLI::ValidationError("--frame-size", text + ": WxH in pixels, W in [200, 8192], H in [150, 8192]");
+            ren.frame_size = std::array<int, 2>{w, h};
+          },
+          "Frame size in pixels (default: the run's, or 1920x1080)")
+      ->type_name("WxH");
+  ren_cmd->add_flag("--force", ren.force, "Replace an existing PNG");
 
   CalibrateOptions cal;
   CLI::App* cal_cmd = app.add_subcommand("calibrate", "Print the calibrated material constants and stable steps");
@@ -106,7 +138,14 @@ int main(int argc, char** argv) {
     const int rc = app.exit(e);
     return rc == 0 ? kExitOk : kExitBadInput;
   }
-  if (run_cmd->parsed()) return run_command(run);
+  if (run_cmd->parsed()) {
+    if (run.scene.empty() && run.resume.empty()) {
+      std::cerr << "hlpm run: a scene is required (or --resume DIR)\n";
+      return kExitBadInput;
+    }
+    return run_command(run);
+  }
+  if (ren_cmd->parsed()) return render_command(ren);
   if (cal_cmd->parsed()) return calibrate_command(cal);
   if (cmp_cmd->parsed()) return compare_command(cmp);
   return list_command();

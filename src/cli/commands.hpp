@@ -24,6 +24,18 @@ struct RunOptions {
   std::optional<std::array<int, 2>> frame_size;  // --frame-size WxH
   bool video = false;
   bool closeup_frames = false;
+  // HDF5 outputs; unset: the scene's [output] settings.
+  std::optional<double> snapshots_every_ms;   // 0: none
+  std::optional<double> checkpoint_every_ms;  // 0: only on a signal
+  std::string resume;  // --resume DIR: continue the run in DIR from its checkpoint
+};
+
+struct RenderOptions {
+  std::string run;  // run directory with snapshots.h5
+  double time_ms = 0;
+  std::string out;  // the PNG; default RUN/render_<time>ms.png
+  std::optional<std::array<int, 2>> frame_size;
+  bool force = false;
 };
 
 struct CalibrateOptions {
@@ -41,6 +53,7 @@ struct CompareOptions {
 };
 
 int run_command(const RunOptions& options);
+int render_command(const RenderOptions& options);
 int compare_command(const CompareOptions& options);  // 0 within tolerance, 1 out, 2 bad input
 int calibrate_command(const CalibrateOptions& options);
 int virtual_test_command(const CalibrateOptions& options);

@@ -12,7 +12,9 @@
 #include "cli/commands.hpp"
 #include "cli/frame_options.hpp"
 #include "cli/progress.hpp"
+#include "io/checkpoint_file.hpp"
 #include "io/run_directory.hpp"
+#include "io/snapshot_writer.hpp"
 #include "io/load_recorder.hpp"
 #include "io/run_recorder.hpp"
 #include "render/frame_recorder.hpp"
@@ -34,24 +36,6 @@ extern "C" void on_signal(int sig) {
   g_stop.store(true);
 }
 
-// Fans samples out to the recorder and the progress display.
-class Observers final : public RunObserver {
- public:
-  Observers(RunObserver& a, RunObserver& b) : a_(a), b_(b) {}
-  void on_sample(const Sample& s, const Simulation& sim) override {
-    a_.on_sample(s, sim);
-    b_.on_sample(s, sim);
-  }
-  void on_breaks(const std::vector<BreakEvent>& breaks, const Simulation& sim) override {
-    a_.on_breaks(breaks, sim);
-    b_.on_breaks(breaks, sim);
-  }
-
- private:
-  RunObserver& a_;
-  RunObserver& b_;
-};
-
 // Frames written, their share of the run's time, and the video when asked for.
 void report_frames(const render::FrameRecorder& frames, double wall_time_s, const RunOptions& options) {
   if (!options.quiet)
@@ -63,9 +47,96 @@ void report_frames(const render::FrameRecorder& frames, double wall_time_s, cons
   if (!options.quiet || !video.made) std::cerr << "hlpm: " << video.note << "\n";
 }
 
+// The command-line options that shape a run's outputs, kept in its checkpoint so that a
+// resumed run writes what the stopped one would have.
+std::string options_json(const RunOptions& o) {
+  nlohmann::ordered_json j;
+  j["frames_every_ms"] = o.frames_every_ms ? nlohmann::ordered_json(*o.frames_every_ms) : nullptr;
+  j["frame_size"] = o.frame_size ? nlohmann::ordered_json(*o.frame_size) : nullptr;
+  j["video"] = o.video;
+  j["closeup_frames"] = o.closeup_frames;
+  j["snapshots_every_ms"] = o.snapshots_every_ms ? nlohmann::ordered_json(*o.snapshots_every_ms) : nullptr;
+  j["checkpoint_every_ms"] = o.checkpoint_every_ms ? nlohmann::ordered_json(*o.checkpoint_every_ms) : nullptr;
+  return j.dump();
+}
+
+void apply_options_json(const std::string& text, RunOptions& o) {
+  const auto j = nlohmann::json::parse(text);
+  auto number = [&](const char* key) -> std::optional<double> {
+    if (!j.contains(key) || j[key].is_null()) return std::nullopt;
+    return j[key].get<double>();
+  };
+  o.frames_every_ms = number("frames_every_ms");
+  if (j.contains("frame_size") && !j["frame_size"].is_null()) o.frame_size = j["frame_size"].get<std::array<int, 2>>();
+  o.video = j.value("video", false);
+  o.closeup_frames = j.value("closeup_frames", false);
+  o.snapshots_every_ms = number("snapshots_every_ms");
+  o.checkpoint_every_ms = number("checkpoint_every_ms");
+}
+
+// DIR/checkpoint.h5, replaced whole at each checkpoint; the state at a failure goes to
+// DIR/checkpoint_failed.h5 instead, for inspection, and leaves the last good one in place.
+class FileCheckpoints final : public CheckpointSink {
+ public:
+  FileCheckpoints(fs::path dir, CheckpointHeader header) : dir_(std::move(dir)), header_(std::move(header)) {}
+  void write(const Archive& a) override {
+    CheckpointHeader h = header_;
+    h.time = a.get_double("state/time");
+    h.step = a.get_int("state/step");
+    write_checkpoint(dir_ / (a.has("failed") ? "checkpoint_failed.h5" : "checkpoint.h5"), a, h);
+    ++written_;
+  }
+  std::size_t written() const { return written_; }
+
+ private:
+  fs::path dir_;
+  CheckpointHeader header_;
+  std::size_t written_ = 0;
+};
+
+// Fans samples out to several observers, in order, and gathers their checkpoint state.
+class ObserverList final : public RunObserver {
+ public:
+  void add(RunObserver& o) { list_.push_back(&o); }
+  void on_sample(const Sample& s, const Simulation& sim) override {
+    for (RunObserver* o : list_) o->on_sample(s, sim);
+  }
+  void on_breaks(const std::vector<BreakEvent>& breaks, const Simulation& sim) override {
+    for (RunObserver* o : list_) o->on_breaks(breaks, sim);
+  }
+  void save(Archive& a) const override {
+    for (const RunObserver* o : list_) o->save(a);
+  }
+
+ private:
+  std::vector<RunObserver*> list_;
+};
+
 }  // namespace
 
-int run_command(const RunOptions& options) {
+int run_command(const RunOptions& given) {
+  RunOptions options = given;
+  // --resume DIR: the checkpoint says which scene and options the run had.
+  std::optional<Archive> resume;
+  CheckpointHeader resumed;
+  if (!options.resume.empty()) {
+    const fs::path checkpoint = fs::path(options.resume) / "checkpoint.h5";
+    if (!fs::exists(checkpoint)) {
+      std::cerr << "hlpm: " << checkpoint.string() << ": no checkpoint to resume from\n";
+      return kExitBadInput;
+    }
+    try {
+      resume = read_checkpoint(checkpoint, resumed);
+      apply_options_json(resumed.options_json, options);
+    } catch (const std::exception& e) {
+      std::cerr << "hlpm: " << checkpoint.string() << ": " << e.what() << "\n";
+      return kExitBadInput;
+    }
+    if (options.scene.empty())
+      options.scene = fs::exists(resumed.scene_path) ? resumed.scene_path : (fs::path(options.resume) / "scene.toml").string();
+    options.out = options.resume;
+  }
+
   Scene scene;
   Assembly assembly;
   try {
@@ -76,6 +147,13 @@ int run_command(const RunOptions& options) {
     return kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "hlpm: " << options.scene << ": " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  const std::string hash = scene_hash(scene.source_text);
+  if (resume && hash != resumed.scene_hash) {
+    std::cerr << "hlpm: " << options.scene << ": the scene changed since the run in " << options.resume
+              << " started (scene hash " << hash << ", the checkpoint's " << resumed.scene_hash
+              << "); a resumed run must continue the same scene: start a new run instead\n";
     return kExitBadInput;
   }
   if (options.threads > 0) omp_set_num_threads(options.threads);
@@ -89,12 +167,16 @@ int run_command(const RunOptions& options) {
     std::cerr << "hlpm: " << e.what() << "\n";
     return kExitBadInput;
   }
-  try {
-    prepare_run_directory(dir, options.force);
-    write_file_atomically(dir / "scene.toml", scene.source_text);
-  } catch (const std::exception& e) {
-    std::cerr << "hlpm: " << e.what() << "\n";
-    return kExitBadInput;
+  const double snapshots_ms = options.snapshots_every_ms.value_or(scene.snapshots_every_ms);
+  const double checkpoint_ms = options.checkpoint_every_ms.value_or(scene.checkpoint_every_ms);
+  if (!resume) {
+    try {
+      prepare_run_directory(dir, options.force);
+      write_file_atomically(dir / "scene.toml", scene.source_text);
+    } catch (const std::exception& e) {
+      std::cerr << "hlpm: " << e.what() << "\n";
+      return kExitBadInput;
+    }
   }
 
   Simulation& sim = *assembly.simulation;
@@ -108,9 +190,18 @@ int run_command(const RunOptions& options) {
   facts.threads = threads;
   facts.effects = assembly.effect_names;
 
-  if (!options.quiet)
+  if (!options.quiet) {
     std::cerr << "hlpm: " << scene.name << ": " << facts.particles << " particles, " << facts.bonds
               << " bonds, dt = " << facts.dt << " s, " << threads << " thread(s) -> " << dir.string() << "\n";
+    if (resume)
+      std::cerr << "hlpm: resuming at step " << resumed.step << " (t = " << resumed.time * 1e3 << " ms)\n";
+  }
+
+  CheckpointHeader header;
+  header.scene_hash = hash;
+  header.scene_path = resume ? resumed.scene_path : fs::absolute(scene.source_path).string();
+  header.options_json = options_json(options);
+  FileCheckpoints checkpoints(dir, header);
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
@@ -118,27 +209,37 @@ int run_command(const RunOptions& options) {
   RunSummary summary;
   std::unique_ptr<RunRecorder> recorder;
   std::unique_ptr<LoadRecorder> load_recorder;
+  std::unique_ptr<SnapshotWriter> snapshots;
   std::unique_ptr<render::FrameRecorder> frame_recorder;
+  const Archive* from = resume ? &*resume : nullptr;
   const auto start = std::chrono::steady_clock::now();
   try {
-    recorder = std::make_unique<RunRecorder>(dir);
+    recorder = std::make_unique<RunRecorder>(dir, from);
     Progress progress(assembly.control.end_time, facts.particles, options.quiet);
-    Observers observers(*recorder, progress);
+    ObserverList observers;
+    observers.add(*recorder);
+    observers.add(progress);
     // load_displacement.csv only for a scene with a displacement-controlled load (SPEC 4).
-    std::optional<Observers> with_load;
     if (assembly.load) {
       load_recorder = std::make_unique<LoadRecorder>(dir, sim, *assembly.load, assembly.material_names,
-                                                     assembly.material_brittle);
-      with_load.emplace(observers, *load_recorder);
+                                                     assembly.material_brittle, from);
+      observers.add(*load_recorder);
     }
-    RunObserver& base = with_load ? static_cast<RunObserver&>(*with_load) : observers;
+    if (snapshots_ms > 0) {
+      snapshots = std::make_unique<SnapshotWriter>(dir, sim, snapshots_ms * 1e-3, scene.name, from);
+      observers.add(*snapshots);
+    }
     // The renderer module and its GL context exist only when frames are asked for.
-    std::optional<Observers> with_frames;
     if (frames) {
-      frame_recorder = std::make_unique<render::FrameRecorder>(*frames, sim);
-      with_frames.emplace(base, *frame_recorder);
+      frame_recorder = std::make_unique<render::FrameRecorder>(*frames, sim, from);
+      observers.add(*frame_recorder);
     }
-    summary = run(sim, *assembly.tracker, assembly.control, with_frames ? static_cast<RunObserver&>(*with_frames) : base, &g_stop);
+    RunExtras extras;
+    extras.stop_requested = &g_stop;
+    extras.checkpoints = &checkpoints;
+    extras.checkpoint_interval = checkpoint_ms * 1e-3;
+    extras.resume = from;
+    summary = run(sim, *assembly.tracker, assembly.control, observers, extras);
     if (frame_recorder) frame_recorder->finish(sim);
     if (!summary.failure.empty()) {
       facts.status = "failed";
@@ -148,12 +249,18 @@ int run_command(const RunOptions& options) {
     } else if (g_stop.load()) {
       facts.status = "interrupted";
       rc = g_signal == SIGTERM ? kExitTerminated : kExitInterrupted;
+      if (!options.quiet)
+        std::cerr << "\nhlpm: stopped; continue with: hlpm run --resume " << dir.string() << "\n";
     } else {
       facts.status = "completed";
     }
     progress.finish();
     recorder->close();
     if (load_recorder) load_recorder->close();
+    if (snapshots) snapshots->close();
+  } catch (const Archive::Mismatch& e) {
+    std::cerr << "\nhlpm: " << options.resume << ": " << e.what() << "\n";
+    return kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "\nhlpm: " << e.what() << "\n";
     facts.status = "failed";
@@ -162,6 +269,11 @@ int run_command(const RunOptions& options) {
   }
   facts.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (frame_recorder) report_frames(*frame_recorder, facts.wall_time_s, options);
+  if (snapshots && !options.quiet)
+    std::fprintf(stderr, "hlpm: %zu snapshots in %.3f s (%.2f%% of the run's wall time), %.1f MB -> %s\n",
+                 snapshots->snapshots(), snapshots->seconds(),
+                 facts.wall_time_s > 0 ? 100.0 * snapshots->seconds() / facts.wall_time_s : 0.0,
+                 static_cast<double>(snapshots->file_bytes()) / 1e6, (dir / "snapshots.h5").string().c_str());
   facts.peak_rss_mb = peak_rss_mb();
   try {
     const Sample* last = recorder && recorder->has_sample() ? &recorder->last() : nullptr;

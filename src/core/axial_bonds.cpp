@@ -335,4 +335,55 @@ double AxialBonds::max_frequency_squared() const {
   return 6.0 * k / min_mass_;
 }
 
+void AxialBonds::save(Archive& a, const std::string& prefix) const {
+  for (int d = 0; d < kDirections; ++d) {
+    a.put(prefix + "alive_" + std::to_string(d), alive_[d]);
+    a.put(prefix + "status_" + std::to_string(d), status_[d]);
+  }
+  a.put(prefix + "max_compression", max_compression_);
+  a.put_int(prefix + "over_compressed", over_compressed_ ? 1 : 0);
+  a.put(prefix + "sampled_min_ratio", sampled_min_ratio_);
+}
+
+void AxialBonds::restore(const Archive& a, const std::string& prefix) {
+  for (int d = 0; d < kDirections; ++d) {
+    a.get(prefix + "alive_" + std::to_string(d), alive_[d]);
+    a.get(prefix + "status_" + std::to_string(d), status_[d]);
+  }
+  max_compression_ = a.get_double(prefix + "max_compression");
+  over_compressed_ = a.get_int(prefix + "over_compressed") != 0;
+  sampled_min_ratio_ = a.get_double(prefix + "sampled_min_ratio");
+}
+
+std::string AxialBonds::describe_particle(const State& s, std::size_t k) const {
+  static const char* const kNames[kDirections] = {"E", "NE", "NW"};
+  const int nx = lattice_.nx;
+  const int i = static_cast<int>(k % static_cast<std::size_t>(nx));
+  const int j = static_cast<int>(k / static_cast<std::size_t>(nx));
+  std::ostringstream out;
+  // The bonds k owns and those its neighbours own towards it.
+  for (int dj = -1; dj <= 1; ++dj)
+    for (int di = -1; di <= 1; ++di) {
+      const int oi = i + di, oj = j + dj;
+      if (oi < 0 || oj < 0 || oi >= nx || oj >= lattice_.ny) continue;
+      const std::size_t owner = lattice_.index(oi, oj);
+      for (int d = 0; d < kDirections; ++d) {
+        const auto p = lattice_.partner(static_cast<BondDirection>(d), oi, oj);
+        const bool mine = owner == k;
+        if (!mine && !(p[0] == i && p[1] == j)) continue;
+        if (p[0] < 0 || p[1] < 0 || p[0] >= nx || p[1] >= lattice_.ny) continue;
+        if (owner < base_ || owner - base_ >= status_[d].size() || status_[d][owner - base_] == 0) continue;
+        const std::size_t other = mine ? lattice_.index(p[0], p[1]) : owner;
+        const double r = std::hypot(s.x[other] - s.x[k], s.y[other] - s.y[k]);
+        if (out.tellp() > 0) out << ", ";
+        out << kNames[d] << (mine ? " to " : " from ") << other << ": ";
+        if (status_[d][owner - base_] == 2)
+          out << "broken";
+        else
+          out << "r/r0 = " << r / law_.rest_length();
+      }
+    }
+  return out.str();
+}
+
 }  // namespace hlpm

@@ -45,6 +45,9 @@ class AxialBonds final : public Effect {
   void set_compression_allowance(double c) override { max_compression_ = c; }
   double min_length_ratio(const State& s) const override;
   double sampled_min_length_ratio() const override { return sampled_min_ratio_; }
+  void save(Archive& a, const std::string& prefix) const override;
+  std::string describe_particle(const State& s, std::size_t k) const override;
+  void restore(const Archive& a, const std::string& prefix) override;
 
   const AxialLaw& law() const { return law_; }
   std::size_t bond_count() const { return bond_count_; }

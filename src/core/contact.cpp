@@ -175,4 +175,28 @@ double Contact::max_frequency_squared() const {
   return 6.0 * max_stiffness_ / min_mass_;
 }
 
+// The neighbour lists are saved as built: rebuilt at another state they could list the pairs
+// in another order, and the sum of the forces would differ in the last bits.
+void Contact::save(Archive& a, const std::string& prefix) const {
+  for (int d = 0; d < kDirections; ++d) a.put(prefix + "bonded_" + std::to_string(d), bonded_[d]);
+  a.put(prefix + "begin", begin_);
+  a.put(prefix + "neighbours", neighbours_);
+  a.put(prefix + "bond_slot", bond_slot_);
+  a.put(prefix + "x_built", x_built_);
+  a.put(prefix + "y_built", y_built_);
+  a.put_int(prefix + "rebuilds", static_cast<std::int64_t>(rebuilds_));
+  a.put_int(prefix + "built", built_ ? 1 : 0);
+}
+
+void Contact::restore(const Archive& a, const std::string& prefix) {
+  for (int d = 0; d < kDirections; ++d) a.get(prefix + "bonded_" + std::to_string(d), bonded_[d]);
+  a.get(prefix + "begin", begin_, true);
+  a.get(prefix + "neighbours", neighbours_, true);
+  a.get(prefix + "bond_slot", bond_slot_, true);
+  a.get(prefix + "x_built", x_built_, true);
+  a.get(prefix + "y_built", y_built_, true);
+  rebuilds_ = static_cast<std::size_t>(a.get_int(prefix + "rebuilds"));
+  built_ = a.get_int(prefix + "built") != 0;
+}
+
 }  // namespace hlpm

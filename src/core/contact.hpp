@@ -27,6 +27,8 @@ class Contact final : public Effect {
   void add_forces(ForceContext& ctx) override;
   double potential_energy(const State& s) const override;
   double max_frequency_squared() const override;
+  void save(Archive& a, const std::string& prefix) const override;
+  void restore(const Archive& a, const std::string& prefix) override;
 
   std::size_t rebuilds() const { return rebuilds_; }
   std::size_t candidate_pairs() const { return neighbours_.size() / 2; }

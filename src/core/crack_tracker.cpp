@@ -153,4 +153,34 @@ CrackReading CrackTracker::read() const {
   return out;
 }
 
+void CrackTracker::save(Archive& a) const {
+  a.put("tracker/particle_node", particle_node_);
+  std::vector<double> points;
+  points.reserve(2 * points_.size());
+  for (const Point& p : points_) {
+    points.push_back(p.along);
+    points.push_back(p.across);
+  }
+  a.put("tracker/points", points);
+  a.put("tracker/parent", parent_);
+  std::vector<std::int64_t> bonds(bonds_.begin(), bonds_.end());
+  a.put("tracker/bonds", bonds);
+  a.put_int("tracker/main_node", main_node_);
+  a.put_int("tracker/broken", static_cast<std::int64_t>(broken_));
+}
+
+void CrackTracker::restore(const Archive& a) {
+  a.get("tracker/particle_node", particle_node_);
+  std::vector<double> points;
+  a.get("tracker/points", points, true);
+  points_.resize(points.size() / 2);
+  for (std::size_t i = 0; i < points_.size(); ++i) points_[i] = {points[2 * i], points[2 * i + 1]};
+  a.get("tracker/parent", parent_, true);
+  std::vector<std::int64_t> bonds;
+  a.get("tracker/bonds", bonds, true);
+  bonds_.assign(bonds.begin(), bonds.end());
+  main_node_ = static_cast<std::int32_t>(a.get_int("tracker/main_node"));
+  broken_ = static_cast<std::size_t>(a.get_int("tracker/broken"));
+}
+
 }  // namespace hlpm

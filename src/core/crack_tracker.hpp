@@ -41,6 +41,9 @@ class CrackTracker {
   // Distance from the mouth to the far edge of the body along the direction, cm.
   double far_edge() const { return far_edge_; }
 
+  void save(Archive& a) const;
+  void restore(const Archive& a);
+
  private:
   struct Point {
     double along, across;

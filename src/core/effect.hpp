@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "core/archive.hpp"
 #include "core/lattice.hpp"
 #include "core/state.hpp"
 
@@ -45,6 +46,13 @@ class Effect {
   virtual double min_length_ratio(const State&) const { return 1.0; }
   // The same, as found by the last potential_energy() (a sample), without another scan.
   virtual double sampled_min_length_ratio() const { return 1.0; }
+  // What this effect carries from one step to the next (broken bonds, neighbour lists, the
+  // compression allowance), under names that begin with prefix. An effect whose forces depend
+  // only on the state needs neither.
+  virtual void save(Archive&, const std::string& /*prefix*/) const {}
+  // This effect's bonds at particle k, for a failure report ("" when it has none there).
+  virtual std::string describe_particle(const State&, std::size_t /*k*/) const { return {}; }
+  virtual void restore(const Archive&, const std::string& /*prefix*/) {}
 };
 
 }  // namespace hlpm

@@ -47,6 +47,47 @@ class CrackHistory {
     }
   }
 
+  void save(Archive& a) const {
+    const RunSummary& r = summary;
+    put_optional(a, "loop/crack_initiation_time", r.crack_initiation_time);
+    put_optional(a, "loop/first_break_time", r.first_break_time);
+    put_optional(a, "loop/cut_through_time", r.cut_through_time);
+    put_optional(a, "loop/grip_force_drop_time", r.grip_force_drop_time);
+    put_optional(a, "loop/mean_crack_speed", r.mean_crack_speed);
+    a.put("loop/summary", std::vector<double>{r.max_crack_speed, r.roughness, r.peak_grip_force,
+                                              r.max_abs_balance_error, r.min_bond_length_ratio, r.end_time});
+    a.put_int("loop/microcracks_max", r.microcracks_max);
+    a.put("loop/times", times_);
+    a.put("loop/lengths", lengths_);
+    a.put_int("loop/initiated", initiated_ ? 1 : 0);
+    a.put("loop/initiation", std::vector<double>{initiation_length_, initiation_time_});
+  }
+
+  void restore(const Archive& a) {
+    RunSummary& r = summary;
+    r.crack_initiation_time = get_optional(a, "loop/crack_initiation_time");
+    r.first_break_time = get_optional(a, "loop/first_break_time");
+    r.cut_through_time = get_optional(a, "loop/cut_through_time");
+    r.grip_force_drop_time = get_optional(a, "loop/grip_force_drop_time");
+    r.mean_crack_speed = get_optional(a, "loop/mean_crack_speed");
+    std::vector<double> v(6);
+    a.get("loop/summary", v);
+    r.max_crack_speed = v[0];
+    r.roughness = v[1];
+    r.peak_grip_force = v[2];
+    r.max_abs_balance_error = v[3];
+    r.min_bond_length_ratio = v[4];
+    r.end_time = v[5];
+    r.microcracks_max = static_cast<int>(a.get_int("loop/microcracks_max"));
+    a.get("loop/times", times_, true);
+    a.get("loop/lengths", lengths_, true);
+    initiated_ = a.get_int("loop/initiated") != 0;
+    std::vector<double> init(2);
+    a.get("loop/initiation", init);
+    initiation_length_ = init[0];
+    initiation_time_ = init[1];
+  }
+
   RunSummary summary;
 
  private:
@@ -72,11 +113,50 @@ double grip_force(const Simulation& sim) {
 
 RunSummary run(Simulation& sim, CrackTracker& tracker, const RunControl& control, RunObserver& observer,
                const std::atomic<bool>* stop_requested) {
+  RunExtras extras;
+  extras.stop_requested = stop_requested;
+  return run(sim, tracker, control, observer, extras);
+}
+
+RunSummary run(Simulation& sim, CrackTracker& tracker, const RunControl& control, RunObserver& observer,
+               const RunExtras& extras) {
   CrackHistory history(control, sim.body().lattice.spacing, tracker.far_edge());
   double end_time = control.end_time;
   double next_sample = sim.state().time;
   bool stop_scheduled = false;
   std::size_t main_bonds_before = 0;
+  const bool checkpointing = extras.checkpoints != nullptr;
+  const bool periodic = checkpointing && extras.checkpoint_interval > 0;
+  double next_checkpoint = sim.state().time + extras.checkpoint_interval;
+
+  if (extras.resume) {
+    const Archive& a = *extras.resume;
+    sim.restore(a);
+    tracker.restore(a);
+    history.restore(a);
+    end_time = a.get_double("loop/end_time");
+    next_sample = a.get_double("loop/next_sample");
+    stop_scheduled = a.get_int("loop/stop_scheduled") != 0;
+    main_bonds_before = static_cast<std::size_t>(a.get_int("loop/main_bonds_before"));
+    next_checkpoint = a.get_double("loop/next_checkpoint");
+  }
+
+  // The whole run between two steps; the periodic schedule is saved as it stands after this
+  // checkpoint, so a run resumed from it takes its next checkpoints where this one would.
+  auto checkpoint = [&](bool failed) {
+    Archive a;
+    if (failed) a.put_int("failed", 1);
+    sim.save(a);
+    tracker.save(a);
+    history.save(a);
+    a.put("loop/end_time", end_time);
+    a.put("loop/next_sample", next_sample);
+    a.put_int("loop/stop_scheduled", stop_scheduled ? 1 : 0);
+    a.put_int("loop/main_bonds_before", static_cast<std::int64_t>(main_bonds_before));
+    a.put("loop/next_checkpoint", next_checkpoint);
+    observer.save(a);
+    extras.checkpoints->write(a);
+  };
 
   // One step, and a sample when one is due (at the first step at or past each multiple of the
   // interval, and at the last step); false when the run is over. Times are compared with a
@@ -84,8 +164,15 @@ RunSummary run(Simulation& sim, CrackTracker& tracker, const RunControl& control
   auto advance = [&]() {
     const double t = sim.state().time;
     const double margin = 1e-3 * sim.time_step();
-    const bool interrupted = stop_requested && stop_requested->load(std::memory_order_relaxed);
+    const bool interrupted = extras.stop_requested && extras.stop_requested->load(std::memory_order_relaxed);
     const bool last = t >= end_time - margin || interrupted;
+    if (periodic && !last && t >= next_checkpoint - margin) {
+      while (next_checkpoint <= t + margin) next_checkpoint += extras.checkpoint_interval;
+      checkpoint(false);
+    }
+    // Interrupted: the checkpoint holds the run as it stood, before the extra final sample
+    // below, so a resumed run goes on exactly as one never stopped.
+    if (checkpointing && interrupted) checkpoint(false);
     const bool measure = t >= next_sample - margin || last;
     const std::int64_t k = sim.state().step;
     sim.step(measure);
@@ -126,6 +213,15 @@ RunSummary run(Simulation& sim, CrackTracker& tracker, const RunControl& control
     }
   } catch (const SimulationFailure& e) {
     history.summary.failure = e.what();
+    // The state the failure left, for inspection; the sink keeps it apart from the last good
+    // checkpoint, which is the one to resume from.
+    if (checkpointing) {
+      try {
+        checkpoint(true);
+      } catch (const std::exception& write_error) {
+        history.summary.failure += std::string("; the failed state was not saved: ") + write_error.what();
+      }
+    }
   }
   history.summary.steps = sim.state().step;
   history.summary.step_changes = sim.step_changes();

@@ -56,6 +56,28 @@ class RunObserver {
   virtual void on_sample(const Sample& sample, const Simulation& sim) = 0;
   // The bonds broken by each step that broke any, in slot order (sim is after the step).
   virtual void on_breaks(const std::vector<BreakEvent>&, const Simulation&) {}
+  // What a resumed run needs to continue this observer's outputs (how much of each file
+  // belongs to the run so far, counters). An observer restores it when it is built.
+  virtual void save(Archive&) const {}
+};
+
+// Receives the run's checkpoints; the run loop decides when, the sink stores them.
+class CheckpointSink {
+ public:
+  virtual ~CheckpointSink() = default;
+  virtual void write(const Archive& archive) = 0;
+};
+
+struct RunExtras {
+  const std::atomic<bool>* stop_requested = nullptr;
+  // A checkpoint every interval of simulated time (0: none) and one when a stop is requested,
+  // both taken between two steps; and one of the state a SimulationFailure left, marked by
+  // an entry "failed".
+  CheckpointSink* checkpoints = nullptr;
+  double checkpoint_interval = 0;  // s
+  // Continue the run that wrote this archive: the simulation, tracker and loop are restored
+  // from it (observers restore themselves when they are built).
+  const Archive* resume = nullptr;
 };
 
 // Drives a simulation to its end, sampling at the scene's interval. A stop request (a
@@ -63,5 +85,9 @@ class RunObserver {
 // ends it too: the summary so far comes back with the failure's message.
 RunSummary run(Simulation& sim, CrackTracker& tracker, const RunControl& control, RunObserver& observer,
                const std::atomic<bool>* stop_requested = nullptr);
+// The same, with checkpoints and resumption. Throws Archive::Mismatch when the archive to
+// resume from does not fit the simulation.
+RunSummary run(Simulation& sim, CrackTracker& tracker, const RunControl& control, RunObserver& observer,
+               const RunExtras& extras);
 
 }  // namespace hlpm

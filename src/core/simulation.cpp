@@ -120,6 +120,11 @@ void Simulation::step(bool measure) {
   const double* __restrict imy = s.inv_mass_y.data();
   const double dt = dt_;
   const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(n);
+  // The guard against a runaway state, every step: a velocity that is not finite or that
+  // carries a particle more than half a spacing in one step (the leapfrog has gone unstable
+  // long before) is counted in the same pass, which streams the arrays anyway.
+  const double vmax = 0.5 * body_.lattice.spacing / dt;
+  std::int64_t runaway = 0;
   if (measure) {
     // Kinetic energy at the integer time as 1/2 m v(k-1/2) . v(k+1/2): with the leapfrog this
     // makes the energy of a linear lattice an exact invariant, where the mean of the two
@@ -137,21 +142,24 @@ void Simulation::step(bool measure) {
     energy_.released = released_;
     energy_.dissipated = dissipated_;
     if (s.step == 0) energy_.initial = energy_.kinetic + energy_.potential;
-#pragma omp parallel for simd schedule(static) if (parallel_worthwhile(n))
+#pragma omp parallel for simd schedule(static) reduction(+ : runaway) if (parallel_worthwhile(n))
     for (std::ptrdiff_t k = 0; k < count; ++k) {
       x[k] += dt * vx[k];
       y[k] += dt * vy[k];
+      runaway += static_cast<std::int64_t>(!(std::abs(vx[k]) <= vmax) | !(std::abs(vy[k]) <= vmax));
     }
   } else {
     // simd: the outlined parallel body loses the restrict qualifiers the vectoriser needs.
-#pragma omp parallel for simd schedule(static) if (parallel_worthwhile(n))
+#pragma omp parallel for simd schedule(static) reduction(+ : runaway) if (parallel_worthwhile(n))
     for (std::ptrdiff_t k = 0; k < count; ++k) {
       vx[k] += h * fx[k] * imx[k];
       vy[k] += h * fy[k] * imy[k];
       x[k] += dt * vx[k];
       y[k] += dt * vy[k];
+      runaway += static_cast<std::int64_t>(!(std::abs(vx[k]) <= vmax) | !(std::abs(vy[k]) <= vmax));
     }
   }
+  if (runaway > 0) report_runaway(vmax);
   dissipated_ += dissipated;
   s.time += dt_;
   previous_dt_ = dt_;
@@ -194,6 +202,45 @@ void Simulation::guard_compression() {
   throw SimulationFailure(msg.str());
 }
 
+void Simulation::report_runaway(double vmax) const {
+  const State& s = state_;
+  std::size_t k = 0;
+  while (k < s.size() && std::abs(s.vx[k]) <= vmax && std::abs(s.vy[k]) <= vmax) ++k;
+  if (k == s.size()) throw SimulationFailure("step " + std::to_string(s.step) + ": runaway state");
+  const int i = static_cast<int>(k % static_cast<std::size_t>(body_.lattice.nx));
+  const int j = static_cast<int>(k / static_cast<std::size_t>(body_.lattice.nx));
+  const bool finite = std::isfinite(s.vx[k]) && std::isfinite(s.vy[k]) && std::isfinite(s.fx[k]) &&
+                      std::isfinite(s.fy[k]) && std::isfinite(s.x[k]) && std::isfinite(s.y[k]);
+  std::ostringstream msg;
+  msg << "step " << s.step << " (t = " << s.time * 1e3 << " ms): particle " << k << " (column " << i << ", row " << j
+      << ") ";
+  if (finite)
+    msg << "moves at v = (" << s.vx[k] << ", " << s.vy[k] << ") cm/s, more than half a spacing in one step ("
+        << vmax << " cm/s)";
+  else
+    msg << "has a non-finite position, velocity or force";
+  std::string bonds;
+  for (const auto& e : effects_) {
+    const std::string d = e->describe_particle(s, k);
+    if (d.empty()) continue;
+    if (!bonds.empty()) bonds += "; ";
+    bonds += e->name() + ": " + d;
+  }
+  if (!bonds.empty()) msg << "; its bonds: " << bonds;
+  double ratio = 1.0;
+  for (const auto& e : effects_) ratio = std::min(ratio, e->min_length_ratio(s));
+  msg << "; likely cause: ";
+  if (s.inv_mass_x[k] == 0 && s.inv_mass_y[k] == 0 && s.mass[k] > 0)
+    msg << "its prescribed velocity is too fast for the time step";
+  else if (ratio < 1.0 - compression_)
+    msg << "compression past the allowed range (shortest bond r/r0 = " << ratio << ", the step holds down to "
+        << 1.0 - compression_ << ")";
+  else
+    msg << "the time step is too large for the stiffness reached (time.step_fraction = " << options_.step_fraction
+        << ")";
+  throw SimulationFailure(msg.str());
+}
+
 void Simulation::check_finite() const {
   for (std::size_t k = 0; k < state_.size(); ++k) {
     if (std::isfinite(state_.x[k]) && std::isfinite(state_.y[k]) && std::isfinite(state_.vx[k]) &&
@@ -207,6 +254,68 @@ void Simulation::check_finite() const {
         << "for the stiffness reached";
     throw SimulationFailure(msg.str());
   }
+}
+
+namespace {
+std::string effect_prefix(std::size_t i, const Effect& e) { return "effects/" + std::to_string(i) + "_" + e.name() + "/"; }
+}  // namespace
+
+void Simulation::save(Archive& a) const {
+  a.put("state/x", state_.x);
+  a.put("state/y", state_.y);
+  a.put("state/vx", state_.vx);
+  a.put("state/vy", state_.vy);
+  a.put("state/fx", state_.fx);
+  a.put("state/fy", state_.fy);
+  a.put("state/mass", state_.mass);
+  a.put("state/inv_mass_x", state_.inv_mass_x);
+  a.put("state/inv_mass_y", state_.inv_mass_y);
+  a.put("state/time", state_.time);
+  a.put_int("state/step", state_.step);
+  a.put("simulation/dt", dt_);
+  a.put("simulation/previous_dt", previous_dt_);
+  a.put("simulation/compression", compression_);
+  a.put_int("simulation/step_changes", step_changes_);
+  a.put("simulation/broken_per_particle", broken_per_particle_);
+  a.put_int("simulation/broken_bonds", static_cast<std::int64_t>(broken_bonds_));
+  a.put("simulation/max_fracture_density", max_fracture_density_);
+  a.put("simulation/energy", std::vector<double>{energy_.time, energy_.kinetic, energy_.potential,
+                                                 energy_.external_work, energy_.released, energy_.dissipated,
+                                                 energy_.initial});
+  a.put("simulation/external_work", external_work_);
+  a.put("simulation/last_power", last_power_);
+  a.put("simulation/released", released_);
+  a.put("simulation/dissipated", dissipated_);
+  for (std::size_t i = 0; i < effects_.size(); ++i) effects_[i]->save(a, effect_prefix(i, *effects_[i]));
+}
+
+void Simulation::restore(const Archive& a) {
+  a.get("state/x", state_.x);
+  a.get("state/y", state_.y);
+  a.get("state/vx", state_.vx);
+  a.get("state/vy", state_.vy);
+  a.get("state/fx", state_.fx);
+  a.get("state/fy", state_.fy);
+  a.get("state/mass", state_.mass);
+  a.get("state/inv_mass_x", state_.inv_mass_x);
+  a.get("state/inv_mass_y", state_.inv_mass_y);
+  state_.time = a.get_double("state/time");
+  state_.step = a.get_int("state/step");
+  dt_ = a.get_double("simulation/dt");
+  previous_dt_ = a.get_double("simulation/previous_dt");
+  compression_ = a.get_double("simulation/compression");
+  step_changes_ = static_cast<int>(a.get_int("simulation/step_changes"));
+  a.get("simulation/broken_per_particle", broken_per_particle_);
+  broken_bonds_ = static_cast<std::size_t>(a.get_int("simulation/broken_bonds"));
+  max_fracture_density_ = a.get_double("simulation/max_fracture_density");
+  std::vector<double> e(7);
+  a.get("simulation/energy", e);
+  energy_ = EnergyReading{e[0], e[1], e[2], e[3], e[4], e[5], e[6]};
+  external_work_ = a.get_double("simulation/external_work");
+  last_power_ = a.get_double("simulation/last_power");
+  released_ = a.get_double("simulation/released");
+  dissipated_ = a.get_double("simulation/dissipated");
+  for (std::size_t i = 0; i < effects_.size(); ++i) effects_[i]->restore(a, effect_prefix(i, *effects_[i]));
 }
 
 }  // namespace hlpm

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/archive.hpp"
 #include "core/body.hpp"
 #include "core/effect.hpp"
 #include "core/prescribed_motion.hpp"
@@ -76,9 +77,17 @@ class Simulation {
   // Throws SimulationFailure if any coordinate or velocity is non-finite.
   void check_finite() const;
 
+  // Everything a later step depends on: the state, the step and its history, the energy
+  // bookkeeping and each effect's own state. A simulation assembled from the same scene and
+  // restored continues bitwise as the saved one would have.
+  void save(Archive& a) const;
+  // Throws Archive::Mismatch when the archive is of another body.
+  void restore(const Archive& a);
+
  private:
   void initialise_state();
   void guard_compression();
+  [[noreturn]] void report_runaway(double vmax) const;
   void apply_breaks();
   double kinetic_energy() const;
   double potential_energy() const;

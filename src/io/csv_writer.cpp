@@ -28,6 +28,21 @@ CsvWriter::CsvWriter(const std::filesystem::path& path, const std::vector<std::s
   write(header);
 }
 
+CsvWriter::CsvWriter(const std::filesystem::path& path, const std::vector<std::string>& columns,
+                     std::uintmax_t resume_at)
+    : path_(path), columns_(columns.size()), bytes_(resume_at) {
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec) throw std::runtime_error(path.string() + ": cannot resume: " + ec.message());
+  if (size < resume_at)
+    throw std::runtime_error(path.string() + ": cannot resume: " + std::to_string(size) +
+                             " bytes, fewer than the checkpoint's " + std::to_string(resume_at));
+  std::filesystem::resize_file(path, resume_at, ec);
+  if (ec) throw std::runtime_error(path.string() + ": cannot resume: " + ec.message());
+  file_ = std::fopen(path.c_str(), "ab");
+  if (!file_) throw std::runtime_error(path.string() + ": cannot open: " + std::strerror(errno));
+}
+
 CsvWriter::~CsvWriter() {
   if (file_) std::fclose(file_);
 }
@@ -36,6 +51,7 @@ void CsvWriter::write(const std::string& line) {
   if (!file_) throw std::runtime_error(path_.string() + ": already closed");
   if (std::fwrite(line.data(), 1, line.size(), file_) != line.size() || std::fflush(file_) != 0)
     throw std::runtime_error(path_.string() + ": write failed: " + std::strerror(errno));
+  bytes_ += line.size();
 }
 
 void CsvWriter::row(const std::vector<double>& values) {

@@ -12,6 +12,9 @@ namespace hlpm {
 class CsvWriter {
  public:
   CsvWriter(const std::filesystem::path& path, const std::vector<std::string>& columns);
+  // Continues a file a stopped run wrote: cut back to its first resume_at bytes (the rows the
+  // checkpoint covers) and appended to.
+  CsvWriter(const std::filesystem::path& path, const std::vector<std::string>& columns, std::uintmax_t resume_at);
   ~CsvWriter();
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
@@ -19,12 +22,14 @@ class CsvWriter {
   void row(const std::vector<double>& values);
   void close();
   const std::filesystem::path& path() const { return path_; }
+  std::uintmax_t bytes() const { return bytes_; }  // written so far, all flushed
 
  private:
   void write(const std::string& line);
   std::filesystem::path path_;
   std::FILE* file_ = nullptr;
   std::size_t columns_ = 0;
+  std::uintmax_t bytes_ = 0;
 };
 
 // Shortest text that reads back as the same double; "nan" for NaN.

@@ -11,9 +11,17 @@ std::vector<std::string> load_displacement_columns(const std::vector<std::string
   return c;
 }
 
+namespace {
+CsvWriter open_csv(const std::filesystem::path& path, const std::vector<std::string>& columns, const Archive* resume) {
+  if (!resume) return CsvWriter(path, columns);
+  return CsvWriter(path, columns, static_cast<std::uintmax_t>(resume->get_int("load/csv_bytes")));
+}
+}  // namespace
+
 LoadRecorder::LoadRecorder(const std::filesystem::path& dir, const Simulation& sim, const LoadSetup& load,
-                           std::vector<std::string> material_names, std::vector<bool> material_brittle)
-    : csv_(dir / "load_displacement.csv", load_displacement_columns(material_names)),
+                           std::vector<std::string> material_names, std::vector<bool> material_brittle,
+                           const Archive* resume)
+    : csv_(open_csv(dir / "load_displacement.csv", load_displacement_columns(material_names), resume)),
       load_(load),
       names_(std::move(material_names)),
       brittle_(std::move(material_brittle)) {
@@ -25,6 +33,40 @@ LoadRecorder::LoadRecorder(const std::filesystem::path& dir, const Simulation& s
   bottom_y0_ = s.y[load_.bottom_particle];
   broken_.assign(names_.size(), 0);
   particle_node_.assign(s.size(), -1);
+  if (!resume) return;
+  const Archive& a = *resume;
+  std::vector<std::int64_t> broken(broken_.size());
+  a.get("load/broken", broken);
+  broken_.assign(broken.begin(), broken.end());
+  interface_broken_ = static_cast<std::size_t>(a.get_int("load/interface_broken"));
+  a.get("load/particle_node", particle_node_);
+  a.get("load/parent", parent_, true);
+  a.get("load/brittle_origin", brittle_origin_, true);
+  a.get("load/layer_bond", layer_bond_, true);
+  entered_ = a.get_int("load/entered") != 0;
+  has_sample_ = a.get_int("load/has_sample") != 0;
+  std::vector<double> v(7);
+  a.get("load/values", v);
+  peak_load_ = v[0];
+  peak_displacement_ = v[1];
+  work_ = v[2];
+  sampled_area_ = v[3];
+  last_load_ = v[4];
+  last_displacement_ = v[5];
+}
+
+void LoadRecorder::save(Archive& a) const {
+  a.put_int("load/csv_bytes", static_cast<std::int64_t>(csv_.bytes()));
+  a.put("load/broken", std::vector<std::int64_t>(broken_.begin(), broken_.end()));
+  a.put_int("load/interface_broken", static_cast<std::int64_t>(interface_broken_));
+  a.put("load/particle_node", particle_node_);
+  a.put("load/parent", parent_);
+  a.put("load/brittle_origin", brittle_origin_);
+  a.put("load/layer_bond", layer_bond_);
+  a.put_int("load/entered", entered_ ? 1 : 0);
+  a.put_int("load/has_sample", has_sample_ ? 1 : 0);
+  a.put("load/values", std::vector<double>{peak_load_, peak_displacement_, work_, sampled_area_, last_load_,
+                                           last_displacement_, 0.0});
 }
 
 int LoadRecorder::find(int a) {

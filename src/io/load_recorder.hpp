@@ -23,8 +23,10 @@ std::vector<std::string> load_displacement_columns(const std::vector<std::string
 class LoadRecorder final : public RunObserver {
  public:
   LoadRecorder(const std::filesystem::path& dir, const Simulation& sim, const LoadSetup& load,
-               std::vector<std::string> material_names, std::vector<bool> material_brittle);
+               std::vector<std::string> material_names, std::vector<bool> material_brittle,
+               const Archive* resume = nullptr);
   void on_sample(const Sample& s, const Simulation& sim) override;
+  void save(Archive& a) const override;
   void on_breaks(const std::vector<BreakEvent>& breaks, const Simulation& sim) override;
   void close() { csv_.close(); }
 

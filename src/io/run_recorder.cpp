@@ -21,8 +21,25 @@ const std::vector<std::string>& energy_columns() {
   return c;
 }
 
-RunRecorder::RunRecorder(const std::filesystem::path& dir)
-    : crack_(dir / "crack_tip.csv", crack_tip_columns()), energy_(dir / "energy.csv", energy_columns()) {}
+namespace {
+CsvWriter open_csv(const std::filesystem::path& path, const std::vector<std::string>& columns, const Archive* resume,
+                   const std::string& key) {
+  if (!resume) return CsvWriter(path, columns);
+  return CsvWriter(path, columns, static_cast<std::uintmax_t>(resume->get_int(key)));
+}
+}  // namespace
+
+RunRecorder::RunRecorder(const std::filesystem::path& dir, const Archive* resume)
+    : crack_(open_csv(dir / "crack_tip.csv", crack_tip_columns(), resume, "recorder/crack_tip_bytes")),
+      energy_(open_csv(dir / "energy.csv", energy_columns(), resume, "recorder/energy_bytes")) {
+  if (resume) samples_ = static_cast<std::size_t>(resume->get_int("recorder/samples"));
+}
+
+void RunRecorder::save(Archive& a) const {
+  a.put_int("recorder/crack_tip_bytes", static_cast<std::int64_t>(crack_.bytes()));
+  a.put_int("recorder/energy_bytes", static_cast<std::int64_t>(energy_.bytes()));
+  a.put_int("recorder/samples", static_cast<std::int64_t>(samples_));
+}
 
 void RunRecorder::on_sample(const Sample& s, const Simulation&) {
   const double ms = s.time / units::s_per_ms;

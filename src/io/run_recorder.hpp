@@ -18,8 +18,10 @@ const std::vector<std::string>& energy_columns();
 // Writes crack_tip.csv and energy.csv, one row per sample.
 class RunRecorder final : public RunObserver {
  public:
-  explicit RunRecorder(const std::filesystem::path& dir);
+  // With resume, continues the files of a stopped run from the checkpoint's rows.
+  explicit RunRecorder(const std::filesystem::path& dir, const Archive* resume = nullptr);
   void on_sample(const Sample& s, const Simulation& sim) override;
+  void save(Archive& a) const override;
   void close();
   const Sample& last() const { return last_; }
   bool has_sample() const { return samples_ > 0; }

@@ -106,6 +106,10 @@ struct Scene {
   double speed_window_ms = 0.1;
 
   FramesSpec frames;
+  // HDF5 outputs ([output]): snapshots.h5 at this interval of simulated time (0: none) and
+  // checkpoint.h5 at this one (0: only when the run is stopped by a signal).
+  double snapshots_every_ms = 0.5;
+  double checkpoint_every_ms = 1.0;
 };
 
 }  // namespace hlpm

@@ -233,6 +233,12 @@ Scene parse_scene(const std::string& text, const std::string& path) {
     output.fail("sample_interval_ms", show(s.sample_interval_ms), "at most time.end_ms = " + show(s.end_ms));
   // Frames are drawn at samples, so they cannot come more often than samples do.
   s.frames.every_ms = output.optional_number("frames_every_ms", closed(s.sample_interval_ms, s.end_ms));
+  // Snapshots too are taken at samples; 0 turns them off.
+  s.snapshots_every_ms = output.number("snapshots_every_ms", std::min(s.snapshots_every_ms, s.end_ms), closed(0, s.end_ms));
+  if (s.snapshots_every_ms > 0 && s.snapshots_every_ms < s.sample_interval_ms)
+    output.fail("snapshots_every_ms", show(s.snapshots_every_ms),
+                "0 (none) or at least output.sample_interval_ms = " + show(s.sample_interval_ms));
+  s.checkpoint_every_ms = output.number("checkpoint_every_ms", s.checkpoint_every_ms, closed(0, kBig));
   if (const auto size = output.optional_pair("frame_size", closed(150, 8192))) {
     if ((*size)[0] != std::floor((*size)[0]) || (*size)[1] != std::floor((*size)[1]) || (*size)[0] < 200)
       output.fail("frame_size", show(*size), "[width, height] in whole pixels, width in [200, 8192], height in [150, 8192]");

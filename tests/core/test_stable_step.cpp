@@ -14,8 +14,9 @@ namespace {
 constexpr double kR0 = 0.2, kE = 1.5e12, kRho = 2.0;
 
 // Largest displacement from the reference after running a free lattice with a small random
-// perturbation, relative to the perturbation; infinity when the state went non-finite.
-double growth(double dt, int steps) {
+// perturbation, relative to the perturbation; infinity when the state went non-finite or the
+// runaway guard stopped the run (a particle moving half a spacing in one step).
+double growth(double dt, int steps, std::string* failure = nullptr) {
   // A failure strain of 10: the bonds never break, so only the integrator decides.
   Body body = grid_body(linear_material(kE, 10.0, kRho, kR0), kR0, 24, 24);
   auto sim = bonds_only(std::move(body), dt, 0.99);
@@ -30,7 +31,12 @@ double growth(double dt, int steps) {
   }
   double worst = 0;
   for (int k = 0; k < steps; ++k) {
-    sim->step(false);
+    try {
+      sim->step(false);
+    } catch (const SimulationFailure& e) {
+      if (failure) *failure = e.what();
+      return std::numeric_limits<double>::infinity();
+    }
     if (k % 50 != 0 && k != steps - 1) continue;
     for (std::size_t i = 0; i < s.size(); ++i) {
       const double d = std::hypot(s.x[i] - x0[i], s.y[i] - y0[i]);
@@ -53,11 +59,16 @@ TEST_CASE("the lattice limit is sqrt(6) times smaller than Eq. 21's", "[stable_s
 
 TEST_CASE("a free lattice below the computed limit stays bounded, above it blows up", "[stable_step]") {
   const double limit = lattice_time_step(kE * kR0, particle_mass(kRho, kR0));
+  std::string failure;
   const double below = growth(0.9 * limit, 4000);
-  const double above = growth(1.1 * limit, 4000);
+  const double above = growth(1.1 * limit, 4000, &failure);
   INFO("growth at 0.9x: " << below << ", at 1.1x: " << above);
   CHECK(below < 20.0);
   CHECK(above > 1e6);
+  // The guard stopped the unstable run and names the particle, its bonds and the cause.
+  CHECK(failure.find("particle") != std::string::npos);
+  CHECK(failure.find("its bonds: bonds: ") != std::string::npos);
+  CHECK(failure.find("likely cause: the time step is too large") != std::string::npos);
 }
 
 TEST_CASE("Eq. 21's single-bond limit is unsafe on the lattice", "[stable_step]") {

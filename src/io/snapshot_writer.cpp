@@ -1,0 +1,291 @@
+#include "io/snapshot_writer.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "io/run_directory.hpp"
+
+namespace hlpm {
+
+namespace fs = std::filesystem;
+namespace L = snapshot_layout;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Series {
+  const char* group;
+  const char* unit;  // of the value; nullptr: dimensionless
+};
+constexpr Series kVectorSeries[] = {{L::kPosition, "cm"}, {L::kVelocity, "cm s-1"}};
+constexpr Series kScalarSeries[] = {{L::kFractureDensity, nullptr}, {L::kMaterial, nullptr}};
+
+std::string path_of(const char* group, const char* leaf) { return std::string(group) + "/" + leaf; }
+
+}  // namespace
+
+SnapshotWriter::SnapshotWriter(const fs::path& dir, const Simulation& sim, double interval,
+                               const std::string& scene_name, const Archive* resume)
+    : dir_(dir), interval_(interval) {
+  const Body& body = sim.body();
+  const TriangularLattice& lat = body.lattice;
+  const std::size_t n = lat.size();
+  std::vector<std::int32_t> grid_particle(n, -1);
+  for (std::size_t k = 0; k < n; ++k)
+    if (body.present(k)) {
+      grid_particle[k] = static_cast<std::int32_t>(particles_.size());
+      particles_.push_back(static_cast<std::uint32_t>(k));
+    }
+  slot_bond_.assign(kDirections * n, -1);
+  for (int d = 0; d < kDirections; ++d)
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!body.bond[d][k]) continue;
+      const int j = static_cast<int>(k / static_cast<std::size_t>(lat.nx));
+      const std::size_t kp =
+          static_cast<std::size_t>(static_cast<std::ptrdiff_t>(k) + lat.partner_offset(static_cast<BondDirection>(d), j));
+      slot_bond_[static_cast<std::size_t>(d) * n + k] = static_cast<std::int32_t>(bond_pairs_.size() / 2);
+      bond_pairs_.push_back(grid_particle[k]);
+      bond_pairs_.push_back(grid_particle[kp]);
+    }
+  break_time_.assign(bond_pairs_.size() / 2, std::numeric_limits<double>::quiet_NaN());
+  const hsize_t np = particles_.size();
+  const fs::path path = dir / "snapshots.h5";
+
+  if (resume) {
+    const Archive& a = *resume;
+    a.get("snapshots/break_time", break_time_);
+    a.get("snapshots/times", times_, true);
+    a.get("snapshots/steps", steps_, true);
+    a.get("snapshots/pair_offsets", pair_offsets_, true);
+    a.get("snapshots/pair_counts", pair_counts_, true);
+    pair_rows_ = a.get_int("snapshots/pair_rows");
+    next_ = a.get_int("snapshots/next");
+    breaks_changed_ = a.get_int("snapshots/breaks_changed") != 0;
+    file_ = std::make_unique<h5::File>(path, h5::File::Mode::ReadWrite);
+    const hsize_t count = times_.size();
+    for (const Series* group : {&kVectorSeries[0], &kVectorSeries[1], &kScalarSeries[0], &kScalarSeries[1]})
+      for (const char* leaf : {"step", "time", "value"}) file_->truncate(path_of(group->group, leaf), count);
+    for (const char* series : {L::kIntactOffset, L::kIntactCount}) file_->truncate(series, count);
+    file_->truncate(L::kIntactPairs, static_cast<hsize_t>(pair_rows_));
+    file_->overwrite(L::kBreakTime, break_time_);
+    file_->attribute(L::kParameters, L::kComplete, static_cast<std::int64_t>(count));
+    file_->flush();
+    return;
+  }
+
+  file_ = std::make_unique<h5::File>(path, h5::File::Mode::Create);
+  h5::File& f = *file_;
+  f.group("/h5md");
+  f.attribute("/h5md", "version", std::vector<std::int32_t>{1, 1});
+  f.group("/h5md/author");
+  f.attribute("/h5md/author", "name", std::string("hlpm"));
+  f.group("/h5md/creator");
+  f.attribute("/h5md/creator", "name", std::string("hlpm"));
+  f.attribute("/h5md/creator", "version", std::string(HLPM_VERSION));
+  f.group(L::kParticles);
+  f.group("/particles/body/box");
+  f.attribute("/particles/body/box", "dimension", std::int64_t{2});
+  f.attribute("/particles/body/box", "boundary", std::vector<std::string>{"none", "none"});
+  std::vector<std::int64_t> ids(particles_.begin(), particles_.end());
+  f.write("/particles/body/id", ids, {}, true);
+  for (const Series& s : kVectorSeries) {
+    f.create_series<std::int64_t>(path_of(s.group, "step"), {}, false);
+    f.create_series<double>(path_of(s.group, "time"), {}, false);
+    // Deflate wins a third at most on coordinates and costs more than the rest of a snapshot.
+    f.create_series<double>(path_of(s.group, "value"), {np, 2}, false);
+    f.attribute(path_of(s.group, "value"), "unit", std::string(s.unit));
+    f.attribute(path_of(s.group, "time"), "unit", std::string("s"));
+  }
+  for (const Series& s : kScalarSeries) {
+    f.create_series<std::int64_t>(path_of(s.group, "step"), {}, false);
+    f.create_series<double>(path_of(s.group, "time"), {}, false);
+    if (std::string(s.group) == L::kMaterial)
+      f.create_series<std::int32_t>(path_of(s.group, "value"), {np}, true);
+    else
+      f.create_series<double>(path_of(s.group, "value"), {np}, true);
+    f.attribute(path_of(s.group, "time"), "unit", std::string("s"));
+  }
+  f.write(L::kBonds, bond_pairs_, {bond_pairs_.size() / 2, 2}, true);
+  f.reference_attribute(L::kBonds, "particles_group", L::kParticles);
+  f.write(L::kBreakTime, break_time_, {}, true);
+  f.attribute(L::kBreakTime, "unit", std::string("s"));
+  f.group(L::kParameters);
+  f.attribute(L::kParameters, "scene", scene_name);
+  f.attribute(L::kParameters, "spacing_cm", body.lattice.spacing);
+  std::vector<std::string> names;
+  for (const Material& m : body.materials) names.push_back(m.name);
+  f.attribute(L::kParameters, "material_names", names);
+  f.attribute(L::kParameters, "velocity_time",
+              std::string("the leapfrog's half-step velocity, half a step before the snapshot's time"));
+  f.create_series<std::int32_t>(L::kIntactPairs, {2}, true);
+  f.create_series<std::int64_t>(L::kIntactOffset, {}, false);
+  f.create_series<std::int64_t>(L::kIntactCount, {}, false);
+  f.attribute(L::kParameters, L::kComplete, std::int64_t{0});
+  f.flush();
+}
+
+void SnapshotWriter::on_breaks(const std::vector<BreakEvent>& breaks, const Simulation& sim) {
+  const std::size_t n = sim.body().lattice.size();
+  for (const BreakEvent& e : breaks) {
+    const std::int32_t b = e.slot < slot_bond_.size() ? slot_bond_[e.slot] : -1;
+    if (b < 0 || e.slot >= kDirections * n) continue;
+    break_time_[static_cast<std::size_t>(b)] = e.time;
+    breaks_changed_ = true;
+  }
+}
+
+void SnapshotWriter::on_sample(const Sample& s, const Simulation& sim) {
+  const double margin = 1e-3 * sim.time_step();
+  if (s.time + margin < static_cast<double>(next_) * interval_) return;
+  while (static_cast<double>(next_) * interval_ <= s.time + margin) ++next_;
+  write(s, sim);
+}
+
+void SnapshotWriter::write(const Sample&, const Simulation& sim) {
+  const auto t0 = Clock::now();
+  const State& st = sim.state();
+  const std::size_t np = particles_.size();
+  std::vector<double> position(2 * np), velocity(2 * np), density(np);
+  std::vector<std::int32_t> material(np);
+  for (std::size_t p = 0; p < np; ++p) {
+    const std::size_t k = particles_[p];
+    position[2 * p] = st.x[k];
+    position[2 * p + 1] = st.y[k];
+    velocity[2 * p] = st.vx[k];
+    velocity[2 * p + 1] = st.vy[k];
+    density[p] = sim.fracture_density(k);
+    material[p] = sim.body().material[k];
+  }
+  h5::File& f = *file_;
+  const std::vector<std::int64_t> step{st.step};
+  const std::vector<double> time{st.time};
+  for (const char* group : {L::kPosition, L::kVelocity, L::kFractureDensity, L::kMaterial}) {
+    f.append(path_of(group, "step"), step);
+    f.append(path_of(group, "time"), time);
+  }
+  f.append(path_of(L::kPosition, "value"), position);
+  f.append(path_of(L::kVelocity, "value"), velocity);
+  f.append(path_of(L::kFractureDensity, "value"), density);
+  f.append(path_of(L::kMaterial, "value"), material);
+
+  // The bonds intact at this snapshot as rows of the pair list, so that each XDMF time step
+  // shows them as lines: a slab of rows per snapshot. While no bond breaks, snapshots share
+  // the previous slab.
+  if (breaks_changed_ || pair_offsets_.empty()) {
+    std::vector<std::int32_t> pairs;
+    for (std::size_t b = 0; b < break_time_.size(); ++b)
+      if (std::isnan(break_time_[b])) {
+        pairs.push_back(bond_pairs_[2 * b]);
+        pairs.push_back(bond_pairs_[2 * b + 1]);
+      }
+    f.append(L::kIntactPairs, pairs);
+    pair_offsets_.push_back(pair_rows_);
+    pair_counts_.push_back(static_cast<std::int64_t>(pairs.size() / 2));
+    pair_rows_ += pair_counts_.back();
+    if (breaks_changed_) f.overwrite(L::kBreakTime, break_time_);
+    breaks_changed_ = false;
+  } else {
+    pair_offsets_.push_back(pair_offsets_.back());
+    pair_counts_.push_back(pair_counts_.back());
+  }
+  f.append(L::kIntactOffset, std::vector<std::int64_t>{pair_offsets_.back()});
+  f.append(L::kIntactCount, std::vector<std::int64_t>{pair_counts_.back()});
+  times_.push_back(st.time);
+  steps_.push_back(st.step);
+  // The count goes in last and is flushed with the data it counts.
+  f.attribute(L::kParameters, L::kComplete, static_cast<std::int64_t>(times_.size()));
+  f.flush();
+  seconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+void SnapshotWriter::sync() const {
+  if (breaks_changed_) file_->overwrite(L::kBreakTime, break_time_);
+  file_->flush();
+  write_xdmf();
+}
+
+void SnapshotWriter::save(Archive& a) const {
+  sync();
+  a.put("snapshots/break_time", break_time_);
+  a.put("snapshots/times", times_);
+  a.put("snapshots/steps", steps_);
+  a.put("snapshots/pair_offsets", pair_offsets_);
+  a.put("snapshots/pair_counts", pair_counts_);
+  a.put_int("snapshots/pair_rows", pair_rows_);
+  a.put_int("snapshots/next", next_);
+  a.put_int("snapshots/breaks_changed", breaks_changed_ ? 1 : 0);
+}
+
+void SnapshotWriter::close() {
+  if (!file_) return;
+  sync();
+  file_->close();
+  file_.reset();
+}
+
+std::uintmax_t SnapshotWriter::file_bytes() const {
+  std::error_code ec;
+  const auto size = fs::file_size(dir_ / "snapshots.h5", ec);
+  return ec ? 0 : size;
+}
+
+// XDMF 2 as ParaView reads it: a temporal collection of particle grids (polyvertex, with the
+// fracture density and material) and one of bond grids (the intact bonds of each snapshot as
+// two-node polylines), each step a hyperslab of the H5MD datasets.
+void SnapshotWriter::write_xdmf() const {
+  const std::size_t np = particles_.size();
+  const std::size_t n = times_.size();
+  const std::string h5 = "snapshots.h5:";
+  std::ostringstream x;
+  x.precision(17);
+  auto slab = [&](std::size_t s, const std::string& dataset, const std::string& number, int precision,
+                  bool vector) {
+    const std::string dims = vector ? std::to_string(np) + " 2" : std::to_string(np);
+    x << "          <DataItem ItemType=\"HyperSlab\" Dimensions=\"" << dims << "\" Type=\"HyperSlab\">\n"
+      << "            <DataItem Dimensions=\"3 " << (vector ? 3 : 2) << "\" Format=\"XML\">" << s
+      << (vector ? " 0 0 1 1 1 1 " : " 0 1 1 1 ") << np << (vector ? " 2" : "") << "</DataItem>\n"
+      << "            <DataItem Dimensions=\"" << n << " " << dims << "\" NumberType=\"" << number
+      << "\" Precision=\"" << precision << "\" Format=\"HDF\">" << h5 << dataset << "</DataItem>\n"
+      << "          </DataItem>\n";
+  };
+  x << "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n<Xdmf Version=\"2.0\">\n  <Domain>\n";
+  x << "    <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (std::size_t s = 0; s < n; ++s) {
+    x << "      <Grid Name=\"particles_" << s << "\" GridType=\"Uniform\">\n"
+      << "        <Time Value=\"" << times_[s] << "\"/>\n"
+      << "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << np << "\" NodesPerElement=\"1\"/>\n"
+      << "        <Geometry GeometryType=\"XY\">\n";
+    slab(s, std::string(L::kPosition) + "/value", "Float", 8, true);
+    x << "        </Geometry>\n"
+      << "        <Attribute Name=\"fracture_density\" AttributeType=\"Scalar\" Center=\"Node\">\n";
+    slab(s, std::string(L::kFractureDensity) + "/value", "Float", 8, false);
+    x << "        </Attribute>\n"
+      << "        <Attribute Name=\"material\" AttributeType=\"Scalar\" Center=\"Node\">\n";
+    slab(s, std::string(L::kMaterial) + "/value", "Int", 4, false);
+    x << "        </Attribute>\n      </Grid>\n";
+  }
+  x << "    </Grid>\n";
+  x << "    <Grid Name=\"bonds\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (std::size_t s = 0; s < n; ++s) {
+    const auto count = static_cast<std::size_t>(pair_counts_[s]);
+    x << "      <Grid Name=\"bonds_" << s << "\" GridType=\"Uniform\">\n"
+      << "        <Time Value=\"" << times_[s] << "\"/>\n"
+      << "        <Topology TopologyType=\"Polyline\" NumberOfElements=\"" << count << "\" NodesPerElement=\"2\">\n"
+      << "          <DataItem ItemType=\"HyperSlab\" Dimensions=\"" << count << " 2\" Type=\"HyperSlab\">\n"
+      << "            <DataItem Dimensions=\"3 2\" Format=\"XML\">" << pair_offsets_[s] << " 0 1 1 " << count
+      << " 2</DataItem>\n"
+      << "            <DataItem Dimensions=\"" << pair_rows_ << " 2\" NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">"
+      << h5 << L::kIntactPairs << "</DataItem>\n"
+      << "          </DataItem>\n        </Topology>\n"
+      << "        <Geometry GeometryType=\"XY\">\n";
+    slab(s, std::string(L::kPosition) + "/value", "Float", 8, true);
+    x << "        </Geometry>\n      </Grid>\n";
+  }
+  x << "    </Grid>\n  </Domain>\n</Xdmf>\n";
+  write_file_atomically(dir_ / "snapshots.xdmf", x.str());
+}
+
+}  // namespace hlpm

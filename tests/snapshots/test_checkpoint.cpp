@@ -1,0 +1,222 @@
+// Checkpoints, resumption and snapshots: a checkpoint holds the whole state, a resumed run
+// writes bitwise what an uninterrupted one writes, and snapshots.h5 / snapshots.xdmf pass
+// readers that are not hlpm's (h5dump, h5py, an XML parser).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstring>
+
+#include "io/checkpoint_file.hpp"
+#include "io/snapshot_reader.hpp"
+#include "scene/assemble.hpp"
+#include "scene/scene_loader.hpp"
+#include "support.hpp"
+
+using namespace hlpm;
+using namespace hlpm::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string ci_scene(const std::string& name) {
+  return read_file(fs::path(source_dir()) / "experiments" / "ci" / (name + ".toml"));
+}
+
+std::string replace(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, from.size(), to);
+}
+
+// The CI beam with angular springs (nu = 0.2) and contact, so that every effect with a state
+// of its own is in the checkpoint.
+std::string beam_with_springs() {
+  return replace(ci_scene("ci_beam_bare"), "poisson_ratio = 0.3333333333333333", "poisson_ratio = 0.2");
+}
+
+bool same_bytes(const fs::path& a, const fs::path& b) { return read_file(a) == read_file(b); }
+
+std::string hlpm_cmd() { return "'" + hlpm_binary() + "'"; }
+
+const std::string kPython = "/usr/bin/python3";
+std::string checker() { return "'" + source_dir() + "/tests/snapshots/check_snapshots.py'"; }
+
+// Starts a run in the background, waits until its crack_tip.csv has `rows` rows, sends the
+// signal and returns the run's exit status.
+int run_and_signal(const fs::path& scene, const fs::path& out, int rows, const std::string& signal,
+                   const std::string& extra = "") {
+  const std::string csv = (out / "crack_tip.csv").string();
+  const std::string cmd = "bash -c '" + hlpm_binary() + " run " + scene.string() + " --out " + out.string() +
+                          " --quiet --threads 1 " + extra + " & pid=$!; " +
+                          "while [ \"$(cat " + csv + " 2>/dev/null | wc -l)\" -lt " + std::to_string(rows + 1) +
+                          " ]; do kill -0 $pid 2>/dev/null || break; sleep 0.01; done; kill -" + signal +
+                          " $pid; wait $pid'";
+  return run_shell(cmd + " 2>/dev/null");
+}
+
+void require_same_run(const fs::path& a, const fs::path& b, const std::vector<std::string>& files) {
+  for (const std::string& f : files) {
+    INFO(f);
+    REQUIRE(fs::exists(a / f));
+    REQUIRE(fs::exists(b / f));
+    CHECK(same_bytes(a / f, b / f));
+  }
+  CHECK(run_shell(kPython + " " + checker() + " '" + a.string() + "' --same-as '" + b.string() + "'") == 0);
+}
+
+}  // namespace
+
+TEST_CASE("A checkpoint written and read back holds every array bitwise", "[checkpoint]") {
+  TempDir tmp("roundtrip");
+  Scene scene = parse_scene(beam_with_springs(), "beam.toml");
+  Assembly a = assemble(scene);
+  REQUIRE(std::find(a.effect_names.begin(), a.effect_names.end(), "contact") != a.effect_names.end());
+  for (int k = 0; k < 2000; ++k) {
+    a.simulation->step(k % 100 == 0);
+    for (const BreakEvent& e : a.simulation->last_breaks()) a.tracker->add(e);
+  }
+  Archive saved;
+  a.simulation->save(saved);
+  a.tracker->save(saved);
+  REQUIRE(saved.arrays().size() > 40);
+
+  CheckpointHeader header{"0123456789abcdef", "/some/scene.toml", "{}", a.simulation->state().time,
+                          a.simulation->state().step};
+  write_checkpoint(tmp.path / "checkpoint.h5", saved, header);
+  CHECK_FALSE(fs::exists(tmp.path / "checkpoint.h5.tmp"));
+  CheckpointHeader read_header;
+  const Archive read = read_checkpoint(tmp.path / "checkpoint.h5", read_header);
+  CHECK(read_header.scene_hash == header.scene_hash);
+  CHECK(read_header.step == header.step);
+  REQUIRE(read.arrays().size() == saved.arrays().size());
+  for (const auto& [name, array] : saved.arrays()) {
+    INFO(name);
+    REQUIRE(read.has(name));
+    CHECK(read.arrays().at(name) == array);
+  }
+
+  // Restored into a freshly assembled simulation, the state saves to the same archive, and
+  // both go on bitwise alike.
+  Assembly b = assemble(scene);
+  b.simulation->restore(read);
+  b.tracker->restore(read);
+  Archive again;
+  b.simulation->save(again);
+  b.tracker->save(again);
+  CHECK(again.arrays() == saved.arrays());
+  for (int k = 0; k < 500; ++k) {
+    a.simulation->step(false);
+    b.simulation->step(false);
+  }
+  CHECK(std::memcmp(a.simulation->state().x.data(), b.simulation->state().x.data(),
+                    a.simulation->state().x.size() * sizeof(double)) == 0);
+  CHECK(std::memcmp(a.simulation->state().vy.data(), b.simulation->state().vy.data(),
+                    a.simulation->state().vy.size() * sizeof(double)) == 0);
+
+  // An archive of another body does not restore.
+  Assembly other = assemble(parse_scene(ci_scene("ci_plate_brittle"), "plate.toml"));
+  CHECK_THROWS_AS(other.simulation->restore(read), Archive::Mismatch);
+}
+
+TEST_CASE("A run stopped by SIGINT and resumed writes what an uninterrupted run writes", "[checkpoint]") {
+  TempDir tmp("sigint");
+  const fs::path scene = tmp.path / "plate.toml";
+  write_file(scene, ci_scene("ci_plate_brittle"));
+  const std::string opts = "--snapshots-every 0.1";
+  REQUIRE(run_shell(hlpm_cmd() + " run " + scene.string() + " --out " + (tmp.path / "full").string() +
+                    " --quiet --threads 1 " + opts) == 0);
+  // Stopped at whatever step the signal finds, at one of three depths into the run.
+  for (int rows : {3, 60, 170}) {
+    {
+      INFO("stopped after " << rows << " samples");
+      const fs::path part = tmp.path / ("part" + std::to_string(rows));
+      REQUIRE(run_and_signal(scene, part, rows, "INT", opts) == 130);
+      REQUIRE(fs::exists(part / "checkpoint.h5"));
+      CHECK(read_file(part / "summary.json").find("\"interrupted\"") != std::string::npos);
+      REQUIRE(run_shell(hlpm_cmd() + " run --resume " + part.string() + " --quiet --threads 2") == 0);
+      require_same_run(tmp.path / "full", part,
+                       {"crack_tip.csv", "energy.csv", "frames/frames.csv", "frames/frame_000001.png",
+                        "frames/frame_000002.png", "frames/frame_000003.png"});
+      CHECK_FALSE(fs::exists(part / "frames" / "frame_000004.png"));
+    }
+  }
+}
+
+TEST_CASE("A run killed by SIGKILL resumes from its last periodic checkpoint, bitwise", "[checkpoint]") {
+  TempDir tmp("sigkill");
+  const fs::path scene = tmp.path / "beam.toml";
+  write_file(scene, beam_with_springs());
+  const std::string opts = "--checkpoint-every 0.2 --snapshots-every 0.1";
+  REQUIRE(run_shell(hlpm_cmd() + " run " + scene.string() + " --out " + (tmp.path / "full").string() +
+                    " --quiet --threads 1 " + opts) == 0);
+  const fs::path part = tmp.path / "killed";
+  REQUIRE(run_and_signal(scene, part, 150, "KILL", opts) == 137);
+  REQUIRE(fs::exists(part / "checkpoint.h5"));
+  // The file the kill cut short still opens and reads to its last complete snapshot.
+  CHECK(run_shell("h5dump -H '" + (part / "snapshots.h5").string() + "' > /dev/null") == 0);
+  {
+    const SnapshotReader reader(part / "snapshots.h5");
+    REQUIRE(reader.complete() > 0);
+    CHECK(reader.read(reader.complete() - 1).position.size() == 2 * reader.read(0).grid_index.size());
+  }
+  REQUIRE(run_shell(hlpm_cmd() + " run --resume " + part.string() + " --quiet") == 0);
+  require_same_run(tmp.path / "full", part, {"crack_tip.csv", "energy.csv", "load_displacement.csv"});
+}
+
+TEST_CASE("Resuming with a changed scene or without a checkpoint is refused", "[checkpoint]") {
+  TempDir tmp("refused");
+  const fs::path scene = tmp.path / "plate.toml";
+  write_file(scene, ci_scene("ci_plate_brittle"));
+  const fs::path run = tmp.path / "run";
+  REQUIRE(run_and_signal(scene, run, 20, "TERM") == 143);
+  write_file(scene, replace(ci_scene("ci_plate_brittle"), "end_ms = 2.5", "end_ms = 2.4"));
+  const fs::path err = tmp.path / "err.txt";
+  CHECK(run_shell(hlpm_cmd() + " run --resume " + run.string() + " 2> " + err.string()) == 2);
+  CHECK(read_file(err).find("the scene changed") != std::string::npos);
+  // Another scene named on the command line is refused too; the original one is accepted.
+  write_file(scene, ci_scene("ci_plate_brittle"));
+  CHECK(run_shell(hlpm_cmd() + " run --resume " + run.string() + " '" + source_dir() +
+                  "/experiments/ci/ci_plate_ductile.toml' 2>/dev/null") == 2);
+  CHECK(run_shell(hlpm_cmd() + " run --resume " + run.string() + " --quiet") == 0);
+  CHECK(run_shell(hlpm_cmd() + " run --resume " + (tmp.path / "nowhere").string() + " 2> " + err.string()) == 2);
+  CHECK(read_file(err).find("no checkpoint") != std::string::npos);
+}
+
+TEST_CASE("snapshots.h5 passes h5dump and the H5MD checks, and the XDMF names datasets that exist", "[snapshots]") {
+  TempDir tmp("h5md");
+  const fs::path run = tmp.path / "run";
+  REQUIRE(run_shell(hlpm_cmd() + " run '" + source_dir() + "/experiments/ci/ci_plate_brittle.toml' --out " +
+                    run.string() + " --quiet --snapshots-every 0.25") == 0);
+  CHECK(run_shell("h5dump '" + (run / "snapshots.h5").string() + "' > /dev/null") == 0);
+  CHECK(run_shell("h5dump -H '" + (run / "checkpoint.h5").string() + "' > /dev/null") == 0);
+  CHECK(run_shell(kPython + " " + checker() + " '" + run.string() + "'") == 0);
+  const SnapshotReader reader(run / "snapshots.h5");
+  CHECK(reader.complete() == 11);  // 0, 0.25, ..., 2.5 ms
+  const Snapshot last = reader.read(reader.complete() - 1);
+  std::size_t broken = 0;
+  for (double d : last.fracture_density) broken += d > 0 ? 1 : 0;
+  CHECK(broken > 0);
+  CHECK(last.intact_pairs.size() < reader.read(0).intact_pairs.size());
+
+  // The checker fails a file that names a dataset that is not there.
+  const fs::path bad = tmp.path / "bad";
+  fs::create_directories(bad);
+  fs::copy_file(run / "snapshots.h5", bad / "snapshots.h5");
+  std::string xdmf = read_file(run / "snapshots.xdmf");
+  xdmf = replace(xdmf, "/particles/body/fracture_density/value", "/particles/body/fracture/value");
+  write_file(bad / "snapshots.xdmf", xdmf);
+  CHECK(run_shell(kPython + " " + checker() + " '" + bad.string() + "' > /dev/null") == 1);
+}
+
+TEST_CASE("hlpm render --time draws a snapshot as the run drew its frame", "[snapshots]") {
+  TempDir tmp("render");
+  const fs::path run = tmp.path / "run";
+  REQUIRE(run_shell(hlpm_cmd() + " run '" + source_dir() + "/experiments/ci/ci_plate_brittle.toml' --out " +
+                    run.string() + " --quiet --snapshots-every 0.5") == 0);
+  const fs::path png = tmp.path / "at1ms.png";
+  REQUIRE(run_shell(hlpm_cmd() + " render " + run.string() + " --time 1.02 --out " + png.string() + " 2>/dev/null") ==
+          0);
+  CHECK(same_bytes(png, run / "frames" / "frame_000001.png"));
+  CHECK(run_shell(hlpm_cmd() + " render " + run.string() + " --time 1 --out " + png.string() + " 2>/dev/null") == 2);
+  CHECK(run_shell(hlpm_cmd() + " render " + tmp.path.string() + " --time 1 2>/dev/null") == 2);
+}
