@@ -46,6 +46,18 @@ int list_command() {
   return kExitOk;
 }
 
+namespace {
+// --frame-size WxH.
+std::array<int, 2> parse_frame_size(const std::string& text) {
+  int w = 0, h = 0;
+  char x = 0, rest = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || (x != 'x' && x != 'X') || w < 200 || w > 8192 ||
+      h < 150 || h > 8192)
+    throw CLI::ValidationError("--frame-size", text + ": WxH in pixels, W in [200, 8192], H in [150, 8192]");
+  return {w, h};
+}
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{"hlpm: dynamic fracture with the hybrid lattice particle model"};
   app.require_subcommand(1);
@@ -65,14 +77,7 @@ int main(int argc, char** argv) {
   run_cmd
       ->add_option_function<std::string>(
           "--frame-size",
-          [&run](const std::string& text) {
-            int w = 0, h = 0;
-            char x = 0, rest = 0;
-            if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || (x != 'x' && x != 'X') || w < 200 ||
-                w > 8192 || h < 150 || h > 8192)
-              throw CLI::ValidationError("--frame-size", text + ": WxH in pixels, W in [200, 8192], H in [150, 8192]");
-            run.frame_size = std::array<int, 2>{w, h};
-          },
+          [&run](const std::string& text) { run.frame_size = parse_frame_size(text); },
           "Frame size in pixels (default 1920x1080)")
       ->type_name("WxH");
   run_cmd->add_flag("--video", run.video,
@@ -100,14 +105,7 @@ int main(int argc, char** argv) {
   ren_cmd
       ->add_option_function<std::string>(
           "--frame-size",
-          [&ren](const std::string& text) {
-            int w = 0, h = 0;
-            char x = 0, rest = 0;
-            if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || (x != 'x' && x != 'X') || w < 200 ||
-                w > 8192 || h < 150 || h > 8192)
-              throw CLI::ValidationError("--frame-size", text + ": WxH in pixels, W in [200, 8192], H in [150, 8192]");
-            ren.frame_size = std::array<int, 2>{w, h};
-          },
+          [&ren](const std::string& text) { ren.frame_size = parse_frame_size(text); },
           "Frame size in pixels (default: the run's, or 1920x1080)")
       ->type_name("WxH");
   ren_cmd->add_flag("--force", ren.force, "Replace an existing PNG");
