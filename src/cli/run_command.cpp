@@ -80,18 +80,22 @@ class FileCheckpoints final : public CheckpointSink {
  public:
   FileCheckpoints(fs::path dir, CheckpointHeader header) : dir_(std::move(dir)), header_(std::move(header)) {}
   void write(const Archive& a) override {
+    const auto start = std::chrono::steady_clock::now();
     CheckpointHeader h = header_;
     h.time = a.get_double("state/time");
     h.step = a.get_int("state/step");
     write_checkpoint(dir_ / (a.has("failed") ? "checkpoint_failed.h5" : "checkpoint.h5"), a, h);
     ++written_;
+    seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
   std::size_t written() const { return written_; }
+  double seconds() const { return seconds_; }
 
  private:
   fs::path dir_;
   CheckpointHeader header_;
   std::size_t written_ = 0;
+  double seconds_ = 0;
 };
 
 // Fans samples out to several observers, in order, and gathers their checkpoint state.
@@ -269,6 +273,11 @@ int run_command(const RunOptions& given) {
   }
   facts.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (frame_recorder) report_frames(*frame_recorder, facts.wall_time_s, options);
+  if (checkpoints.written() > 0 && !options.quiet)
+    std::fprintf(stderr, "hlpm: %zu checkpoints in %.3f s (%.2f%% of the run's wall time) -> %s\n",
+                 checkpoints.written(), checkpoints.seconds(),
+                 facts.wall_time_s > 0 ? 100.0 * checkpoints.seconds() / facts.wall_time_s : 0.0,
+                 (dir / "checkpoint.h5").string().c_str());
   if (snapshots && !options.quiet)
     std::fprintf(stderr, "hlpm: %zu snapshots in %.3f s (%.2f%% of the run's wall time), %.1f MB -> %s\n",
                  snapshots->snapshots(), snapshots->seconds(),

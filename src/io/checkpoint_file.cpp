@@ -66,7 +66,7 @@ void write_checkpoint(const fs::path& path, const Archive& archive, const Checkp
     f.attribute("/", "step", header.step);
     for (const auto& [name, array] : archive.arrays()) {
       const std::string dataset = "archive/" + name;
-      std::visit([&](const auto& v) { f.write(dataset, v, {}, v.size() > 4096); }, array);
+      std::visit([&](const auto& v) { f.write(dataset, v); }, array);
     }
     f.close();
     sync_file(tmp);
