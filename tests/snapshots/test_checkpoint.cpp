@@ -220,3 +220,32 @@ TEST_CASE("hlpm render --time draws a snapshot as the run drew its frame", "[sna
   CHECK(run_shell(hlpm_cmd() + " render " + run.string() + " --time 1 --out " + png.string() + " 2>/dev/null") == 2);
   CHECK(run_shell(hlpm_cmd() + " render " + tmp.path.string() + " --time 1 2>/dev/null") == 2);
 }
+
+TEST_CASE("A run that goes unstable stops within a step, names the cause and keeps its outputs", "[guard]") {
+  TempDir tmp("guard");
+  // Grips pulled at 5e6 cm/s carry their rows more than half a spacing per step from the
+  // first step on: the guard must stop the run there, not at the next sample.
+  const fs::path scene = tmp.path / "plate.toml";
+  std::string text = ci_scene("ci_plate_brittle");
+  text = replace(text, "velocity_cm_s = [0.0, 40.0]", "velocity_cm_s = [0.0, 5.0e6]");
+  write_file(scene, text);
+  const fs::path run = tmp.path / "run", err = tmp.path / "err.txt";
+  REQUIRE(run_shell(hlpm_cmd() + " run " + scene.string() + " --out " + run.string() + " --quiet 2> " +
+                    err.string()) == 1);
+  const std::string message = read_file(err);
+  INFO(message);
+  CHECK(message.find("step 0 ") != std::string::npos);
+  CHECK(message.find("particle ") != std::string::npos);
+  CHECK(message.find("its bonds: ") != std::string::npos);
+  CHECK(message.find("likely cause: its prescribed velocity is too fast") != std::string::npos);
+  const std::string summary = read_file(run / "summary.json");
+  CHECK(summary.find("\"status\": \"failed\"") != std::string::npos);
+  CHECK(fs::exists(run / "checkpoint_failed.h5"));
+  CHECK(run_shell("h5dump -H '" + (run / "checkpoint_failed.h5").string() + "' > /dev/null") == 0);
+  // Every CSV ends with a whole row.
+  for (const char* f : {"crack_tip.csv", "energy.csv"}) {
+    const std::string csv = read_file(run / f);
+    REQUIRE_FALSE(csv.empty());
+    CHECK(csv.back() == '\n');
+  }
+}
