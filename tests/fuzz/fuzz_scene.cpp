@@ -13,8 +13,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const hlpm::Scene scene = hlpm::parse_scene(text, "fuzz.toml");
     // Build the body too when it is small: geometry the loader accepted must assemble or be
-    // refused with a clear message, never crash.
-    if (hlpm::estimate_memory_bytes(hlpm::body_definition(scene)) < (std::size_t{8} << 20)) hlpm::assemble(scene);
+    // refused with a clear message, never crash. Small enough (about 10,000 particles) that a
+    // unit stays far below the timeout with the sanitizers' and coverage's slowdown.
+    if (hlpm::estimate_memory_bytes(hlpm::body_definition(scene)) < (std::size_t{2} << 20)) hlpm::assemble(scene);
   } catch (const hlpm::SceneError&) {
   }
   return 0;
