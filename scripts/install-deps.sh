@@ -13,6 +13,7 @@ packages=(
   catch2                             # tests (v2)
   libosmesa6-dev libpng-dev          # offscreen rendering of frames, PNG output
   libhdf5-dev hdf5-tools             # snapshots and checkpoints; h5dump checks them
+  libxdmf-dev libxml2-dev libboost-dev  # the tests read snapshots.xdmf with the XDMF reference library
   python3-h5py                       # the tests check snapshots.h5 and the XDMF with h5py, independently of hlpm
   ffmpeg                             # optional --video assembly
   gnuplot-nox                        # figures and study plots

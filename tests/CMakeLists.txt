@@ -43,3 +43,17 @@ hlpm_test(test_snapshots SOURCES snapshots/test_checkpoint.cpp LIBS hlpm_scene h
 # GCC 12 warns falsely on "literal" + std::string (GCC bug 105329); this file builds its
 # command lines so throughout.
 set_source_files_properties(snapshots/test_checkpoint.cpp PROPERTIES COMPILE_OPTIONS -Wno-restrict)
+
+# The XDMF reference library (libxdmf-dev) reads snapshots.xdmf in the snapshot tests.
+find_path(XDMF_INCLUDE_DIR XdmfReader.hpp REQUIRED)
+find_library(XDMF_LIBRARY Xdmf PATHS /usr/lib/x86_64-linux-gnu/xdmf/serial NO_DEFAULT_PATH REQUIRED)
+find_library(XDMF_CORE_LIBRARY XdmfCore PATHS /usr/lib/x86_64-linux-gnu/xdmf/serial NO_DEFAULT_PATH REQUIRED)
+find_package(LibXml2 REQUIRED)
+find_package(Boost REQUIRED)
+add_executable(xdmf_read snapshots/xdmf_read.cpp)
+target_include_directories(xdmf_read SYSTEM PRIVATE ${LIBXML2_INCLUDE_DIRS})
+target_link_libraries(xdmf_read PRIVATE ${XDMF_LIBRARY} ${XDMF_CORE_LIBRARY} HDF5::HDF5)
+get_filename_component(XDMF_LIBRARY_DIR ${XDMF_LIBRARY} DIRECTORY)
+set_target_properties(xdmf_read PROPERTIES BUILD_RPATH ${XDMF_LIBRARY_DIR})
+target_compile_definitions(test_snapshots PRIVATE HLPM_XDMF_READ="$<TARGET_FILE:xdmf_read>")
+add_dependencies(test_snapshots xdmf_read)

@@ -120,6 +120,11 @@ SnapshotWriter::SnapshotWriter(const fs::path& dir, const Simulation& sim, doubl
   f.attribute(L::kParameters, "material_names", names);
   f.attribute(L::kParameters, "velocity_time",
               std::string("the leapfrog's half-step velocity, half a step before the snapshot's time"));
+  // 0 .. particles - 1: the XDMF's polyvertex topology names its vertices explicitly, which
+  // every XDMF reader takes (an implicit one is not read alike by all).
+  std::vector<std::int32_t> vertices(np);
+  for (std::size_t p = 0; p < np; ++p) vertices[p] = static_cast<std::int32_t>(p);
+  f.write(L::kVertices, vertices, {}, true);
   f.create_series<std::int32_t>(L::kIntactPairs, {2}, true);
   f.create_series<std::int64_t>(L::kIntactOffset, {}, false);
   f.create_series<std::int64_t>(L::kIntactCount, {}, false);
@@ -256,7 +261,10 @@ void SnapshotWriter::write_xdmf() const {
   for (std::size_t s = 0; s < n; ++s) {
     x << "      <Grid Name=\"particles_" << s << "\" GridType=\"Uniform\">\n"
       << "        <Time Value=\"" << times_[s] << "\"/>\n"
-      << "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << np << "\" NodesPerElement=\"1\"/>\n"
+      << "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << np << "\" NodesPerElement=\"1\">\n"
+      << "          <DataItem Dimensions=\"" << np << "\" NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">" << h5
+      << L::kVertices << "</DataItem>\n"
+      << "        </Topology>\n"
       << "        <Geometry GeometryType=\"XY\">\n";
     slab(s, std::string(L::kPosition) + "/value", "Float", 8, true);
     x << "        </Geometry>\n"

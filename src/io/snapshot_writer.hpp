@@ -20,6 +20,7 @@ inline constexpr const char* kMaterial = "/particles/body/material";
 inline constexpr const char* kBonds = "/connectivity/bonds";
 inline constexpr const char* kBreakTime = "/observables/bond_break_time";
 inline constexpr const char* kParameters = "/parameters";
+inline constexpr const char* kVertices = "/parameters/particle_vertices";
 inline constexpr const char* kIntactPairs = "/parameters/intact_bond_pairs";
 inline constexpr const char* kIntactOffset = "/parameters/intact_bond_offset";
 inline constexpr const char* kIntactCount = "/parameters/intact_bond_count";

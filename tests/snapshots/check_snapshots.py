@@ -100,6 +100,8 @@ def check_xdmf(run, complete):
         for s, g in enumerate(grids):
             check(float(g.find("Time").attrib["Value"]) == times[s], f"grid {s}: time differs from the file")
             for item in g.iter("DataItem"):
+                if item.attrib.get("Format") == "HDF":
+                    check_hdf_item(item, run, files)
                 if item.attrib.get("ItemType") != "HyperSlab":
                     continue
                 start, stride, count, source = slab_selection(item)

@@ -190,6 +190,8 @@ TEST_CASE("snapshots.h5 passes h5dump and the H5MD checks, and the XDMF names da
   CHECK(run_shell("h5dump '" + (run / "snapshots.h5").string() + "' > /dev/null") == 0);
   CHECK(run_shell("h5dump -H '" + (run / "checkpoint.h5").string() + "' > /dev/null") == 0);
   CHECK(run_shell(kPython + " " + checker() + " '" + run.string() + "'") == 0);
+  // The XDMF reference library reads every grid through its hyperslabs.
+  CHECK(run_shell(std::string("'") + HLPM_XDMF_READ + "' '" + (run / "snapshots.xdmf").string() + "' > /dev/null") == 0);
   const SnapshotReader reader(run / "snapshots.h5");
   CHECK(reader.complete() == 11);  // 0, 0.25, ..., 2.5 ms
   const Snapshot last = reader.read(reader.complete() - 1);
