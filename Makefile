@@ -5,7 +5,7 @@ JOBS ?= $(shell nproc)
 WERROR ?= $(if $(CI),ON,OFF)
 CMAKE_FLAGS ?=
 
-.PHONY: deps configure build test reproduce references bench fuzz clean
+.PHONY: deps configure build test reproduce references bench study fuzz clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -28,6 +28,10 @@ references: build
 
 bench: build
 	@bash scripts/bench.sh $(BUILD_DIR)
+
+# Accuracy against cost over time steps and lattice spacings: the brittle plate and the bare beam.
+study: build
+	@bash scripts/study.sh $(BUILD_DIR)/hlpm
 
 fuzz: deps
 	@bash scripts/fuzz.sh

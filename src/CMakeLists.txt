@@ -44,6 +44,11 @@ add_library(hlpm_io STATIC
 target_include_directories(hlpm_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hlpm_io PUBLIC hlpm_core hlpm_scene nlohmann_json::nlohmann_json PRIVATE hlpm_warnings)
 
+# The accuracy/cost study: a scene over time-step fractions and lattice spacings.
+add_library(hlpm_study STATIC study/study.cpp)
+target_include_directories(hlpm_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hlpm_study PUBLIC hlpm_io PRIVATE hlpm_warnings)
+
 add_library(hlpm_cli_lib STATIC
   cli/commands.cpp
   cli/progress.cpp
@@ -52,9 +57,10 @@ add_library(hlpm_cli_lib STATIC
   cli/virtual_test_command.cpp
   cli/frame_options.cpp
   cli/compare_command.cpp
+  cli/study_command.cpp
 )
 target_include_directories(hlpm_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hlpm_cli_lib PUBLIC hlpm_io CLI11::CLI11 PRIVATE hlpm_warnings)
+target_link_libraries(hlpm_cli_lib PUBLIC hlpm_io hlpm_study CLI11::CLI11 PRIVATE hlpm_warnings)
 # Frames (render/hlpm_frames): the renderer itself is a module loaded only when frames are asked for.
 target_link_libraries(hlpm_cli_lib PRIVATE hlpm_frames)
 target_compile_definitions(hlpm_cli_lib PRIVATE HLPM_EXPERIMENTS_DIR="${PROJECT_SOURCE_DIR}/experiments")

@@ -100,6 +100,38 @@ int main(int argc, char** argv) {
   cmp_cmd->add_option("--report", cmp.report, "Where report.md, report.json and diff images go (default RUN/compare)")
       ->type_name("DIR");
 
+  StudyOptions study;
+  CLI::App* study_cmd = app.add_subcommand(
+      "study", "Accuracy against cost: the scene over time-step fractions and lattice spacings");
+  study_cmd->add_option("scene", study.scene, "Scene file or experiment name")->required();
+  study_cmd->add_option("--out", study.out, "Study directory (default: out/study/<scene name>)");
+  study_cmd->add_option("--threads", study.threads, "Worker threads of each run")->check(CLI::Range(1, 1024));
+  study_cmd->add_flag("--force", study.force, "Replace an existing study directory");
+  study_cmd->add_flag("--quiet", study.quiet, "No progress output");
+  study_cmd->add_option("--dt-fractions", study.dt_fractions,
+                        "Step fractions of the stable limit at the scene's r0; the smallest is the reference "
+                        "(default 0.8,0.4,0.2,0.1,0.05)")
+      ->delimiter(',')
+      ->type_name("F,F,...")
+      ->check(CLI::Range(1e-6, 1.0));
+  study_cmd->add_option("--refine", study.refinements,
+                        "Lattice refinements n (spacing r0/n) at the scene's step fraction; the largest is the "
+                        "reference (default 1,2,4)")
+      ->delimiter(',')
+      ->type_name("N,N,...")
+      ->check(CLI::Range(1, 64));
+  study_cmd->add_option("--end-ms", study.end_ms, "Simulated window of every run (default: the scene's time.end_ms)")
+      ->type_name("MS")
+      ->check(CLI::Range(1e-9, 1e6));
+  study_cmd->add_option("--tip-times", study.tip_times_ms,
+                        "Times at which the tips are compared (default: four, from the dt reference's initiation "
+                        "to the end)")
+      ->delimiter(',')
+      ->type_name("MS,MS,...")
+      ->check(CLI::Range(0.0, 1e6));
+  study_cmd->add_option("--crack-join", study.crack_join, "Override the scene's crack.join")
+      ->check(CLI::IsMember({"shared_particle", "neighbours"}));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -107,6 +139,7 @@ int main(int argc, char** argv) {
     return rc == 0 ? kExitOk : kExitBadInput;
   }
   if (run_cmd->parsed()) return run_command(run);
+  if (study_cmd->parsed()) return study_command(study);
   if (cal_cmd->parsed()) return calibrate_command(cal);
   if (cmp_cmd->parsed()) return compare_command(cmp);
   return list_command();

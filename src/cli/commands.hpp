@@ -40,7 +40,22 @@ struct CompareOptions {
   std::string report;      // empty: RUN/compare
 };
 
+// hlpm study: the scene over a grid of time-step fractions and lattice spacings (src/study).
+struct StudyOptions {
+  std::string scene;
+  std::string out;  // default out/study/<scene name>
+  int threads = 0;
+  bool force = false;
+  bool quiet = false;
+  std::vector<double> dt_fractions;  // empty: the study's default grid
+  std::vector<int> refinements;
+  std::optional<double> end_ms;
+  std::vector<double> tip_times_ms;
+  std::string crack_join;  // empty: the scene's
+};
+
 int run_command(const RunOptions& options);
+int study_command(const StudyOptions& options);
 int compare_command(const CompareOptions& options);  // 0 within tolerance, 1 out, 2 bad input
 int calibrate_command(const CalibrateOptions& options);
 int virtual_test_command(const CalibrateOptions& options);

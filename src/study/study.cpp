@@ -1,0 +1,736 @@
+#include "study/study.hpp"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fcntl.h>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/materials.hpp"
+#include "core/units.hpp"
+#include "io/csv_writer.hpp"
+#include "io/load_recorder.hpp"
+#include "io/run_directory.hpp"
+#include "io/run_recorder.hpp"
+#include "scene/assemble.hpp"
+
+namespace hlpm::study {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string fmt(double v, int digits = 4) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*g", digits, v);
+  return b;
+}
+
+std::string fraction_text(double f) { return format_number(f); }
+
+// The notch lies on a row of the lattice (within round-off)?
+bool on_row(double y, double y0, double pitch) {
+  const double k = (y - y0) / pitch;
+  return std::abs(k - std::round(k)) < 1e-6;
+}
+
+}  // namespace
+
+Scene refine_scene(const Scene& scene, int n, std::vector<std::string>* notes) {
+  if (n < 1) throw std::invalid_argument("refinement must be a whole number >= 1");
+  Scene r = scene;
+  const double nd = static_cast<double>(n);
+  r.spacing_cm = scene.spacing_cm / nd;
+  for (MaterialSpec& m : r.materials) {
+    if (m.G) {
+      const double E = lennard_jones_from_G(m.p, m.q, scene.spacing_cm, *m.G).youngs_modulus();
+      m.youngs_modulus_GPa = E / units::dyn_per_cm2_per_GPa;
+      m.G.reset();
+    }
+  }
+  // Stiffnesses in dyn/cm are S0-like (E r0): the same E on a finer lattice has 1/n of them.
+  r.interface_override[0] = scene.interface_override[0] / nd;
+  r.contact_stiffness = scene.contact_stiffness / nd;
+  if (n == 1) return r;
+
+  double y0 = 1e300, y1 = -1e300;
+  for (const RegionSpec& g : scene.regions) {
+    if (g.hole) continue;
+    y0 = std::min(y0, g.y_cm[0]);
+    y1 = std::max(y1, g.y_cm[1]);
+  }
+  const double pitch = r.spacing_cm * std::sqrt(3.0) / 2.0;
+  const double centre = 0.5 * (y0 + y1);
+  for (std::size_t i = 0; i < r.notches.size(); ++i) {
+    NotchSpec& notch = r.notches[i];
+    if (notch.from_cm[1] != notch.to_cm[1] || !on_row(notch.from_cm[1], y0, pitch)) continue;
+    const double y = notch.from_cm[1];
+    const double moved = (y - 0.5 * pitch - centre) * (y - 0.5 * pitch - centre) <=
+                                 (y + 0.5 * pitch - centre) * (y + 0.5 * pitch - centre)
+                             ? y - 0.5 * pitch
+                             : y + 0.5 * pitch;
+    notch.from_cm[1] = notch.to_cm[1] = moved;
+    if (notes) {
+      std::string note = "r0/";
+      note.append(std::to_string(n))
+          .append(": notch ")
+          .append(std::to_string(i + 1))
+          .append(" at y = ")
+          .append(fmt(y, 6))
+          .append(" cm lies on a row of the finer lattice; moved half a row pitch to y = ")
+          .append(fmt(moved, 6))
+          .append(" cm (")
+          .append(fmt(std::abs(moved - y), 3))
+          .append(" cm)");
+      notes->push_back(note);
+    }
+  }
+  // The notch moved, so the crack mouth default (the first notch) moves with it; an explicit
+  // mouth stays where the scene put it.
+  return r;
+}
+
+std::vector<Case> plan(const Scene& scene, const StudyOptions& options, std::vector<std::string>* notes) {
+  if (options.dt_fractions.size() < 2) throw std::invalid_argument("--dt-fractions: at least two fractions");
+  if (options.refinements.size() < 2) throw std::invalid_argument("--refine: at least two refinements");
+  std::vector<double> fractions = options.dt_fractions;
+  std::sort(fractions.begin(), fractions.end(), std::greater<>());
+  if (std::adjacent_find(fractions.begin(), fractions.end()) != fractions.end())
+    throw std::invalid_argument("--dt-fractions: each fraction once");
+  for (double f : fractions)
+    if (!(f > 0 && f <= 1)) throw std::invalid_argument("--dt-fractions: " + fmt(f) + ": fractions in (0, 1]");
+  std::vector<int> refinements = options.refinements;
+  std::sort(refinements.begin(), refinements.end());
+  if (std::adjacent_find(refinements.begin(), refinements.end()) != refinements.end())
+    throw std::invalid_argument("--refine: each refinement once");
+  for (int n : refinements)
+    if (n < 1 || n > 64) throw std::invalid_argument("--refine: " + std::to_string(n) + ": whole numbers in [1, 64]");
+
+  Scene base = scene;
+  if (options.end_ms) base.end_ms = *options.end_ms;
+  if (base.sample_interval_ms > base.end_ms)
+    throw std::invalid_argument("--end-ms: " + fmt(base.end_ms) + ": at least the scene's output.sample_interval_ms = " +
+                                fmt(base.sample_interval_ms));
+  // Every run covers the same window: a [stop] would end each at its own time.
+  base.stop_tip_x_cm.reset();
+  base.stop_tip_y_cm.reset();
+  base.frames = FramesSpec{};
+  if (options.bridge_neighbours) base.crack_bridge_neighbours = *options.bridge_neighbours;
+
+  std::vector<Case> cases;
+  for (std::size_t i = 0; i < fractions.size(); ++i) {
+    Case c;
+    c.axis = "dt";
+    c.step_fraction = fractions[i];
+    c.refinement = 1;
+    c.spacing_cm = base.spacing_cm;
+    c.reference = i + 1 == fractions.size();
+    c.scene = refine_scene(base, 1, nullptr);
+    c.scene.step_fraction = c.step_fraction;
+    c.id = "dt" + fraction_text(c.step_fraction) + "_r0x1";
+    cases.push_back(std::move(c));
+  }
+  for (std::size_t i = 0; i < refinements.size(); ++i) {
+    Case c;
+    c.axis = "r0";
+    c.step_fraction = base.step_fraction;
+    c.refinement = refinements[i];
+    c.scene = refine_scene(base, c.refinement, notes);
+    c.spacing_cm = c.scene.spacing_cm;
+    c.reference = i + 1 == refinements.size();
+    c.id = "dt" + fraction_text(c.step_fraction) + "_r0x" + std::to_string(c.refinement);
+    // The dt axis may already hold this run (a fraction equal to the scene's at n = 1).
+    if (std::any_of(cases.begin(), cases.end(), [&](const Case& d) { return d.id == c.id; })) c.id += "_r0axis";
+    cases.push_back(std::move(c));
+  }
+  return cases;
+}
+
+namespace {
+
+class Fanout final : public RunObserver {
+ public:
+  explicit Fanout(std::vector<RunObserver*> to) : to_(std::move(to)) {}
+  void on_sample(const Sample& s, const Simulation& sim) override {
+    for (RunObserver* o : to_) o->on_sample(s, sim);
+  }
+  void on_breaks(const std::vector<BreakEvent>& b, const Simulation& sim) override {
+    for (RunObserver* o : to_) o->on_breaks(b, sim);
+  }
+
+ private:
+  std::vector<RunObserver*> to_;
+};
+
+class TipCollector final : public RunObserver {
+ public:
+  void on_sample(const Sample& s, const Simulation&) override {
+    tips.push_back({s.time / units::s_per_ms, s.crack.main_crack, s.crack.tip_x, s.crack.tip_y});
+    if (!broken_) pre_fracture_balance = std::max(pre_fracture_balance, std::abs(s.energy.balance_error()));
+  }
+  void on_breaks(const std::vector<BreakEvent>&, const Simulation&) override { broken_ = true; }
+  std::vector<TipPoint> tips;
+  double pre_fracture_balance = 0;
+
+ private:
+  bool broken_ = false;
+};
+
+}  // namespace
+
+CaseResult run_case(const Case& c, const fs::path& run_dir, RunObserver* extra, const std::atomic<bool>* stop) {
+  Assembly a = assemble(c.scene);
+  Simulation& sim = *a.simulation;
+  CaseResult r;
+  r.particles = sim.body().particle_count;
+  r.bonds = sim.body().bond_count;
+  r.dt_s = sim.time_step();
+  r.stable_dt_s = a.stable_time_step;
+  r.has_load = a.load.has_value();
+
+  RunRecorder recorder(run_dir);
+  TipCollector tips;
+  std::unique_ptr<LoadRecorder> load;
+  std::vector<RunObserver*> to{&recorder, &tips};
+  if (a.load) {
+    load = std::make_unique<LoadRecorder>(run_dir, sim, *a.load, a.material_names, a.material_brittle);
+    to.push_back(load.get());
+  }
+  if (extra) to.push_back(extra);
+  Fanout fan(to);
+  const auto t0 = std::chrono::steady_clock::now();
+  const RunSummary s = run(sim, *a.tracker, a.control, fan, stop);
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  recorder.close();
+  if (load) load->close();
+
+  r.status = !s.failure.empty() ? "failed" : (stop && stop->load()) ? "interrupted" : "completed";
+  r.failure = s.failure;
+  r.steps = s.steps;
+  r.final_dt_s = s.final_dt;
+  r.step_changes = s.step_changes;
+  r.end_time_ms = s.end_time / units::s_per_ms;
+  if (s.crack_initiation_time) r.initiation_ms = *s.crack_initiation_time / units::s_per_ms;
+  if (s.mean_crack_speed) r.mean_speed_m_per_s = *s.mean_crack_speed / units::cm_per_m;
+  const Sample* last = recorder.has_sample() ? &recorder.last() : nullptr;
+  r.broken_bonds = last ? last->crack.broken_bonds : 0;
+  r.peak_force_N = (load ? load->peak_load() : s.peak_grip_force) / units::dyn_per_N;
+  r.balance_error = last ? last->energy.balance_error() : 0.0;
+  r.max_balance_error = s.max_abs_balance_error;
+  r.tips = std::move(tips.tips);
+  r.pre_fracture_balance_error = tips.pre_fracture_balance;
+
+  RunFacts facts;
+  facts.scene_name = c.scene.name;
+  facts.status = r.status;
+  facts.failure = r.failure;
+  facts.particles = r.particles;
+  facts.bonds = r.bonds;
+  facts.dt = r.dt_s;
+  facts.stable_dt = r.stable_dt_s;
+  facts.step_fraction = c.step_fraction;
+  facts.threads = 0;
+  facts.effects = a.effect_names;
+  facts.wall_time_s = r.wall_s;
+  facts.peak_rss_mb = peak_rss_mb();
+  nlohmann::ordered_json json = summary_json(s, facts, last);
+  json.erase("threads");
+  json["spacing_cm"] = c.spacing_cm;
+  if (load) load->add_to_summary(json);
+  write_file_atomically(run_dir / "summary.json", json.dump(2) + "\n");
+  return r;
+}
+
+namespace {
+
+// One quantity compared between a run and its axis's reference.
+struct Metric {
+  std::string key;    // file names and CSV prefixes
+  std::string title;  // tables and plots
+  std::string unit;
+  bool relative = true;  // a relative error is given too
+  bool own = false;      // the run's own error (energy balance: exactly 0): no reference needed
+  std::optional<double> tip_time_ms;
+};
+
+// A value of a metric: nullopt when the event did not happen (no initiation, no crack yet).
+using Value = std::optional<std::vector<double>>;
+
+struct Error {
+  enum Kind { NotApplicable, Missing, Failed, Number } kind = NotApplicable;
+  double abs = 0;
+  std::optional<double> rel;
+};
+
+std::optional<std::vector<double>> tip_at(const std::vector<TipPoint>& tips, double t) {
+  if (tips.empty()) return std::nullopt;
+  // Samples land on steps, so the last one may fall a fraction of a step short of the window's end.
+  const double slack = tips.size() > 1 ? tips.back().time_ms - tips[tips.size() - 2].time_ms : 0.0;
+  if (t > tips.back().time_ms + slack || t < tips.front().time_ms) return std::nullopt;
+  auto it = std::lower_bound(tips.begin(), tips.end(), t, [](const TipPoint& p, double v) { return p.time_ms < v; });
+  if (it == tips.end()) it = tips.end() - 1;
+  const TipPoint& b = *it;
+  const TipPoint& a = it == tips.begin() ? b : *(it - 1);
+  if (!a.main_crack || !b.main_crack) {
+    const TipPoint& near = std::abs(a.time_ms - t) <= std::abs(b.time_ms - t) ? a : b;
+    if (!near.main_crack) return std::nullopt;
+    return std::vector<double>{near.x_cm, near.y_cm};
+  }
+  if (b.time_ms <= a.time_ms || t >= b.time_ms) return std::vector<double>{b.x_cm, b.y_cm};
+  const double w = (t - a.time_ms) / (b.time_ms - a.time_ms);
+  return std::vector<double>{a.x_cm + w * (b.x_cm - a.x_cm), a.y_cm + w * (b.y_cm - a.y_cm)};
+}
+
+double distance(const std::vector<double>& a, const std::vector<double>& b) {
+  double s = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) s += (a[i] - b[i]) * (a[i] - b[i]);
+  return std::sqrt(s);
+}
+
+struct Analysis {
+  std::vector<Metric> metrics;
+  std::vector<std::vector<Value>> values;   // [metric][case]
+  std::vector<std::vector<Error>> errors;   // [metric][case]
+  std::vector<std::size_t> reference_of;    // per case: its axis's reference case
+};
+
+Analysis analyse(const Scene& scene, const StudyOptions& options, const std::vector<Case>& cases,
+                 const std::vector<CaseResult>& results) {
+  Analysis an;
+  const std::size_t n = cases.size();
+  an.reference_of.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j)
+      if (cases[j].reference && cases[j].axis == cases[i].axis) an.reference_of[i] = j;
+
+  // Tip times: given, or four evenly spaced from the dt reference's initiation to the window's end.
+  std::vector<double> tip_times = options.tip_times_ms;
+  if (tip_times.empty()) {
+    std::size_t ref = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      if (cases[i].reference && cases[i].axis == "dt") ref = i;
+    const double end = cases.front().scene.end_ms;
+    const double start = results[ref].initiation_ms.value_or(0.0);
+    for (int k = 1; k <= 4; ++k) tip_times.push_back(std::floor((start + k * (end - start) / 4.0) * 1e3) / 1e3);
+  }
+
+  an.metrics.push_back({"initiation_time", "crack initiation time", "ms", true, false, {}});
+  for (std::size_t k = 0; k < tip_times.size(); ++k)
+    an.metrics.push_back({"tip_" + std::to_string(k + 1), "tip position at " + fmt(tip_times[k]) + " ms", "cm", false,
+                          false, tip_times[k]});
+  an.metrics.push_back({"mean_crack_speed", "mean crack speed", "m/s", true, false, {}});
+  an.metrics.push_back({"broken_bonds", "final broken bonds (scaled to the scene's r0)", "bonds", true, false, {}});
+  an.metrics.push_back({"peak_force", results.empty() || results[0].has_load ? "peak load per cm of thickness"
+                                                                             : "peak grip force per cm of thickness",
+                        "N/cm", true, false, {}});
+  an.metrics.push_back({"energy_balance", "final energy balance error", "of the work", false, true, {}});
+  an.metrics.push_back(
+      {"energy_balance_intact", "energy balance error before the first break", "of the work", false, true, {}});
+
+  for (const Metric& m : an.metrics) {
+    std::vector<Value> vals(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const CaseResult& r = results[i];
+      const double scale = cases[i].spacing_cm / scene.spacing_cm;
+      if (m.key == "initiation_time") {
+        if (r.initiation_ms) vals[i] = std::vector<double>{*r.initiation_ms};
+      } else if (m.tip_time_ms) {
+        vals[i] = tip_at(r.tips, *m.tip_time_ms);
+      } else if (m.key == "mean_crack_speed") {
+        if (r.mean_speed_m_per_s) vals[i] = std::vector<double>{*r.mean_speed_m_per_s};
+      } else if (m.key == "broken_bonds") {
+        vals[i] = std::vector<double>{static_cast<double>(r.broken_bonds) * scale};
+      } else if (m.key == "peak_force") {
+        vals[i] = std::vector<double>{r.peak_force_N / cases[i].spacing_cm};  // thickness t = r0
+      } else if (m.key == "energy_balance") {
+        vals[i] = std::vector<double>{r.balance_error};
+      } else {
+        vals[i] = std::vector<double>{r.pre_fracture_balance_error};
+      }
+    }
+    std::vector<Error> errs(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t ref = an.reference_of[i];
+      Error& e = errs[i];
+      if (results[i].status != "completed" || (!m.own && results[ref].status != "completed")) {
+        e.kind = Error::Failed;
+        continue;
+      }
+      if (m.own) {
+        e.kind = Error::Number;
+        e.abs = std::abs((*vals[i])[0]);
+        continue;
+      }
+      if (i == ref) continue;
+      if (!vals[i] && !vals[ref]) continue;
+      if (!vals[i] || !vals[ref]) {
+        e.kind = Error::Missing;
+        continue;
+      }
+      e.kind = Error::Number;
+      e.abs = distance(*vals[i], *vals[ref]);
+      if (m.relative && vals[ref]->size() == 1 && (*vals[ref])[0] != 0) e.rel = e.abs / std::abs((*vals[ref])[0]);
+    }
+    an.values.push_back(std::move(vals));
+    an.errors.push_back(std::move(errs));
+  }
+  return an;
+}
+
+double axis_h(const Case& c) { return c.axis == "dt" ? c.step_fraction : c.spacing_cm; }
+
+// Observed orders along one axis: from the errors against the reference of successive runs,
+// p = log(e1/e2)/log(h1/h2), and from successive differences of three runs with one ratio,
+// p = log(|u1-u2|/|u2-u3|)/log(h1/h2) (no reference needed; unbiased by the reference's own error).
+struct Orders {
+  std::vector<std::string> from_reference, from_differences;
+};
+
+Orders orders(const Analysis& an, std::size_t m, const std::vector<Case>& cases, const std::vector<CaseResult>& results,
+              const std::string& axis) {
+  Orders o;
+  std::vector<std::size_t> idx;
+  for (std::size_t i = 0; i < cases.size(); ++i)
+    if (cases[i].axis == axis && results[i].status == "completed") idx.push_back(i);
+  for (std::size_t k = 0; k + 1 < idx.size(); ++k) {
+    const Error& a = an.errors[m][idx[k]];
+    const Error& b = an.errors[m][idx[k + 1]];
+    if (a.kind != Error::Number || b.kind != Error::Number) continue;
+    const double ratio = axis_h(cases[idx[k]]) / axis_h(cases[idx[k + 1]]);
+    std::string label = (axis == "dt" ? fraction_text(cases[idx[k]].step_fraction) : "r0/" + std::to_string(cases[idx[k]].refinement)) + "->" +
+                        (axis == "dt" ? fraction_text(cases[idx[k + 1]].step_fraction) : "r0/" + std::to_string(cases[idx[k + 1]].refinement));
+    if (a.abs > 0 && b.abs > 0) o.from_reference.push_back(label + ": " + fmt(std::log(a.abs / b.abs) / std::log(ratio), 3));
+    else o.from_reference.push_back(label + ": (error 0)");
+  }
+  if (an.metrics[m].own) return o;
+  for (std::size_t k = 0; k + 2 < idx.size(); ++k) {
+    const Value& u1 = an.values[m][idx[k]];
+    const Value& u2 = an.values[m][idx[k + 1]];
+    const Value& u3 = an.values[m][idx[k + 2]];
+    if (!u1 || !u2 || !u3) continue;
+    const double r1 = axis_h(cases[idx[k]]) / axis_h(cases[idx[k + 1]]);
+    const double r2 = axis_h(cases[idx[k + 1]]) / axis_h(cases[idx[k + 2]]);
+    if (std::abs(r1 - r2) > 1e-9 * r1) continue;
+    const double d12 = distance(*u1, *u2), d23 = distance(*u2, *u3);
+    std::string label = axis == "dt" ? fraction_text(cases[idx[k]].step_fraction) + "," +
+                                           fraction_text(cases[idx[k + 1]].step_fraction) + "," +
+                                           fraction_text(cases[idx[k + 2]].step_fraction)
+                                     : "r0/" + std::to_string(cases[idx[k]].refinement) + ",r0/" +
+                                           std::to_string(cases[idx[k + 1]].refinement) + ",r0/" +
+                                           std::to_string(cases[idx[k + 2]].refinement);
+    if (d12 > 0 && d23 > 0) o.from_differences.push_back(label + ": " + fmt(std::log(d12 / d23) / std::log(r1), 3));
+    else o.from_differences.push_back(label + ": (difference 0)");
+  }
+  return o;
+}
+
+std::string cell(const Error& e, bool rel) {
+  switch (e.kind) {
+    case Error::NotApplicable: return "";
+    case Error::Missing: return "missing";
+    case Error::Failed: return "failed";
+    case Error::Number: break;
+  }
+  if (rel) return e.rel ? format_number(*e.rel) : "";
+  return format_number(e.abs);
+}
+
+std::string md_error(const Error& e, const std::string& unit) {
+  switch (e.kind) {
+    case Error::NotApplicable: return "-";
+    case Error::Missing: return "**missing**";
+    case Error::Failed: return "failed";
+    case Error::Number: break;
+  }
+  std::string s = fmt(e.abs, 3);
+  if (!unit.empty()) s.append(" ").append(unit);
+  if (e.rel) s.append(" (").append(fmt(100.0 * *e.rel, 3)).append("%)");
+  return s;
+}
+
+std::string md_value(const Value& v, int digits = 5) {
+  if (!v) return "none";
+  if (v->size() == 1) return fmt((*v)[0], digits);
+  return "(" + fmt((*v)[0], digits) + ", " + fmt((*v)[1], digits) + ")";
+}
+
+std::string case_label(const Case& c) {
+  return c.axis == "dt" ? "dt " + fraction_text(c.step_fraction) : "r0/" + std::to_string(c.refinement);
+}
+
+// The runs on the Pareto front of (wall time, error) among those with a positive error.
+std::vector<std::size_t> pareto(const std::vector<std::size_t>& idx, const std::vector<Error>& errs,
+                                const std::vector<CaseResult>& results) {
+  std::vector<std::size_t> sorted = idx;
+  std::sort(sorted.begin(), sorted.end(), [&](std::size_t a, std::size_t b) {
+    return results[a].wall_s != results[b].wall_s ? results[a].wall_s < results[b].wall_s : errs[a].abs < errs[b].abs;
+  });
+  std::vector<std::size_t> front;
+  double best = 1e300;
+  for (std::size_t i : sorted)
+    if (errs[i].abs < best) {
+      front.push_back(i);
+      best = errs[i].abs;
+    }
+  return front;
+}
+
+std::string quoted(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) {
+    if (c == '\'') q.append("''");
+    else q.push_back(c);
+  }
+  return q + "'";
+}
+
+// Runs gnuplot on script inside dir; its messages go to plots/gnuplot.log. "" when it succeeded.
+std::string run_gnuplot(const fs::path& dir, const std::string& script) {
+  const pid_t pid = ::fork();
+  if (pid < 0) return "cannot start gnuplot (fork failed)";
+  if (pid == 0) {
+    if (::chdir(dir.c_str()) != 0) ::_exit(126);
+    const int log = ::open("plots/gnuplot.log", O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (log >= 0) {
+      ::dup2(log, STDOUT_FILENO);
+      ::dup2(log, STDERR_FILENO);
+    }
+    ::execlp("gnuplot", "gnuplot", script.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  int status = 0;
+  if (::waitpid(pid, &status, 0) < 0) return "gnuplot: wait failed";
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 127) return "gnuplot not found (Debian: gnuplot-nox)";
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    return "gnuplot failed (see " + (dir / "plots/gnuplot.log").string() + ")";
+  return "";
+}
+
+}  // namespace
+
+std::string write_study(const fs::path& dir, const Scene& scene, const StudyOptions& options,
+                        const std::vector<Case>& cases, const std::vector<CaseResult>& results,
+                        const std::vector<std::string>& notes) {
+  const Analysis an = analyse(scene, options, cases, results);
+  const std::size_t n = cases.size();
+
+  // study.csv: wall_s is the last column and nothing else depends on the clock.
+  std::ostringstream csv;
+  csv << "case,axis,step_fraction,refinement,spacing_cm,reference,status,particles,bonds,steps,particle_steps,dt_s,"
+         "step_changes,end_time_ms,initiation_time_ms,initiation_error_ms,initiation_error_rel";
+  for (const Metric& m : an.metrics)
+    if (m.tip_time_ms) csv << ",tip_error_cm_at_" << format_number(*m.tip_time_ms) << "ms";
+  csv << ",mean_crack_speed_m_per_s,mean_crack_speed_error_m_per_s,mean_crack_speed_error_rel,broken_bonds,"
+         "broken_bonds_scaled,broken_bonds_error,broken_bonds_error_rel,peak_force_N,peak_force_N_per_cm,"
+         "peak_force_error_N_per_cm,peak_force_error_rel,energy_balance_error,max_energy_balance_error,"
+         "energy_balance_error_before_break,wall_s\n";
+  auto metric = [&](const std::string& key) {
+    for (std::size_t m = 0; m < an.metrics.size(); ++m)
+      if (an.metrics[m].key == key) return m;
+    throw std::logic_error("study: no metric " + key);
+  };
+  const std::size_t m_init = metric("initiation_time"), m_speed = metric("mean_crack_speed"),
+                    m_broken = metric("broken_bonds"), m_peak = metric("peak_force");
+  for (std::size_t i = 0; i < n; ++i) {
+    const Case& c = cases[i];
+    const CaseResult& r = results[i];
+    auto opt = [](const std::optional<double>& v) { return v ? format_number(*v) : std::string("none"); };
+    csv << c.id << ',' << c.axis << ',' << format_number(c.step_fraction) << ',' << c.refinement << ','
+        << format_number(c.spacing_cm) << ',' << (c.reference ? 1 : 0) << ',' << r.status << ',' << r.particles << ','
+        << r.bonds << ',' << r.steps << ',' << static_cast<long long>(r.particles) * r.steps << ','
+        << format_number(r.dt_s) << ',' << r.step_changes << ',' << format_number(r.end_time_ms) << ','
+        << opt(r.initiation_ms) << ',' << cell(an.errors[m_init][i], false) << ',' << cell(an.errors[m_init][i], true);
+    for (std::size_t m = 0; m < an.metrics.size(); ++m)
+      if (an.metrics[m].tip_time_ms) csv << ',' << cell(an.errors[m][i], false);
+    csv << ',' << opt(r.mean_speed_m_per_s) << ',' << cell(an.errors[m_speed][i], false) << ','
+        << cell(an.errors[m_speed][i], true) << ',' << r.broken_bonds << ',' << format_number((*an.values[m_broken][i])[0])
+        << ',' << cell(an.errors[m_broken][i], false) << ',' << cell(an.errors[m_broken][i], true) << ','
+        << format_number(r.peak_force_N) << ',' << format_number((*an.values[m_peak][i])[0]) << ','
+        << cell(an.errors[m_peak][i], false) << ',' << cell(an.errors[m_peak][i], true) << ','
+        << format_number(r.balance_error) << ',' << format_number(r.max_balance_error) << ','
+        << format_number(r.pre_fracture_balance_error) << ',' << format_number(r.wall_s) << '\n';
+  }
+  write_file_atomically(dir / "study.csv", csv.str());
+
+  // Plots: each error against wall time, the two axes apart, the Pareto front marked.
+  fs::create_directories(dir / "plots");
+  std::ostringstream gp;
+  gp << "# Written by hlpm study: run `gnuplot study.gp` in this directory to redraw the plots.\n"
+        "set terminal pngcairo size 960,640 noenhanced font ',11'\n"
+        "set grid\nset key top right box opaque\nset xlabel 'wall time of the run (s)'\n";
+  std::vector<std::string> pngs;
+  std::vector<std::vector<std::size_t>> fronts(an.metrics.size());
+  for (std::size_t m = 0; m < an.metrics.size(); ++m) {
+    const Metric& mt = an.metrics[m];
+    std::vector<std::size_t> shown;
+    std::size_t zero = 0;
+    for (const std::string axis : {"dt", "r0"}) {
+      std::ostringstream dat;
+      dat << "# wall_s error label (" << mt.title << ", " << axis << " axis)\n";
+      for (std::size_t i = 0; i < n; ++i) {
+        if (cases[i].axis != axis || an.errors[m][i].kind != Error::Number) continue;
+        if (!(an.errors[m][i].abs > 0)) {
+          ++zero;
+          continue;
+        }
+        shown.push_back(i);
+        dat << format_number(results[i].wall_s) << ' ' << format_number(an.errors[m][i].abs) << " \""
+            << case_label(cases[i]) << "\"\n";
+      }
+      write_file_atomically(dir / "plots" / (mt.key + "_" + axis + ".dat"), dat.str());
+    }
+    fronts[m] = pareto(shown, an.errors[m], results);
+    std::ostringstream front;
+    front << "# wall_s error: the Pareto front (no run both faster and more accurate)\n";
+    for (std::size_t i : fronts[m])
+      front << format_number(results[i].wall_s) << ' ' << format_number(an.errors[m][i].abs) << '\n';
+    write_file_atomically(dir / "plots" / (mt.key + "_pareto.dat"), front.str());
+
+    const std::string png = "error_" + mt.key + ".png";
+    pngs.push_back(png);
+    std::string ylabel = mt.own ? mt.title + " (|value|, exact: 0)" : "error in " + mt.title + " (" + mt.unit + ")";
+    gp << "\nset output " << quoted(png) << "\nset ylabel " << quoted(ylabel) << "\nset title "
+       << quoted(scene.name + ": " + mt.title +
+                 (zero ? " (" + std::to_string(zero) + " run(s) with error 0 not shown)" : std::string()))
+       << "\n";
+    bool any_dt = false, any_r0 = false;
+    for (std::size_t i : shown) (cases[i].axis == "dt" ? any_dt : any_r0) = true;
+    if (shown.empty()) {
+      gp << "unset logscale\nset xrange [0:1]\nset yrange [0:1]\nunset key\n"
+            "set label 1 'no run with a positive error to plot (see study.md)' at 0.5,0.5 center\n"
+            "plot 2 notitle\nunset label 1\nset xrange [*:*]\nset yrange [*:*]\nset key top right box opaque\n";
+      continue;
+    }
+    gp << "set logscale xy\nset offsets graph 0.05, graph 0.05, graph 0.1, graph 0.1\nplot ";
+    std::vector<std::string> parts;
+    const std::string dt_title = "time step fractions at r0 = " + fmt(scene.spacing_cm) + " cm";
+    const std::string r0_title = "lattice refined at step fraction " + fmt(scene.step_fraction);
+    if (any_dt) {
+      parts.push_back(quoted("plots/" + mt.key + "_dt.dat") + " using 1:2 with points pt 7 ps 1.6 lc rgb '#1f77b4' title " +
+                      quoted(dt_title));
+      parts.push_back(quoted("plots/" + mt.key + "_dt.dat") +
+                      " using 1:2:3 with labels offset char 0,1 tc rgb '#1f77b4' notitle");
+    }
+    if (any_r0) {
+      parts.push_back(quoted("plots/" + mt.key + "_r0.dat") + " using 1:2 with points pt 5 ps 1.6 lc rgb '#d62728' title " +
+                      quoted(r0_title));
+      parts.push_back(quoted("plots/" + mt.key + "_r0.dat") +
+                      " using 1:2:3 with labels offset char 0,-1 tc rgb '#d62728' notitle");
+    }
+    parts.push_back(quoted("plots/" + mt.key + "_pareto.dat") +
+                    " using 1:2 with linespoints lw 2 dt 2 pt 6 ps 2.6 lc rgb 'black' title 'Pareto front'");
+    for (std::size_t k = 0; k < parts.size(); ++k) gp << (k ? ", \\\n     " : "") << parts[k];
+    gp << "\nunset logscale\nset offsets 0,0,0,0\n";
+  }
+  write_file_atomically(dir / "study.gp", gp.str());
+
+  // study.md
+  std::ostringstream md;
+  md << "# Accuracy and cost: " << scene.name << "\n\n";
+  md << "Scene `" << scene.source_path << "`, r0 = " << fmt(scene.spacing_cm) << " cm, step fraction "
+     << fmt(scene.step_fraction) << ", simulated window 0 to " << fmt(cases.front().scene.end_ms) << " ms for every run"
+     << " (the scene's [stop] is not used, so every run covers the same window).\n\n";
+  md << "- **dt axis**: step fractions";
+  for (const Case& c : cases)
+    if (c.axis == "dt") md << ' ' << fraction_text(c.step_fraction);
+  md << " of the stable limit at the scene's r0; the reference is the smallest.\n";
+  md << "- **r0 axis**: spacings";
+  for (const Case& c : cases)
+    if (c.axis == "r0") md << " r0/" << c.refinement << " (" << fmt(c.spacing_cm) << " cm)";
+  md << " at the scene's step fraction (so dt falls with r0); the reference is the finest. The geometry keeps its"
+        " cm, materials keep E and (p, q) (G, H recalibrated for each r0), the thickness is r0.\n";
+  md << "- **Precision** is not an axis: the solver is double precision only.\n\n";
+  md << "Errors are against the reference of the run's own axis: initiation time (first broken bond of the main"
+        " crack), the main crack's tip position (distance between the tips, interpolated between samples) at fixed"
+        " times, the mean crack speed (initiation to cut-through or the end), the final broken-bond count scaled by"
+        " r0/r0_scene (a crack of a given length breaks 1/r0 bonds per cm), the peak "
+     << (results.empty() || results[0].has_load ? "load" : "grip force")
+     << " per cm of thickness (the thickness is r0, so forces scale with r0), and each run's own final energy"
+        " balance error. Percentages are relative errors. **missing**: the event happened in one of the two runs"
+        " only; -: the reference itself, or an event in neither.\n\n";
+
+  md << "| run | particles | steps | particle-steps | wall s | initiation ms | error";
+  for (const Metric& m : an.metrics)
+    if (m.tip_time_ms) md << " | tip at " << fmt(*m.tip_time_ms) << " ms";
+  md << " | mean speed m/s | error | broken bonds (scaled) | error | peak N/cm | error | balance error |\n|---";
+  for (std::size_t k = 0; k < an.metrics.size() + 8; ++k) md << "|---";
+  md << "|\n";
+  for (std::size_t i = 0; i < n; ++i) {
+    const Case& c = cases[i];
+    const CaseResult& r = results[i];
+    md << "| " << case_label(c) << (c.reference ? " (ref)" : "") << (r.status != "completed" ? " " + r.status : "")
+       << " | " << r.particles << " | " << r.steps << " | " << fmt(static_cast<double>(r.particles) * static_cast<double>(r.steps), 3)
+       << " | " << fmt(r.wall_s, 3) << " | " << md_value(an.values[m_init][i]) << " | "
+       << md_error(an.errors[m_init][i], "ms");
+    for (std::size_t m = 0; m < an.metrics.size(); ++m)
+      if (an.metrics[m].tip_time_ms) md << " | " << md_error(an.errors[m][i], "cm");
+    md << " | " << md_value(an.values[m_speed][i], 4) << " | " << md_error(an.errors[m_speed][i], "") << " | "
+       << r.broken_bonds;
+    if (c.refinement != 1) md << " (" << fmt((*an.values[m_broken][i])[0], 4) << ")";
+    md << " | " << md_error(an.errors[m_broken][i], "") << " | " << md_value(an.values[m_peak][i], 4) << " | "
+       << md_error(an.errors[m_peak][i], "") << " | " << fmt(r.balance_error, 3) << " | "
+       << fmt(r.pre_fracture_balance_error, 3) << " |\n";
+  }
+
+  md << "\n## Observed orders\n\n"
+        "From the errors against the reference of successive runs, p = log(e1/e2)/log(h1/h2) (h: the step fraction,"
+        " or r0); with the finest run as the reference, the last pair is biased upwards (for a true order 2 and halving"
+        " steps it reads log2(5) = 2.32, for order 1 log2(3) = 1.58). From successive differences of three runs,"
+        " p = log(|u1-u2|/|u2-u3|)/log(h1/h2), which needs no reference. The energy balance errors are the runs' own"
+        " errors (exactly 0 for the exact solution), so their orders come from the errors directly. Quantities set"
+        " by discrete events (a bond breaks at one step or the next, a tip sits on one bond or its neighbour) change"
+        " in jumps of a step or of a bond: their orders mean something only where the errors fall steadily.\n\n"
+        "| quantity | dt: from errors | dt: from differences | r0: from errors | r0: from differences |\n"
+        "|---|---|---|---|---|\n";
+  auto join = [](const std::vector<std::string>& v) {
+    if (v.empty()) return std::string("-");
+    std::string s;
+    for (std::size_t k = 0; k < v.size(); ++k) s.append(k ? "; " : "").append(v[k]);
+    return s;
+  };
+  for (std::size_t m = 0; m < an.metrics.size(); ++m) {
+    const Orders dt = orders(an, m, cases, results, "dt"), r0 = orders(an, m, cases, results, "r0");
+    md << "| " << an.metrics[m].title << " | " << join(dt.from_reference) << " | " << join(dt.from_differences) << " | "
+       << join(r0.from_reference) << " | " << join(r0.from_differences) << " |\n";
+  }
+
+  md << "\n## Pareto fronts\n\nFor each quantity, the runs no other run beats in both wall time and error (over both"
+        " axes, each against its own reference; wall times are this machine's, so the fronts are too):\n\n";
+  for (std::size_t m = 0; m < an.metrics.size(); ++m) {
+    md << "- " << an.metrics[m].title << ": ";
+    if (fronts[m].empty()) md << "(no run with a positive error)";
+    for (std::size_t k = 0; k < fronts[m].size(); ++k) md << (k ? ", " : "") << case_label(cases[fronts[m][k]]);
+    md << " ([plot](" << pngs[m] << "))\n";
+  }
+  if (!notes.empty()) {
+    md << "\n## Notes\n\n";
+    for (const std::string& note : notes) md << "- " << note << "\n";
+  }
+  bool failed = false;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!results[i].failure.empty()) {
+      if (!failed) md << "\n## Failed runs\n\n";
+      failed = true;
+      md << "- " << cases[i].id << ": " << results[i].failure << "\n";
+    }
+  md << "\nEach run's own outputs (crack_tip.csv, energy.csv, summary.json, load_displacement.csv for a load) are in"
+        " `runs/<run>/`.\n";
+  write_file_atomically(dir / "study.md", md.str());
+
+  const std::string err = run_gnuplot(dir, "study.gp");
+  if (!err.empty()) return err + "; study.csv and study.md are written, the plots are not (run `gnuplot study.gp` in " +
+                            dir.string() + ")";
+  for (const std::string& png : pngs)
+    if (!fs::exists(dir / png)) return "gnuplot did not write " + png;
+  return std::to_string(pngs.size()) + " plots";
+}
+
+}  // namespace hlpm::study

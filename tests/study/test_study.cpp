@@ -1,0 +1,155 @@
+// hlpm study end to end on a tiny plate: every file, the grid, honest missing events, and the
+// dt errors falling with the step.
+#include <catch2/catch.hpp>
+
+#include <map>
+#include <sstream>
+
+#include "../support.hpp"
+#include "scene/scene_loader.hpp"
+#include "study/study.hpp"
+
+using namespace hlpm::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kScene = source_dir() + "/tests/data/tiny_plate.toml";
+
+int hlpm_cmd(const std::string& args) { return run_shell(hlpm_binary() + " " + args + " >/dev/null 2>&1"); }
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream s(line);
+  std::string cell;
+  while (std::getline(s, cell, ',')) out.push_back(cell);
+  if (!line.empty() && line.back() == ',') out.push_back("");
+  return out;
+}
+
+// study.csv as rows of column -> text.
+std::vector<std::map<std::string, std::string>> read_csv(const fs::path& p) {
+  std::istringstream in(read_file(p));
+  std::string line;
+  std::getline(in, line);
+  const auto header = split(line);
+  std::vector<std::map<std::string, std::string>> rows;
+  while (std::getline(in, line)) {
+    const auto cells = split(line);
+    REQUIRE(cells.size() == header.size());
+    std::map<std::string, std::string> row;
+    for (std::size_t i = 0; i < header.size(); ++i) row[header[i]] = cells[i];
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+}  // namespace
+
+TEST_CASE("study writes every file, and its dt errors fall as the step falls", "[study]") {
+  TempDir tmp("study");
+  const fs::path dir = tmp.path / "study";
+  REQUIRE(hlpm_cmd("study " + kScene + " --out " + dir.string() + " --dt-fractions 0.8,0.4,0.2,0.1 --refine 1,2 --quiet") ==
+          0);
+  for (const char* f : {"scene.toml", "study.csv", "study.md", "study.gp", "error_initiation_time.png",
+                        "error_tip_1.png", "error_tip_4.png", "error_mean_crack_speed.png", "error_broken_bonds.png",
+                        "error_peak_force.png", "error_energy_balance.png", "plots/initiation_time_dt.dat",
+                        "plots/initiation_time_pareto.dat"})
+    CHECK(fs::exists(dir / f));
+  for (const char* run : {"dt0.8_r0x1", "dt0.1_r0x1", "dt0.9_r0x1", "dt0.9_r0x2"})
+    for (const char* f : {"crack_tip.csv", "energy.csv", "summary.json"}) CHECK(fs::exists(dir / "runs" / run / f));
+  // A PNG, not an empty file.
+  CHECK(read_file(dir / "error_initiation_time.png").rfind("\x89PNG", 0) == 0);
+
+  const auto rows = read_csv(dir / "study.csv");
+  REQUIRE(rows.size() == 6);
+  CHECK(rows.back().rbegin()->first != "");  // wall_s is a column of its own
+  std::vector<std::map<std::string, std::string>> dt;
+  for (const auto& r : rows) {
+    CHECK(r.at("status") == "completed");
+    if (r.at("axis") == "dt") dt.push_back(r);
+  }
+  REQUIRE(dt.size() == 4);
+  CHECK(dt.back().at("reference") == "1");
+  CHECK(dt.back().at("initiation_error_ms").empty());  // the reference has no error against itself
+  // Coarse to fine: the initiation time's error against the finest step falls with every halving.
+  for (std::size_t i = 0; i + 2 < dt.size(); ++i) {
+    INFO(dt[i].at("case") << " -> " << dt[i + 1].at("case"));
+    CHECK(std::stod(dt[i].at("initiation_error_ms")) > std::stod(dt[i + 1].at("initiation_error_ms")));
+  }
+  // The runs' own energy balance errors fall with every halving: after fracture (O(dt) per break)
+  // and, on the intact lattice before the first break, with the leapfrog's order 2.
+  for (std::size_t i = 0; i + 1 < dt.size(); ++i) {
+    INFO(dt[i].at("case") << " -> " << dt[i + 1].at("case"));
+    CHECK(std::abs(std::stod(dt[i].at("energy_balance_error"))) >
+          std::abs(std::stod(dt[i + 1].at("energy_balance_error"))));
+    const double before = std::stod(dt[i].at("energy_balance_error_before_break"));
+    const double after = std::stod(dt[i + 1].at("energy_balance_error_before_break"));
+    CHECK(std::log2(before / after) > 1.5);
+  }
+  // The lattice refinement doubles the rows and columns of the same geometry in cm.
+  std::size_t coarse = 0, fine = 0;
+  for (const auto& r : rows)
+    if (r.at("axis") == "r0") (r.at("refinement") == "1" ? coarse : fine) = std::stoul(r.at("particles"));
+  CHECK(coarse == 21 * 11);
+  CHECK(fine == 41 * 21);
+
+  const std::string md = read_file(dir / "study.md");
+  CHECK(md.find("Observed orders") != std::string::npos);
+  CHECK(md.find("double precision only") != std::string::npos);
+  // Never over an existing study without --force.
+  CHECK(hlpm_cmd("study " + kScene + " --out " + dir.string() + " --quiet") == 2);
+}
+
+TEST_CASE("study: a missing event shows as missing, not as an error of 0", "[study]") {
+  TempDir tmp("study-missing");
+  const hlpm::Scene scene = hlpm::load_scene(kScene);
+  hlpm::study::StudyOptions o;
+  o.dt_fractions = {0.8, 0.4};
+  o.refinements = {1, 2};
+  const auto cases = hlpm::study::plan(scene, o, nullptr);
+  REQUIRE(cases.size() == 4);
+  // Results as the runs could give them: the coarse step never initiates, its reference does;
+  // neither lattice initiates.
+  std::vector<hlpm::study::CaseResult> results(4);
+  for (auto& r : results) {
+    r.status = "completed";
+    r.particles = 231;
+    r.steps = 1000;
+    r.wall_s = 1;
+    r.tips = {{0.0, true, 0.7, 0.9}, {1.0, true, 0.7, 0.9}};
+  }
+  results[1].initiation_ms = 0.5;
+  results[1].wall_s = 2;
+  hlpm::study::write_study(tmp.path, scene, o, cases, results, {});
+  const auto rows = read_csv(tmp.path / "study.csv");
+  REQUIRE(rows.size() == 4);
+  CHECK(rows[0].at("initiation_time_ms") == "none");
+  CHECK(rows[0].at("initiation_error_ms") == "missing");
+  CHECK(rows[1].at("initiation_error_ms").empty());  // the reference
+  CHECK(rows[2].at("initiation_error_ms").empty());  // no initiation in the run or its reference
+  CHECK(read_file(tmp.path / "study.md").find("**missing**") != std::string::npos);
+}
+
+TEST_CASE("study: refining keeps E, (p, q) and the geometry in cm", "[study]") {
+  const hlpm::Scene s = hlpm::load_scene(kScene);
+  std::vector<std::string> notes;
+  const hlpm::Scene r = hlpm::study::refine_scene(s, 2, &notes);
+  CHECK(r.spacing_cm == Approx(0.1));
+  CHECK(*r.materials[0].youngs_modulus_GPa == *s.materials[0].youngs_modulus_GPa);
+  CHECK(r.regions[0].y_cm == s.regions[0].y_cm);
+  // The notch between rows 5 and 6 lies on row 11 of the finer lattice: moved half a pitch.
+  REQUIRE(notes.size() == 1);
+  const double pitch = 0.1 * std::sqrt(3.0) / 2.0;
+  CHECK(std::abs(r.notches[0].from_cm[1] - s.notches[0].from_cm[1]) == Approx(pitch / 2));
+  CHECK(std::fmod(r.notches[0].from_cm[1] / pitch, 1.0) == Approx(0.5));
+
+  // A material given by G is given by the E it has at the scene's r0.
+  hlpm::Scene g = s;
+  g.materials[0].youngs_modulus_GPa.reset();
+  g.materials[0].G = 1.102e5;
+  const hlpm::Scene gr = hlpm::study::refine_scene(g, 4, nullptr);
+  REQUIRE(gr.materials[0].youngs_modulus_GPa);
+  const double E = hlpm::lennard_jones_from_G(7, 14, 0.2, 1.102e5).youngs_modulus();
+  CHECK(hlpm::material_from_spec(gr.materials[0], gr.spacing_cm).lennard_jones.youngs_modulus() == Approx(E));
+}
