@@ -1,5 +1,8 @@
-// Benchmarks of whole runs and of the bond kernel: particle-steps per second, 1 and 2 threads.
+// make bench: micro benchmarks (Google Benchmark) of the bond forces of each kind, the integrator,
+// the crack tracker, the renderer and PNG writing, and whole runs timed by wall clock (the best
+// of three), all into one CSV: case, particles, threads, steps, wall_s, particle_steps_per_s.
 // Wall-clock timings on a shared machine are noisy: compare ratios measured in one run.
+#include <benchmark/benchmark.h>
 #include <omp.h>
 
 #include <chrono>
@@ -13,8 +16,11 @@
 #include <vector>
 #include <unistd.h>
 
+#include "core/crack_tracker.hpp"
 #include "core/run_loop.hpp"
 #include "io/run_recorder.hpp"
+#include "render/frame_renderer.hpp"
+#include "render/png_io.hpp"
 #include "scene/assemble.hpp"
 #include "scene/scene_loader.hpp"
 
@@ -33,12 +39,17 @@ struct Result {
   double wall_s;
 };
 
-std::string plate_text() {
-  std::ifstream in(std::string(HLPM_SOURCE_DIR) + "/experiments/notched_plate_brittle.toml");
+std::string experiment_text(const std::string& name) {
+  std::ifstream in(std::string(HLPM_SOURCE_DIR) + "/experiments/" + name + ".toml");
+  if (!in) throw std::runtime_error("bench: no experiment " + name);
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
 }
+
+std::string plate_text() { return experiment_text("notched_plate_brittle"); }
+
+Scene experiment(const std::string& name) { return parse_scene(experiment_text(name), name + ".toml"); }
 
 std::string replace(std::string text, const std::string& from, const std::string& to) {
   const auto at = text.find(from);
@@ -90,14 +101,183 @@ Result bond_kernel(const std::string& name, const Scene& scene, int threads, int
   return {name, sim.body().particle_count, threads, steps, wall};
 }
 
+
+// ---- Micro benchmarks (Google Benchmark): one iteration is one evaluation of what is named.
+
+// The effect of an assembled scene whose name starts with prefix.
+Effect& effect_named(Simulation& sim, const std::string& prefix) {
+  for (const auto& e : sim.effects())
+    if (e->name().rfind(prefix, 0) == 0) return *e;
+  throw std::runtime_error("bench: no effect " + prefix);
+}
+
+// One effect's forces on the scene's reference state: the bond kernels of each kind.
+void effect_forces(benchmark::State& state, const std::string& scene_name, const std::string& prefix) {
+  omp_set_num_threads(1);
+  Assembly a = assemble(experiment(scene_name));
+  Simulation& sim = *a.simulation;
+  std::vector<BreakEvent> breaks;
+  ForceContext ctx{sim.state(), breaks, sim.time_step()};
+  Effect& e = effect_named(sim, prefix);
+  for (auto _ : state) {
+    e.add_forces(ctx);
+    benchmark::ClobberMemory();
+  }
+  state.counters["particles"] = static_cast<double>(sim.body().particle_count);
+}
+
+// The leapfrog alone: the plate's body with no effects (kick, drift, prescribed motions).
+void integrator(benchmark::State& state) {
+  omp_set_num_threads(1);
+  Assembly a = assemble(experiment("notched_plate_brittle"));
+  SimulationOptions o;
+  o.time_step = a.simulation->time_step();
+  Simulation sim(a.simulation->body(), {}, a.simulation->motions(), o);
+  for (auto _ : state) sim.step(false);
+  state.counters["particles"] = static_cast<double>(sim.body().particle_count);
+}
+
+// A whole step of the plate (forces, leapfrog, break bookkeeping), without samples.
+void plate_step(benchmark::State& state) {
+  omp_set_num_threads(1);
+  Assembly a = assemble(experiment("notched_plate_brittle"));
+  for (auto _ : state) a.simulation->step(false);
+  state.counters["particles"] = static_cast<double>(a.simulation->body().particle_count);
+}
+
+// The breaks of the brittle plate's crack (the scene to 1.9 ms), recorded once.
+const std::vector<BreakEvent>& plate_breaks() {
+  static const std::vector<BreakEvent> events = [] {
+    struct Collect final : RunObserver {
+      void on_sample(const Sample&, const Simulation&) override {}
+      void on_breaks(const std::vector<BreakEvent>& b, const Simulation&) override {
+        all.insert(all.end(), b.begin(), b.end());
+      }
+      std::vector<BreakEvent> all;
+    } collect;
+    omp_set_num_threads(1);
+    Scene s = experiment("notched_plate_brittle");
+    s.end_ms = 1.9;
+    Assembly a = assemble(s);
+    run(*a.simulation, *a.tracker, a.control, collect);
+    return collect.all;
+  }();
+  return events;
+}
+
+// The tracker over the plate's whole crack: every break added, a reading every 10 breaks (as
+// samples would ask). One iteration is the whole crack.
+void tracker(benchmark::State& state) {
+  Assembly a = assemble(experiment("notched_plate_brittle"));
+  const std::vector<BreakEvent>& events = plate_breaks();
+  const Body& body = a.simulation->body();
+  for (auto _ : state) {
+    CrackTracker t(body, 0.0, body.lattice.origin_y + 10.5 * body.lattice.row_pitch(), 1.0, 0.0);
+    for (std::size_t i = 0; i < events.size(); ++i) {
+      t.add(events[i]);
+      if (i % 10 == 9) benchmark::DoNotOptimize(t.read());
+    }
+    benchmark::DoNotOptimize(t.read());
+  }
+  state.counters["particles"] = static_cast<double>(body.particle_count);
+  state.counters["breaks"] = static_cast<double>(events.size());
+}
+
+// The plate's particles as a frame shows them, cracked by its recorded breaks.
+render::FrameInput plate_frame(std::vector<double>& x, std::vector<double>& y, std::vector<double>& f,
+                               std::vector<std::int16_t>& m) {
+  Assembly a = assemble(experiment("notched_plate_brittle"));
+  Simulation& sim = *a.simulation;
+  const std::size_t n = sim.state().size();
+  x.assign(sim.state().x.begin(), sim.state().x.end());
+  y.assign(sim.state().y.begin(), sim.state().y.end());
+  f.assign(n, 0.0);
+  m.assign(n, 0);
+  for (std::size_t k = 0; k < n; ++k) {
+    m[k] = static_cast<std::int16_t>(sim.body().material[k]);
+    f[k] = sim.body().material[k] < 0 ? 0.0 : sim.fracture_density(k);
+  }
+  for (const BreakEvent& e : plate_breaks()) f[e.slot % n] = std::min(1.0, f[e.slot % n] + 1.0 / 6.0);
+  render::FrameInput in;
+  in.count = n;
+  in.x = x.data();
+  in.y = y.data();
+  in.fracture_density = f.data();
+  in.material = m.data();
+  in.particle_radius = sim.body().lattice.spacing / 2;
+  in.title = "bench";
+  in.tip = std::array<double, 2>{20.0, 1.82};
+  return in;
+}
+
+// Rendering one 1920x1080 frame of the plate (GL draw and read-back), and writing it as PNG.
+void render_frame(benchmark::State& state, bool png) {
+  std::vector<double> x, y, f;
+  std::vector<std::int16_t> m;
+  render::FrameInput in = plate_frame(x, y, f, m);
+  render::RenderSettings s;
+  auto renderer = render::create_frame_renderer(s);
+  const render::Image& first = renderer->render(in);  // compiles shaders, plans the layout
+  const fs::path file = fs::temp_directory_path() / ("hlpm-bench-frame-" + std::to_string(::getpid()) + ".png");
+  for (auto _ : state) {
+    if (png) {
+      render::write_png(file, first, s.png_compression);
+    } else {
+      in.time += 1e-5;
+      benchmark::DoNotOptimize(renderer->render(in));
+    }
+  }
+  fs::remove(file);
+  state.counters["particles"] = static_cast<double>(in.count);
+}
+
+// snapshot_write: the HDF5 snapshot writer (src/io) is not part of this build yet. Its case
+// goes here: one iteration writes one snapshot of the plate's state, particles = the plate's.
+// register_micro_benchmarks() registers it once the writer exists.
+
+void register_micro_benchmarks() {
+  auto unit = benchmark::kMicrosecond;
+  benchmark::RegisterBenchmark("bonds_lennard_jones", effect_forces, "notched_plate_brittle", "lennard_jones_bonds")->Unit(unit);
+  benchmark::RegisterBenchmark("bonds_linear_brittle", effect_forces, "beam_bare", "linear_bonds")->Unit(unit);
+  benchmark::RegisterBenchmark("bonds_interface", effect_forces, "beam_retrofit_top", "interface_bonds")->Unit(unit);
+  benchmark::RegisterBenchmark("angular_springs", effect_forces, "beam_bare_nu020", "angular_springs")->Unit(unit);
+  benchmark::RegisterBenchmark("contact", effect_forces, "beam_bare", "contact")->Unit(unit);
+  benchmark::RegisterBenchmark("integrator_leapfrog", integrator)->Unit(unit);
+  benchmark::RegisterBenchmark("plate_step", plate_step)->Unit(unit);
+  benchmark::RegisterBenchmark("tracker_plate_crack", tracker)->Unit(unit);
+  benchmark::RegisterBenchmark("render_frame_1080p", render_frame, false)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("png_write_frame_1080p", render_frame, true)->Unit(benchmark::kMillisecond);
+}
+
+// Prints as Google Benchmark does and keeps each case for bench.csv.
+class CsvCollector final : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& r : runs) {
+      if (r.error_occurred || r.run_type != Run::RT_Iteration) continue;
+      const auto p = r.counters.find("particles");
+      results.push_back({r.benchmark_name(), p == r.counters.end() ? 0 : static_cast<std::size_t>(p->second.value), 1,
+                         static_cast<std::int64_t>(r.iterations), r.real_accumulated_time});
+    }
+  }
+  std::vector<Result> results;
+};
+
 }  // namespace
 
+// hlpm_bench [CSV] [Google Benchmark flags, e.g. --benchmark_filter=bonds]
 int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
   const fs::path out = argc > 1 ? fs::path(argv[1]) : fs::path("out/bench/bench.csv");
   fs::create_directories(out.parent_path());
+  register_micro_benchmarks();
+  CsvCollector micro;
+  benchmark::RunSpecifiedBenchmarks(&micro);
+  std::vector<Result> micro_results = micro.results;
   const Scene plate = parse_scene(plate_text(), "notched_plate_brittle.toml");
-  std::vector<Result> results;
-  // The best of three repetitions: on a shared machine the fastest run is the one least
+  std::vector<Result> results = micro_results;
+  // Whole runs: the best of three repetitions: on a shared machine the fastest run is the one least
   // disturbed by other work; ratios are taken between bests of the same session.
   auto best_of_3 = [](auto measure) {
     Result best = measure();

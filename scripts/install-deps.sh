@@ -14,7 +14,8 @@ packages=(
   libosmesa6-dev libpng-dev          # offscreen rendering of frames, PNG output
   libhdf5-dev hdf5-tools             # snapshots and checkpoints; h5dump checks them
   ffmpeg                             # optional --video assembly
-  gnuplot-nox                        # figures and study plots
+  gnuplot-nox                        # figures of make reproduce, plots of hlpm study
+  libbenchmark-dev                   # make bench: Google Benchmark for the micro benchmarks
   clang libclang-rt-14-dev libomp-14-dev  # make fuzz: libFuzzer and OpenMP for clang
 )
 

@@ -20,3 +20,7 @@ done
 python3 scripts/beam_table.py "${beams[@]/#/out/}"
 # Paper-figure frames into out/figures/ (scripts/figures.py says which frame is which).
 python3 scripts/figures.py out "${experiments[@]}" "${beams[@]}"
+# Plotted figures from the runs' CSVs: the plates' crack tip and speed, the beams' load curves.
+mkdir -p out/figures
+gnuplot -e "out='out'" scripts/figures.gp
+echo "figures: out/figures/crack_tip_vs_time.png out/figures/load_displacement.png"
