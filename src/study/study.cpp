@@ -587,11 +587,17 @@ std::string write_study(const fs::path& dir, const Scene& scene, const StudyOpti
       }
       write_file_atomically(dir / "plots" / (mt.key + "_" + axis + ".dat"), dat.str());
     }
-    fronts[m] = pareto(shown, an.errors[m], results);
+    // The front over every run with an error, zeros included (a run with error 0 beats every
+    // slower one); the log axis cannot draw a zero, so the drawn front holds the positive ones.
+    std::vector<std::size_t> candidates;
+    for (std::size_t i = 0; i < n; ++i)
+      if (an.errors[m][i].kind == Error::Number) candidates.push_back(i);
+    fronts[m] = pareto(candidates, an.errors[m], results);
     std::ostringstream front;
     front << "# wall_s error: the Pareto front (no run both faster and more accurate)\n";
     for (std::size_t i : fronts[m])
-      front << format_number(results[i].wall_s) << ' ' << format_number(an.errors[m][i].abs) << '\n';
+      if (an.errors[m][i].abs > 0)
+        front << format_number(results[i].wall_s) << ' ' << format_number(an.errors[m][i].abs) << '\n';
     write_file_atomically(dir / "plots" / (mt.key + "_pareto.dat"), front.str());
 
     const std::string png = "error_" + mt.key + ".png";
@@ -625,7 +631,10 @@ std::string write_study(const fs::path& dir, const Scene& scene, const StudyOpti
       parts.push_back(quoted("plots/" + mt.key + "_r0.dat") +
                       " using 1:2:3 with labels offset char 0,-1 tc rgb '#d62728' notitle");
     }
-    parts.push_back(quoted("plots/" + mt.key + "_pareto.dat") +
+    const bool front_drawn = std::any_of(fronts[m].begin(), fronts[m].end(),
+                                         [&](std::size_t i) { return an.errors[m][i].abs > 0; });
+    if (front_drawn)
+      parts.push_back(quoted("plots/" + mt.key + "_pareto.dat") +
                     " using 1:2 with linespoints lw 2 dt 2 pt 6 ps 2.6 lc rgb 'black' title 'Pareto front'");
     for (std::size_t k = 0; k < parts.size(); ++k) gp << (k ? ", \\\n     " : "") << parts[k];
     gp << "\nunset logscale\nset offsets 0,0,0,0\n";
@@ -707,7 +716,9 @@ std::string write_study(const fs::path& dir, const Scene& scene, const StudyOpti
   for (std::size_t m = 0; m < an.metrics.size(); ++m) {
     md << "- " << an.metrics[m].title << ": ";
     if (fronts[m].empty()) md << "(no run with a positive error)";
-    for (std::size_t k = 0; k < fronts[m].size(); ++k) md << (k ? ", " : "") << case_label(cases[fronts[m][k]]);
+    for (std::size_t k = 0; k < fronts[m].size(); ++k)
+      md << (k ? ", " : "") << case_label(cases[fronts[m][k]])
+         << (an.errors[m][fronts[m][k]].abs > 0 ? "" : " (error 0, not drawn on the log axis)");
     md << " ([plot](" << pngs[m] << "))\n";
   }
   if (!notes.empty()) {
