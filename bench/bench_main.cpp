@@ -252,6 +252,7 @@ void register_micro_benchmarks() {
 // Prints as Google Benchmark does and keeps each case for bench.csv.
 class CsvCollector final : public benchmark::ConsoleReporter {
  public:
+  CsvCollector() : ConsoleReporter(OO_Tabular) {}  // no colour codes in logs
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
     for (const Run& r : runs) {
