@@ -16,7 +16,8 @@ packages=(
   libxdmf-dev libxml2-dev libboost-dev  # the tests read snapshots.xdmf with the XDMF reference library
   python3-h5py                       # the tests check snapshots.h5 and the XDMF with h5py, independently of hlpm
   ffmpeg                             # optional --video assembly
-  gnuplot-nox                        # figures and study plots
+  gnuplot-nox                        # figures of make reproduce, plots of hlpm study
+  libbenchmark-dev                   # make bench: Google Benchmark for the micro benchmarks
   clang libclang-rt-14-dev libomp-14-dev  # make fuzz: libFuzzer and OpenMP for clang
 )
 
