@@ -18,7 +18,9 @@
 
 #include "core/crack_tracker.hpp"
 #include "core/run_loop.hpp"
+#include "io/checkpoint_file.hpp"
 #include "io/run_recorder.hpp"
+#include "io/snapshot_writer.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/png_io.hpp"
 #include "scene/assemble.hpp"
@@ -69,7 +71,8 @@ Scene lattice_scene(double particles) {
 }
 
 // A whole run with tracking and the CSV outputs on, as `hlpm run` does it.
-Result whole_run(const std::string& name, Scene scene, int threads, double end_ms) {
+// With snapshots_ms > 0, snapshots.h5 is written too at that interval, as `hlpm run` does.
+Result whole_run(const std::string& name, Scene scene, int threads, double end_ms, double snapshots_ms = 0) {
   scene.end_ms = end_ms;
   omp_set_num_threads(threads);
   Assembly a = assemble(scene);
@@ -77,8 +80,27 @@ Result whole_run(const std::string& name, Scene scene, int threads, double end_m
   fs::remove_all(dir);
   fs::create_directories(dir);
   RunRecorder recorder(dir);
+  std::unique_ptr<SnapshotWriter> snapshots;
+  struct Both final : RunObserver {
+    RunObserver* a = nullptr;
+    RunObserver* b = nullptr;
+    void on_sample(const Sample& s, const Simulation& sim) override {
+      a->on_sample(s, sim);
+      if (b) b->on_sample(s, sim);
+    }
+    void on_breaks(const std::vector<BreakEvent>& e, const Simulation& sim) override {
+      a->on_breaks(e, sim);
+      if (b) b->on_breaks(e, sim);
+    }
+  } observers;
+  observers.a = &recorder;
+  if (snapshots_ms > 0) {
+    snapshots = std::make_unique<SnapshotWriter>(dir, *a.simulation, snapshots_ms * 1e-3, name);
+    observers.b = snapshots.get();
+  }
   const auto t0 = Clock::now();
-  const RunSummary s = run(*a.simulation, *a.tracker, a.control, recorder);
+  const RunSummary s = run(*a.simulation, *a.tracker, a.control, observers);
+  if (snapshots) snapshots->close();
   const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
   recorder.close();
   fs::remove_all(dir);
@@ -231,9 +253,44 @@ void render_frame(benchmark::State& state, bool png) {
   state.counters["particles"] = static_cast<double>(in.count);
 }
 
-// snapshot_write: the HDF5 snapshot writer (src/io) is not part of this build yet. Its case
-// goes here: one iteration writes one snapshot of the plate's state, particles = the plate's.
-// register_micro_benchmarks() registers it once the writer exists.
+// One snapshot of the cracked plate per iteration into snapshots.h5 (positions, velocities,
+// fracture density, material, the intact bonds' rows: a bond breaks before each, as while a
+// crack runs), flushed as the run loop does it.
+void snapshot_write(benchmark::State& state) {
+  Assembly a = assemble(experiment("notched_plate_brittle"));
+  const Simulation& sim = *a.simulation;
+  const fs::path dir = fs::temp_directory_path() / ("hlpm-bench-snap-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::vector<BreakEvent>& breaks = plate_breaks();
+  {
+    SnapshotWriter writer(dir, sim, 1e-9, "bench");
+    Sample s;
+    std::size_t next = 0;
+    for (auto _ : state) {
+      writer.on_breaks({breaks[next++ % breaks.size()]}, sim);
+      s.time += 1e-6;
+      writer.on_sample(s, sim);
+    }
+    writer.close();
+  }
+  fs::remove_all(dir);
+  state.counters["particles"] = static_cast<double>(sim.body().particle_count);
+}
+
+// The plate's whole state into checkpoint.h5 (temporary file, flushed to the disk, renamed).
+void checkpoint_write(benchmark::State& state) {
+  Assembly a = assemble(experiment("notched_plate_brittle"));
+  Archive archive;
+  a.simulation->save(archive);
+  a.tracker->save(archive);
+  const fs::path dir = fs::temp_directory_path() / ("hlpm-bench-ckpt-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const CheckpointHeader header{"0", "bench", "{}", 0.0, 0};
+  for (auto _ : state) write_checkpoint(dir / "checkpoint.h5", archive, header);
+  fs::remove_all(dir);
+  state.counters["particles"] = static_cast<double>(a.simulation->body().particle_count);
+}
 
 void register_micro_benchmarks() {
   auto unit = benchmark::kMicrosecond;
@@ -247,6 +304,8 @@ void register_micro_benchmarks() {
   benchmark::RegisterBenchmark("tracker_plate_crack", tracker)->Unit(unit);
   benchmark::RegisterBenchmark("render_frame_1080p", render_frame, false)->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("png_write_frame_1080p", render_frame, true)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("snapshot_write_plate", snapshot_write)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("checkpoint_write_plate", checkpoint_write)->Unit(benchmark::kMillisecond);
 }
 
 // Prints as Google Benchmark does and keeps each case for bench.csv.
@@ -298,6 +357,8 @@ int main(int argc, char** argv) {
   for (int threads : {1, 2}) {
     // The plate through initiation and propagation (3 ms), tracking and CSVs on.
     report(best_of_3([&] { return whole_run("plate_brittle_run", plate, threads, 3.0); }));
+    // The same with snapshots at the scenes' default interval: their share of a run.
+    report(best_of_3([&] { return whole_run("plate_brittle_run_snapshots", plate, threads, 3.0, plate.snapshots_every_ms); }));
     report(best_of_3([&] { return bond_kernel("plate_brittle_bond_kernel", plate, threads, 20000); }));
     report(best_of_3([&] { return whole_run("lattice_1e5_run", lattice_scene(1e5), threads, 0.05); }));
     report(best_of_3([&] { return whole_run("lattice_1e6_run", lattice_scene(1e6), threads, 0.01); }));

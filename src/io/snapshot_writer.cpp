@@ -110,7 +110,9 @@ SnapshotWriter::SnapshotWriter(const fs::path& dir, const Simulation& sim, doubl
   }
   f.write(L::kBonds, bond_pairs_, {bond_pairs_.size() / 2, 2}, true);
   f.reference_attribute(L::kBonds, "particles_group", L::kParticles);
-  f.write(L::kBreakTime, break_time_, {}, true);
+  // Rewritten whole at each snapshot that follows a break: plain, as deflate would cost more
+  // than the 8 bytes a bond it saves once.
+  f.write(L::kBreakTime, break_time_);
   f.attribute(L::kBreakTime, "unit", std::string("s"));
   f.group(L::kParameters);
   f.attribute(L::kParameters, "scene", scene_name);
