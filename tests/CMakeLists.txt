@@ -39,3 +39,4 @@ hlpm_test(test_beam SOURCES
   beam/test_beam_run.cpp
   LIBS hlpm_scene hlpm_io nlohmann_json::nlohmann_json)
 hlpm_test(test_compare SOURCES compare/test_compare.cpp LIBS hlpm_render hlpm_scene)
+hlpm_test(test_hard SOURCES hard/test_hard_cases.cpp LIBS hlpm_scene)
