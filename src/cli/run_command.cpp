@@ -114,6 +114,8 @@ int run_command(const RunOptions& options) {
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
+  // Past a file-size limit a write fails with EFBIG and is reported, instead of killing the run.
+  std::signal(SIGXFSZ, SIG_IGN);
   int rc = kExitOk;
   RunSummary summary;
   std::unique_ptr<RunRecorder> recorder;
@@ -155,10 +157,15 @@ int run_command(const RunOptions& options) {
     recorder->close();
     if (load_recorder) load_recorder->close();
   } catch (const std::exception& e) {
+    // An output that cannot be written (a full disk, a file-size limit): the run stops there.
     std::cerr << "\nhlpm: " << e.what() << "\n";
     facts.status = "failed";
     facts.failure = e.what();
     rc = kExitSimulationFailed;
+    summary.steps = sim.state().step;
+    summary.end_time = recorder && recorder->has_sample() ? recorder->last().time : 0.0;
+    summary.step_changes = sim.step_changes();
+    summary.final_dt = sim.time_step();
   }
   facts.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (frame_recorder) report_frames(*frame_recorder, facts.wall_time_s, options);

@@ -1,5 +1,8 @@
 #include "io/csv_writer.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -17,25 +20,48 @@ std::string format_number(double v) {
 
 CsvWriter::CsvWriter(const std::filesystem::path& path, const std::vector<std::string>& columns)
     : path_(path), columns_(columns.size()) {
-  file_ = std::fopen(path.c_str(), "wb");
-  if (!file_) throw std::runtime_error(path.string() + ": cannot create: " + std::strerror(errno));
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd_ < 0) throw std::runtime_error(path.string() + ": cannot create: " + std::strerror(errno));
   std::string header;
   for (std::size_t i = 0; i < columns.size(); ++i) {
     if (i) header += ',';
     header += columns[i];
   }
   header += '\n';
-  write(header);
+  try {
+    write(header);
+  } catch (...) {
+    ::close(fd_);
+    fd_ = -1;
+    throw;
+  }
 }
 
 CsvWriter::~CsvWriter() {
-  if (file_) std::fclose(file_);
+  if (fd_ >= 0) ::close(fd_);
 }
 
 void CsvWriter::write(const std::string& line) {
-  if (!file_) throw std::runtime_error(path_.string() + ": already closed");
-  if (std::fwrite(line.data(), 1, line.size(), file_) != line.size() || std::fflush(file_) != 0)
-    throw std::runtime_error(path_.string() + ": write failed: " + std::strerror(errno));
+  if (fd_ < 0) throw std::runtime_error(path_.string() + ": already closed");
+  if (failed_) throw std::runtime_error(path_.string() + ": an earlier write failed");
+  std::size_t done = 0;
+  while (done < line.size()) {
+    const ssize_t n = ::write(fd_, line.data() + done, line.size() - done);
+    if (n > 0) {
+      done += static_cast<std::size_t>(n);
+      continue;
+    }
+    if (n < 0 && errno == EINTR) continue;
+    // A short write leaves part of the row in the file: cut it back to the complete rows, so a
+    // reader never sees a half row.
+    const int err = n < 0 ? errno : ENOSPC;
+    failed_ = true;
+    std::string kept = "the file keeps its " + std::to_string(rows_) + " complete rows";
+    if (::ftruncate(fd_, static_cast<off_t>(complete_)) != 0)
+      kept = std::string("it may end in a partial row: cannot truncate: ") + std::strerror(errno);
+    throw std::runtime_error(path_.string() + ": write failed: " + std::strerror(err) + " (" + kept + ")");
+  }
+  complete_ += line.size();
 }
 
 void CsvWriter::row(const std::vector<double>& values) {
@@ -47,12 +73,13 @@ void CsvWriter::row(const std::vector<double>& values) {
   }
   line += '\n';
   write(line);
+  ++rows_;
 }
 
 void CsvWriter::close() {
-  if (!file_) return;
-  const int rc = std::fclose(file_);
-  file_ = nullptr;
+  if (fd_ < 0) return;
+  const int rc = ::close(fd_);
+  fd_ = -1;
   if (rc != 0) throw std::runtime_error(path_.string() + ": close failed: " + std::strerror(errno));
 }
 

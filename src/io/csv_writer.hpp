@@ -7,8 +7,10 @@
 namespace hlpm {
 
 // A CSV file with a header of named columns (units in the names). Numbers are written in
-// their shortest round-trip form, so equal states give equal bytes. Each row is flushed,
-// so a run that is stopped leaves every finished row readable.
+// their shortest round-trip form, so equal states give equal bytes. Each row goes to the file
+// in one write as it is made, so a run that is stopped leaves every finished row readable.
+// A write that fails (a full disk, a file-size limit) throws an error naming the file, after
+// cutting the file back to its last complete row; every later row throws too.
 class CsvWriter {
  public:
   CsvWriter(const std::filesystem::path& path, const std::vector<std::string>& columns);
@@ -23,8 +25,11 @@ class CsvWriter {
  private:
   void write(const std::string& line);
   std::filesystem::path path_;
-  std::FILE* file_ = nullptr;
+  int fd_ = -1;
   std::size_t columns_ = 0;
+  std::size_t complete_ = 0;  // bytes of the header and the complete rows
+  std::size_t rows_ = 0;
+  bool failed_ = false;
 };
 
 // Shortest text that reads back as the same double; "nan" for NaN.
