@@ -28,7 +28,7 @@ hlpm_test(test_core SOURCES
   core/test_energy.cpp
   LIBS hlpm_scene)
 hlpm_test(test_scene SOURCES scene/test_validation.cpp LIBS hlpm_scene)
-hlpm_test(test_cli SOURCES cli/test_run.cpp cli/test_bad_input.cpp LIBS hlpm_scene nlohmann_json::nlohmann_json)
+hlpm_test(test_cli SOURCES cli/test_run.cpp cli/test_bad_input.cpp cli/test_faults.cpp LIBS hlpm_scene nlohmann_json::nlohmann_json)
 hlpm_test(test_render SOURCES render/test_render.cpp render/test_render_cli.cpp LIBS hlpm_render)
 hlpm_test(test_beam SOURCES
   beam/test_angular_springs.cpp
@@ -40,6 +40,7 @@ hlpm_test(test_beam SOURCES
   LIBS hlpm_scene hlpm_io nlohmann_json::nlohmann_json)
 hlpm_test(test_compare SOURCES compare/test_compare.cpp LIBS hlpm_render hlpm_scene)
 hlpm_test(test_study SOURCES study/test_study.cpp LIBS hlpm_study)
+hlpm_test(test_hard SOURCES hard/test_hard_cases.cpp LIBS hlpm_scene)
 hlpm_test(test_snapshots SOURCES snapshots/test_checkpoint.cpp LIBS hlpm_scene hlpm_io)
 # GCC 12 warns falsely on "literal" + std::string (GCC bug 105329); this file builds its
 # command lines so throughout.
