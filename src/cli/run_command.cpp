@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <optional>
 
@@ -277,6 +278,17 @@ int run_command(const RunOptions& given) {
     summary.end_time = recorder && recorder->has_sample() ? recorder->last().time : 0.0;
     summary.step_changes = sim.step_changes();
     summary.final_dt = sim.time_step();
+    // Whatever can still be closed is closed (snapshots.xdmf for the snapshots written); an
+    // output that failed is not reported twice.
+    const std::function<void()> closers[] = {[&] { if (recorder) recorder->close(); },
+                                             [&] { if (load_recorder) load_recorder->close(); },
+                                             [&] { if (snapshots) snapshots->close(); }};
+    for (const auto& close : closers) {
+      try {
+        close();
+      } catch (const std::exception&) {
+      }
+    }
   }
   facts.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (frame_recorder) report_frames(*frame_recorder, facts.wall_time_s, options);

@@ -1,6 +1,8 @@
 #include "io/h5.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <numeric>
 
 namespace hlpm::h5 {
@@ -22,8 +24,22 @@ void Handle::reset() {
 
 void quiet_errors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
 
+namespace {
+// Every file is closed by its owner. After a write failed (a full disk) HDF5 cannot close the
+// file, and its exit handler, trying again, crashes inside the library: it is not installed.
+// H5dont_atexit must come before any other HDF5 call.
+void initialise_library() {
+  static const bool done = [] {
+    H5dont_atexit();
+    quiet_errors();
+    return true;
+  }();
+  (void)done;
+}
+}  // namespace
+
 File::File(const std::filesystem::path& path, Mode mode) : path_(path) {
-  quiet_errors();
+  initialise_library();
   switch (mode) {
     case Mode::Create: file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT); break;
     case Mode::ReadWrite: file_ = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT); break;
@@ -46,13 +62,23 @@ void File::close() {
   check_status(status, "close (the disk may be full)");
 }
 
+namespace {
+// HDF5 reports a failed write as a failed call; the system's reason, when it is one a user
+// can act on, is still in errno.
+std::string reason() {
+  const int e = errno;
+  if (e == ENOSPC || e == EFBIG || e == EDQUOT || e == EIO || e == EROFS) return std::string(": ") + std::strerror(e);
+  return {};
+}
+}  // namespace
+
 hid_t File::check(hid_t id, const std::string& what) const {
-  if (id < 0) throw Error(path_.string() + ": HDF5: " + what + " failed");
+  if (id < 0) throw Error(path_.string() + ": HDF5: " + what + " failed" + reason());
   return id;
 }
 
 void File::check_status(herr_t status, const std::string& what) const {
-  if (status < 0) throw Error(path_.string() + ": HDF5: " + what + " failed");
+  if (status < 0) throw Error(path_.string() + ": HDF5: " + what + " failed" + reason());
 }
 
 bool File::exists(const std::string& name) const {

@@ -5,6 +5,9 @@
 #include <limits>
 #include <sstream>
 
+#include <sys/resource.h>
+#include <sys/statvfs.h>
+
 #include "io/run_directory.hpp"
 
 namespace hlpm {
@@ -24,6 +27,30 @@ constexpr Series kVectorSeries[] = {{L::kPosition, "cm"}, {L::kVelocity, "cm s-1
 constexpr Series kScalarSeries[] = {{L::kFractureDensity, nullptr}, {L::kMaterial, nullptr}};
 
 std::string path_of(const char* group, const char* leaf) { return std::string(group) + "/" + leaf; }
+
+// HDF5 cannot leave a file readable when a write fails half-way (a full disk, a file-size
+// limit): the file's end recorded in its superblock lies past what was written. So room for a
+// whole snapshot is checked before it is written, and a run that would fill the disk stops
+// with the file as its last flush left it.
+void ensure_room(const fs::path& file, std::uintmax_t bytes) {
+  const std::uintmax_t need = 2 * bytes + (std::uintmax_t{1} << 20);  // chunks, metadata, margin
+  std::error_code ec;
+  const std::uintmax_t size = fs::exists(file, ec) ? fs::file_size(file, ec) : 0;
+  struct statvfs fsinfo {};
+  if (::statvfs(file.parent_path().c_str(), &fsinfo) == 0) {
+    const std::uintmax_t free_bytes = static_cast<std::uintmax_t>(fsinfo.f_bavail) * fsinfo.f_frsize;
+    if (free_bytes < need)
+      throw h5::Error(file.string() + ": the disk is nearly full (" + std::to_string(free_bytes >> 20) +
+                      " MiB free, a snapshot needs about " + std::to_string(need >> 20) +
+                      " MiB); the file keeps its complete snapshots");
+  }
+  struct rlimit limit {};
+  if (::getrlimit(RLIMIT_FSIZE, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY &&
+      size + need > static_cast<std::uintmax_t>(limit.rlim_cur))
+    throw h5::Error(file.string() + ": the next snapshot would pass the file-size limit (" +
+                    std::to_string(static_cast<std::uintmax_t>(limit.rlim_cur)) + " bytes, File too large); " +
+                    "the file keeps its complete snapshots");
+}
 
 }  // namespace
 
@@ -155,6 +182,8 @@ void SnapshotWriter::write(const Sample&, const Simulation& sim) {
   const auto t0 = Clock::now();
   const State& st = sim.state();
   const std::size_t np = particles_.size();
+  ensure_room(dir_ / "snapshots.h5", np * (4 * sizeof(double) + sizeof(double) + sizeof(std::int32_t)) +
+                                         break_time_.size() * (sizeof(double) + 2 * sizeof(std::int32_t)));
   std::vector<double> position(2 * np), velocity(2 * np), density(np);
   std::vector<std::int32_t> material(np);
   for (std::size_t p = 0; p < np; ++p) {

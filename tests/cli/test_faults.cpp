@@ -111,8 +111,9 @@ TEST_CASE("a run that hits a file-size limit names the file, exits 1 and keeps c
   // 8 KiB a file: energy.csv, the widest, reaches it within the first 0.7 ms. hlpm ignores
   // SIGXFSZ itself, so the write that crosses the limit fails with EFBIG instead of killing it.
   const int limit_bytes = 8 * 1024;
+  // Snapshots off: this case is the CSVs' (the next one fills snapshots.h5).
   const int rc = run_shell("bash -c 'ulimit -f 8; exec " + hlpm_binary() + " run " + kScene + " --out " +
-                           cut.string() + " --quiet' >" + log.string() + " 2>&1");
+                           cut.string() + " --quiet --snapshots-every 0' >" + log.string() + " 2>&1");
   const std::string message = read_file(log);
   INFO("hlpm said: " << message);
   CHECK(rc == 1);
@@ -135,6 +136,33 @@ TEST_CASE("a run that hits a file-size limit names the file, exits 1 and keeps c
   CHECK(s["failure"].get<std::string>().find("energy.csv: write failed") != std::string::npos);
   CHECK(s["steps"].get<long>() > 0);
   CHECK(entries(cut) == std::vector<std::string>{"crack_tip.csv", "energy.csv", "scene.toml", "summary.json"});
+}
+
+TEST_CASE("a run whose snapshots.h5 hits a file-size limit names it, exits 1 and keeps its CSVs", "[cli][faults]") {
+  TempDir tmp("h5full");
+  const fs::path cut = tmp.path / "cut", log = tmp.path / "log.txt";
+  // 2 MiB: snapshots.h5 (about 45 KB a snapshot) takes its first ones, then the next would
+  // cross the limit, long before the CSVs would.
+  const int rc = run_shell("bash -c 'ulimit -f 2048; exec " + hlpm_binary() + " run " + kScene + " --out " +
+                           cut.string() + " --quiet --snapshots-every 0.05 --checkpoint-every 0' >" + log.string() +
+                           " 2>&1");
+  const std::string message = read_file(log);
+  INFO("hlpm said: " << message);
+  CHECK(rc == 1);
+  CHECK(message.find((cut / "snapshots.h5").string() + ": the next snapshot would pass the file-size limit") !=
+        std::string::npos);
+  CHECK(message.find("File too large") != std::string::npos);
+  // Stopped before the write, not in it: the file opens and counts its whole snapshots, and
+  // the XDMF beside it names them.
+  CHECK(run_shell("h5dump -H '" + (cut / "snapshots.h5").string() + "' > /dev/null") == 0);
+  CHECK(run_shell("h5dump -a /parameters/complete_snapshots '" + (cut / "snapshots.h5").string() +
+                  "' | grep -q '(0): [1-9]'") == 0);
+  CHECK(fs::exists(cut / "snapshots.xdmf"));
+  CHECK(check_complete_rows(cut / "energy.csv") > 10);
+  CHECK(check_complete_rows(cut / "crack_tip.csv") > 10);
+  const auto s = nlohmann::json::parse(read_file(cut / "summary.json"));
+  CHECK(s["status"] == "failed");
+  CHECK(s["failure"].get<std::string>().find("snapshots.h5") != std::string::npos);
 }
 
 TEST_CASE("SIGINT and SIGTERM stop a run after the step, with complete rows and summary.json", "[cli][faults]") {
@@ -168,6 +196,8 @@ TEST_CASE("SIGINT and SIGTERM stop a run after the step, with complete rows and 
     // The last row is the sample of the step the run stopped after.
     const std::vector<std::string> rows = lines(read_file(dir / "energy.csv"));
     CHECK(std::stod(rows.back().substr(0, rows.back().find(','))) == Approx(s["end_time_ms"].get<double>()));
-    CHECK(entries(dir) == std::vector<std::string>{"crack_tip.csv", "energy.csv", "scene.toml", "summary.json"});
+    // A checkpoint to resume from, the snapshots so far, and nothing temporary.
+    CHECK(entries(dir) == std::vector<std::string>{"checkpoint.h5", "crack_tip.csv", "energy.csv", "scene.toml",
+                                                   "snapshots.h5", "snapshots.xdmf", "summary.json"});
   }
 }
