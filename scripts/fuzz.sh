@@ -9,5 +9,7 @@ cmake --build "$build" --target fuzz_scene -j "$(nproc)"
 corpus=out/fuzz/corpus
 mkdir -p "$corpus" out/fuzz/crashes
 cp -n experiments/*.toml tests/data/*.toml "$corpus"/ 2>/dev/null || true
-"$build/fuzz_scene" "$corpus" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 \
+# -timeout is wall-clock time: 60 s, because on a busy shared machine a unit that takes 0.25 s
+# alone was seen to take over 10 s; a real hang still ends the run.
+"$build/fuzz_scene" "$corpus" -max_total_time="$seconds" -timeout=60 -rss_limit_mb=4096 \
   -artifact_prefix=out/fuzz/crashes/ -print_final_stats=1 2>&1 | tee out/fuzz/fuzz.log | tail -20
