@@ -5,7 +5,7 @@ JOBS ?= $(shell nproc)
 WERROR ?= $(if $(CI),ON,OFF)
 CMAKE_FLAGS ?=
 
-.PHONY: deps configure build test reproduce references bench fuzz clean
+.PHONY: deps configure build test sanitize reproduce references bench fuzz clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -18,6 +18,22 @@ build: configure
 
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+
+# The whole test suite under AddressSanitizer and UndefinedBehaviorSanitizer, in its own build
+# directory: -O1 with line tables (fast to build, readable stacks), no benchmarks. A sanitizer
+# finding in hlpm or in a command the tests run exits 86, so no test mistakes it for an exit
+# code of hlpm's; leaks are reported except Mesa's (scripts/lsan.supp). Waiting OpenMP threads
+# sleep instead of spinning: the instrumented two-thread runs share the cores with other tests.
+SANITIZE_DIR ?= build-sanitize
+sanitize: deps
+	@cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
+	  -DHLPM_SANITIZE=ON -DHLPM_BENCH=OFF -DHLPM_WERROR=$(WERROR) $(CMAKE_FLAGS) >/dev/null
+	@cmake --build $(SANITIZE_DIR) -j $(JOBS)
+	cd $(SANITIZE_DIR) && \
+	  OMP_WAIT_POLICY=passive ASAN_OPTIONS=detect_leaks=1:exitcode=86:strict_string_checks=1:detect_stack_use_after_return=1 \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/lsan.supp:print_suppressions=0 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=86 \
+	  ctest --output-on-failure -j $(JOBS)
 
 reproduce: build
 	@bash scripts/reproduce.sh $(BUILD_DIR)/hlpm
@@ -33,4 +49,4 @@ fuzz: deps
 	@bash scripts/fuzz.sh
 
 clean:
-	rm -rf $(BUILD_DIR)
+	rm -rf $(BUILD_DIR) $(SANITIZE_DIR)

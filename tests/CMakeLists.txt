@@ -5,6 +5,13 @@ include(Catch)
 add_library(hlpm_test_main STATIC test_main.cpp)
 target_link_libraries(hlpm_test_main PUBLIC Catch2::Catch2)
 
+# Seconds a test case may take; the sanitized build runs the solver several times slower.
+if(HLPM_SANITIZE)
+  set(HLPM_TEST_TIMEOUT 1800)
+else()
+  set(HLPM_TEST_TIMEOUT 600)
+endif()
+
 # hlpm_test(NAME SOURCES... LIBS libs...): one executable, its test cases registered with CTest.
 function(hlpm_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
@@ -16,7 +23,7 @@ function(hlpm_test name)
     HLPM_BINARY="$<TARGET_FILE:hlpm>")
   add_dependencies(${name} hlpm)
   # -w NoTests: an executable that runs no test fails instead of passing silently.
-  catch_discover_tests(${name} EXTRA_ARGS -w NoTests PROPERTIES TIMEOUT 600)
+  catch_discover_tests(${name} EXTRA_ARGS -w NoTests PROPERTIES TIMEOUT ${HLPM_TEST_TIMEOUT})
 endfunction()
 
 hlpm_test(test_core SOURCES

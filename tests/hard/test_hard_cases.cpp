@@ -162,9 +162,9 @@ double closest_pair(const Simulation& sim) {
 
 }  // namespace
 
-// Grips at the paper's 40 cm/s on the 12 cm brittle plate to the paper's 12 ms: the crack
-// runs through by about 2 ms, a loose chain keeps the halves joined for several ms more, and
-// once it breaks the released faces recoil into compression.
+// Grips at the paper's 40 cm/s on the 12 cm brittle plate to the paper's 12 ms: the grip force
+// drops at 1.7 ms and the main crack reaches the far edge at 4.2 ms, a loose chain keeps the
+// halves joined until 8.7 ms, and once it breaks the released faces recoil into compression.
 TEST_CASE("hard: the brittle plate separates completely and its released faces snap back", "[hard][plate]") {
   Scene scene = parse_scene(plate("/tests/data/small_plate.toml", "40.0", "12.0", "0.01"), "hard_plate.toml");
   Assembly a = assemble(scene);
@@ -287,7 +287,7 @@ TEST_CASE("hard: the beam crushed under its load far past failure, with contact"
 }
 
 // A free 30 x 30 lattice, every particle at a normal random velocity of 1e5 cm/s (about 0.1
-// of the wave speed): bonds compress to about 0.84 r0 within the first step, the adaptive step
+// of the wave speed): bonds compress to about 0.86 r0 in the first drift, the adaptive step
 // shortens, and the lattice shatters.
 TEST_CASE("hard: a free lattice under a large random velocity field", "[hard][lattice]") {
   Scene scene = parse_scene(free_lattice(30, 30, 0.2, 0.001), "hard_random.toml");
