@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 namespace hlpm {
 
@@ -198,6 +199,18 @@ RunSummary run(Simulation& sim, CrackTracker& tracker, const RunControl& control
     s.grip_force = grip_force(sim);
     history.add(s);
     observer.on_sample(s, sim);
+    // The guard against a state that stayed finite but lost its energy: a step that carried
+    // bonds far past the compression range in one drift (the adaptive step shortens the steps
+    // after it, not that one) can multiply the energy and still look like a run.
+    if (control.max_energy_error > 0 && std::abs(s.energy.balance_error()) > control.max_energy_error) {
+      std::ostringstream msg;
+      msg << "step " << k << " (t = " << t * 1e3 << " ms): the energy balance error is " << s.energy.balance_error()
+          << ", past time.max_energy_error = " << control.max_energy_error << " (shortest bond at this sample r/r0 = "
+          << history.summary.min_bond_length_ratio << ", " << sim.step_changes()
+          << " step changes so far); likely cause: a motion so violent that one step compressed bonds far past "
+          << "the range the step was computed for: lower time.step_fraction or time.max_compression's start";
+      throw SimulationFailure(msg.str());
+    }
 
     if (!stop_scheduled && s.crack.main_crack &&
         ((control.stop_tip_x && s.crack.tip_x >= *control.stop_tip_x) ||

@@ -17,6 +17,8 @@ struct RunControl {
   double speed_window = 0;     // s, over which the tip speed is taken
   std::optional<double> stop_tip_x, stop_tip_y;  // cm
   double stop_delay = 0;       // s
+  // |energy balance error| a sample may reach before the run fails (0: no limit).
+  double max_energy_error = 0;
 };
 
 // One sample of the run at an integer time.

@@ -292,6 +292,7 @@ Assembly assemble(const Scene& scene) {
   out.control.stop_tip_x = scene.stop_tip_x_cm;
   out.control.stop_tip_y = scene.stop_tip_y_cm;
   out.control.stop_delay = scene.stop_delay_ms * units::s_per_ms;
+  out.control.max_energy_error = scene.max_energy_error;
   return out;
 }
 

@@ -87,6 +87,9 @@ struct Scene {
   double step_fraction = 0.9;     // of the stable limit
   double max_compression = 0.1;  // 1 - r/r0 the stable step is first computed for
   bool adaptive_step = true;     // past it, widen the range and shorten the step (else fail)
+  // A sample whose energy balance error exceeds this (a fraction) stops the run as failed: the
+  // result would be numerically meaningless, not a physical outcome.
+  double max_energy_error = 0.5;
   double end_ms = 12.0;
   double damping_per_s = 0.0;     // 0: no damping effect
   bool initial_velocity_profile = false;  // start the interior with the grips' linear profile

@@ -201,6 +201,7 @@ Scene parse_scene(const std::string& text, const std::string& path) {
   s.step_fraction = time.number("step_fraction", s.step_fraction, open_closed(0, 1));
   s.max_compression = time.number("max_compression", s.max_compression, {0.0, 0.5, false, true});
   s.adaptive_step = time.boolean("adaptive", s.adaptive_step);
+  s.max_energy_error = time.number("max_energy_error", s.max_energy_error, open_closed(0, kBig));
   s.end_ms = time.required_number("end_ms", open_closed(0, kBig));
   time.finish();
 
