@@ -120,6 +120,9 @@ class ObserverList final : public RunObserver {
 }  // namespace
 
 int run_command(const RunOptions& given) {
+  // Past a file-size limit a write fails with EFBIG and is reported, instead of killing the
+  // run; from the first file on (scene.toml).
+  std::signal(SIGXFSZ, SIG_IGN);
   RunOptions options = given;
   // --resume DIR: the checkpoint says which scene and options the run had.
   std::optional<Archive> resume;
@@ -180,6 +183,9 @@ int run_command(const RunOptions& given) {
       write_file_atomically(dir / "scene.toml", scene.source_text);
     } catch (const std::exception& e) {
       std::cerr << "hlpm: " << e.what() << "\n";
+      // A directory this run made and could not write into is not left behind, empty.
+      std::error_code ec;
+      if (fs::is_directory(dir, ec) && fs::is_empty(dir, ec)) fs::remove(dir, ec);
       return kExitBadInput;
     }
   }
@@ -210,8 +216,6 @@ int run_command(const RunOptions& given) {
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
-  // Past a file-size limit a write fails with EFBIG and is reported, instead of killing the run.
-  std::signal(SIGXFSZ, SIG_IGN);
   int rc = kExitOk;
   RunSummary summary;
   std::unique_ptr<RunRecorder> recorder;
