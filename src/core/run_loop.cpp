@@ -205,10 +205,11 @@ RunSummary run(Simulation& sim, CrackTracker& tracker, const RunControl& control
     if (control.max_energy_error > 0 && std::abs(s.energy.balance_error()) > control.max_energy_error) {
       std::ostringstream msg;
       msg << "step " << k << " (t = " << t * 1e3 << " ms): the energy balance error is " << s.energy.balance_error()
-          << ", past time.max_energy_error = " << control.max_energy_error << " (shortest bond at this sample r/r0 = "
+          << ", past time.max_energy_error = " << control.max_energy_error << " (shortest bond seen at a sample r/r0 = "
           << history.summary.min_bond_length_ratio << ", " << sim.step_changes()
           << " step changes so far); likely cause: a motion so violent that one step compressed bonds far past "
-          << "the range the step was computed for: lower time.step_fraction or time.max_compression's start";
+          << "the range the step was computed for: lower time.step_fraction or raise time.max_compression (both "
+          << "shorten the step)";
       throw SimulationFailure(msg.str());
     }
 
