@@ -161,11 +161,10 @@ SnapshotWriter::SnapshotWriter(const fs::path& dir, const Simulation& sim, doubl
   f.flush();
 }
 
-void SnapshotWriter::on_breaks(const std::vector<BreakEvent>& breaks, const Simulation& sim) {
-  const std::size_t n = sim.body().lattice.size();
+void SnapshotWriter::on_breaks(const std::vector<BreakEvent>& breaks, const Simulation&) {
   for (const BreakEvent& e : breaks) {
     const std::int32_t b = e.slot < slot_bond_.size() ? slot_bond_[e.slot] : -1;
-    if (b < 0 || e.slot >= kDirections * n) continue;
+    if (b < 0) continue;
     break_time_[static_cast<std::size_t>(b)] = e.time;
     breaks_changed_ = true;
   }
