@@ -63,6 +63,7 @@ add_library(hlpm_cli_lib STATIC
   cli/frame_options.cpp
   cli/compare_command.cpp
   cli/render_command.cpp
+  cli/stop_signal.cpp
   cli/study_command.cpp
 )
 target_include_directories(hlpm_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -13,6 +13,7 @@
 #include "cli/commands.hpp"
 #include "cli/frame_options.hpp"
 #include "cli/progress.hpp"
+#include "cli/stop_signal.hpp"
 #include "io/checkpoint_file.hpp"
 #include "io/run_directory.hpp"
 #include "io/snapshot_writer.hpp"
@@ -28,14 +29,6 @@ namespace hlpm::cli {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::atomic<bool> g_stop{false};
-volatile std::sig_atomic_t g_signal = 0;
-
-extern "C" void on_signal(int sig) {
-  g_signal = sig;
-  g_stop.store(true);
-}
 
 // Frames written, their share of the run's time, and the video when asked for.
 void report_frames(const render::FrameRecorder& frames, double wall_time_s, const RunOptions& options) {
@@ -214,8 +207,7 @@ int run_command(const RunOptions& given) {
   header.options_json = options_json(options);
   FileCheckpoints checkpoints(dir, header);
 
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  install_stop_handlers();
   int rc = kExitOk;
   RunSummary summary;
   std::unique_ptr<RunRecorder> recorder;
@@ -246,7 +238,7 @@ int run_command(const RunOptions& given) {
       observers.add(*frame_recorder);
     }
     RunExtras extras;
-    extras.stop_requested = &g_stop;
+    extras.stop_requested = &stop_requested();
     extras.checkpoints = &checkpoints;
     extras.checkpoint_interval = checkpoint_ms * 1e-3;
     extras.resume = from;
@@ -257,9 +249,9 @@ int run_command(const RunOptions& given) {
       facts.failure = summary.failure;
       std::cerr << "\nhlpm: simulation failed: " << summary.failure << "\n";
       rc = kExitSimulationFailed;
-    } else if (g_stop.load()) {
+    } else if (stop_requested().load()) {
       facts.status = "interrupted";
-      rc = g_signal == SIGTERM ? kExitTerminated : kExitInterrupted;
+      rc = stop_exit_code();
       if (!options.quiet)
         std::cerr << "\nhlpm: stopped; continue with: hlpm run --resume " << dir.string() << "\n";
     } else {

@@ -12,23 +12,12 @@
 #include "io/run_directory.hpp"
 #include "scene/assemble.hpp"
 #include "scene/scene_loader.hpp"
+#include "cli/stop_signal.hpp"
 #include "study/study.hpp"
 
 namespace hlpm::cli {
 
 namespace fs = std::filesystem;
-
-namespace {
-
-std::atomic<bool> g_stop{false};
-volatile std::sig_atomic_t g_signal = 0;
-
-extern "C" void on_study_signal(int sig) {
-  g_signal = sig;
-  g_stop.store(true);
-}
-
-}  // namespace
 
 int study_command(const StudyOptions& options) {
   Scene scene;
@@ -81,8 +70,7 @@ int study_command(const StudyOptions& options) {
     for (const std::string& n : notes) std::fprintf(stderr, "hlpm: note: %s\n", n.c_str());
   }
 
-  std::signal(SIGINT, on_study_signal);
-  std::signal(SIGTERM, on_study_signal);
+  install_stop_handlers();
   std::vector<study::CaseResult> results;
   double done = 0, wall = 0;
   for (std::size_t i = 0; i < cases.size(); ++i) {
@@ -97,7 +85,7 @@ int study_command(const StudyOptions& options) {
     }
     Progress progress(c.scene.end_ms * units::s_per_ms, particles[i], options.quiet);
     try {
-      results.push_back(study::run_case(c, dir / "runs" / c.id, &progress, &g_stop));
+      results.push_back(study::run_case(c, dir / "runs" / c.id, &progress, &stop_requested()));
     } catch (const std::exception& e) {
       std::cerr << "\nhlpm: " << c.id << ": " << e.what() << "\n";
       return kExitSimulationFailed;
@@ -106,9 +94,9 @@ int study_command(const StudyOptions& options) {
     const study::CaseResult& r = results.back();
     done += predicted[i];
     wall += r.wall_s;
-    if (g_stop.load()) {
+    if (stop_requested().load()) {
       std::cerr << "hlpm: study interrupted; the runs so far are in " << (dir / "runs").string() << "\n";
-      return g_signal == SIGTERM ? kExitTerminated : kExitInterrupted;
+      return stop_exit_code();
     }
     if (!options.quiet)
       std::fprintf(stderr, "hlpm: [%zu/%zu] %s %s in %.2f s, %lld steps, %zu broken bonds\n", i + 1, cases.size(),
