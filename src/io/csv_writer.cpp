@@ -105,4 +105,10 @@ void CsvWriter::close() {
   if (rc != 0) throw std::runtime_error(path_.string() + ": close failed: " + std::strerror(errno));
 }
 
+CsvWriter open_run_csv(const std::filesystem::path& path, const std::vector<std::string>& columns,
+                       const Archive* resume, const std::string& key) {
+  if (!resume) return CsvWriter(path, columns);
+  return CsvWriter(path, columns, static_cast<std::uintmax_t>(resume->get_int(key)));
+}
+
 }  // namespace hlpm

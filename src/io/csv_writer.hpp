@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "core/archive.hpp"
+
 namespace hlpm {
 
 // A CSV file with a header of named columns (units in the names). Numbers are written in
@@ -35,6 +37,11 @@ class CsvWriter {
   std::size_t rows_ = 0;
   bool failed_ = false;
 };
+
+// A run's CSV file: created new, or, resuming, continued from the byte count the checkpoint
+// keeps under key.
+CsvWriter open_run_csv(const std::filesystem::path& path, const std::vector<std::string>& columns,
+                       const Archive* resume, const std::string& key);
 
 // Shortest text that reads back as the same double; "nan" for NaN.
 std::string format_number(double v);

@@ -11,17 +11,11 @@ std::vector<std::string> load_displacement_columns(const std::vector<std::string
   return c;
 }
 
-namespace {
-CsvWriter open_csv(const std::filesystem::path& path, const std::vector<std::string>& columns, const Archive* resume) {
-  if (!resume) return CsvWriter(path, columns);
-  return CsvWriter(path, columns, static_cast<std::uintmax_t>(resume->get_int("load/csv_bytes")));
-}
-}  // namespace
-
 LoadRecorder::LoadRecorder(const std::filesystem::path& dir, const Simulation& sim, const LoadSetup& load,
                            std::vector<std::string> material_names, std::vector<bool> material_brittle,
                            const Archive* resume)
-    : csv_(open_csv(dir / "load_displacement.csv", load_displacement_columns(material_names), resume)),
+    : csv_(open_run_csv(dir / "load_displacement.csv", load_displacement_columns(material_names), resume,
+                        "load/csv_bytes")),
       load_(load),
       names_(std::move(material_names)),
       brittle_(std::move(material_brittle)) {

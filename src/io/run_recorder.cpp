@@ -21,17 +21,9 @@ const std::vector<std::string>& energy_columns() {
   return c;
 }
 
-namespace {
-CsvWriter open_csv(const std::filesystem::path& path, const std::vector<std::string>& columns, const Archive* resume,
-                   const std::string& key) {
-  if (!resume) return CsvWriter(path, columns);
-  return CsvWriter(path, columns, static_cast<std::uintmax_t>(resume->get_int(key)));
-}
-}  // namespace
-
 RunRecorder::RunRecorder(const std::filesystem::path& dir, const Archive* resume)
-    : crack_(open_csv(dir / "crack_tip.csv", crack_tip_columns(), resume, "recorder/crack_tip_bytes")),
-      energy_(open_csv(dir / "energy.csv", energy_columns(), resume, "recorder/energy_bytes")) {
+    : crack_(open_run_csv(dir / "crack_tip.csv", crack_tip_columns(), resume, "recorder/crack_tip_bytes")),
+      energy_(open_run_csv(dir / "energy.csv", energy_columns(), resume, "recorder/energy_bytes")) {
   if (resume) samples_ = static_cast<std::size_t>(resume->get_int("recorder/samples"));
 }
 
