@@ -189,7 +189,6 @@ RunSummary run(Simulation& sim, CrackTracker& tracker, const RunControl& control
           std::min(history.summary.min_bond_length_ratio, e->sampled_min_length_ratio());
     history.summary.end_time = t;
 
-    sim.check_finite();
     Sample s;
     s.step = k;
     s.time = t;

@@ -241,21 +241,6 @@ void Simulation::report_runaway(double vmax) const {
   throw SimulationFailure(msg.str());
 }
 
-void Simulation::check_finite() const {
-  for (std::size_t k = 0; k < state_.size(); ++k) {
-    if (std::isfinite(state_.x[k]) && std::isfinite(state_.y[k]) && std::isfinite(state_.vx[k]) &&
-        std::isfinite(state_.vy[k]))
-      continue;
-    const int i = static_cast<int>(k % static_cast<std::size_t>(body_.lattice.nx));
-    const int j = static_cast<int>(k / static_cast<std::size_t>(body_.lattice.nx));
-    std::ostringstream msg;
-    msg << "step " << state_.step << " (t = " << state_.time * 1e3 << " ms): particle " << k << " (column " << i
-        << ", row " << j << ") has a non-finite position or velocity; likely cause: the time step is too large "
-        << "for the stiffness reached";
-    throw SimulationFailure(msg.str());
-  }
-}
-
 namespace {
 std::string effect_prefix(std::size_t i, const Effect& e) { return "effects/" + std::to_string(i) + "_" + e.name() + "/"; }
 }  // namespace

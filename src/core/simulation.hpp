@@ -74,9 +74,6 @@ class Simulation {
   std::size_t broken_bonds() const { return broken_bonds_; }
   // The reaction of each prescribed motion at the last force evaluation, dyn.
   std::array<double, 2> reaction(std::size_t motion) const { return motions_[motion].reaction(state_); }
-  // Throws SimulationFailure if any coordinate or velocity is non-finite.
-  void check_finite() const;
-
   // Everything a later step depends on: the state, the step and its history, the energy
   // bookkeeping and each effect's own state. A simulation assembled from the same scene and
   // restored continues bitwise as the saved one would have.

@@ -118,10 +118,7 @@ void drive(Patch& p, double duration, On&& on) {
   const std::int64_t every = std::max<std::int64_t>(1, steps / 2000);
   for (std::int64_t k = 0; k <= steps; ++k) {
     sim.step(false);
-    if (k % every == 0) {
-      sim.check_finite();
-      on(read(p));
-    }
+    if (k % every == 0) on(read(p));
   }
 }
 
