@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <iostream>
 #include <optional>
 
@@ -276,15 +275,15 @@ int run_command(const RunOptions& given) {
     summary.final_dt = sim.time_step();
     // Whatever can still be closed is closed (snapshots.xdmf for the snapshots written); an
     // output that failed is not reported twice.
-    const std::function<void()> closers[] = {[&] { if (recorder) recorder->close(); },
-                                             [&] { if (load_recorder) load_recorder->close(); },
-                                             [&] { if (snapshots) snapshots->close(); }};
-    for (const auto& close : closers) {
+    auto quietly = [](auto&& close) {
       try {
         close();
       } catch (const std::exception&) {
       }
-    }
+    };
+    if (recorder) quietly([&] { recorder->close(); });
+    if (load_recorder) quietly([&] { load_recorder->close(); });
+    if (snapshots) quietly([&] { snapshots->close(); });
   }
   facts.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (frame_recorder) report_frames(*frame_recorder, facts.wall_time_s, options);
