@@ -165,23 +165,52 @@ std::vector<T> File::read(const std::string& name) const {
   return out;
 }
 
+// A compressed chunk that is written again grows, so HDF5 moves it and frees its old place,
+// which the next allocation may fill before the chunk index that still points there reaches
+// the disk: a kill in between leaves earlier, complete records unreadable (seen: "inflate()
+// failed" on a snapshot that complete_snapshots counted). So a compressed chunk is written once:
+// a series of particle arrays holds one record a chunk, and appends to a compressed series fill
+// whole chunks. Uncompressed chunks keep their size and are written in place.
 template <class T>
-void File::create_series(const std::string& name, std::vector<hsize_t> row, bool compress) {
+void File::create_series(const std::string& name, std::vector<hsize_t> row, bool compress,
+                         hsize_t records_per_chunk) {
   std::vector<hsize_t> dims{0}, max{H5S_UNLIMITED}, chunk{1};
   for (hsize_t r : row) {
     dims.push_back(r);
     max.push_back(r);
     chunk.push_back(std::max<hsize_t>(r, 1));
   }
-  // A chunk of about 64 KiB (one record of a particle array, many bond pairs); 2 KiB of scalars.
+  // Uncompressed: a chunk of about 64 KiB (one record of a particle array, many bond pairs);
+  // 2 KiB of scalars.
   const hsize_t row_bytes = std::accumulate(row.begin(), row.end(), hsize_t{sizeof(T)}, std::multiplies<>());
-  chunk[0] = row.empty() ? 256 : std::max<hsize_t>(1, (hsize_t{1} << 16) / row_bytes);
+  if (compress)
+    chunk[0] = std::max<hsize_t>(records_per_chunk, 1);
+  else
+    chunk[0] = row.empty() ? 256 : std::max<hsize_t>(1, (hsize_t{1} << 16) / row_bytes);
   Handle space(check(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), max.data()), "dataspace " + name));
   Handle dcpl(H5Pcreate(H5P_DATASET_CREATE));
   H5Pset_chunk(dcpl, static_cast<int>(chunk.size()), chunk.data());
   if (compress) compression(dcpl);
   Handle set(check(H5Dcreate2(file_, name.c_str(), native_type<T>(), space, link_create_list(), dcpl, H5P_DEFAULT),
                    "create " + name));
+}
+
+namespace {
+
+hsize_t chunk_records_of(const File& f, hid_t dcpl, const std::string& name) {
+  const int rank = H5Pget_chunk(dcpl, 0, nullptr);
+  if (rank < 1) throw Error(f.path().string() + ": " + name + " is not chunked");
+  std::vector<hsize_t> chunk(static_cast<std::size_t>(rank));
+  H5Pget_chunk(dcpl, rank, chunk.data());
+  return chunk[0];
+}
+
+}  // namespace
+
+hsize_t File::chunk_records(const std::string& name) const {
+  Handle set(check(H5Dopen2(file_, name.c_str(), H5P_DEFAULT), "open " + name));
+  Handle dcpl(check(H5Dget_create_plist(set), "creation properties of " + name));
+  return chunk_records_of(*this, dcpl, name);
 }
 
 template <class T>
@@ -200,6 +229,15 @@ void File::append(const std::string& name, const std::vector<T>& record) {
   if (records * per_record != record.size())
     throw Error(path_.string() + ": " + name + ": a record of " + std::to_string(record.size()) +
                 " values is not a whole number of rows of " + std::to_string(per_record));
+  {
+    Handle dcpl(check(H5Dget_create_plist(set), "creation properties of " + name));
+    if (H5Pget_nfilters(dcpl) > 0) {
+      const hsize_t per_chunk = chunk_records_of(*this, dcpl, name);
+      if (dims[0] % per_chunk != 0 || records % per_chunk != 0)
+        throw Error(path_.string() + ": " + name + ": an append to a compressed series must fill whole chunks of " +
+                    std::to_string(per_chunk) + " records");
+    }
+  }
   std::vector<hsize_t> grown = dims;
   std::vector<hsize_t> start(dims.size(), 0), count = dims;
   start[0] = dims[0];
@@ -212,6 +250,29 @@ void File::append(const std::string& name, const std::vector<T>& record) {
                "select in " + name);
   Handle mem_space(check(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr), "dataspace"));
   check_status(H5Dwrite(set, native_type<T>(), mem_space, file_space, H5P_DEFAULT, record.data()), "write " + name);
+}
+
+void File::view(const std::string& name, const std::string& source, const std::vector<hsize_t>& start,
+                const std::vector<hsize_t>& count, const std::vector<hsize_t>& shape) {
+  Handle src(check(H5Dopen2(file_, source.c_str(), H5P_DEFAULT), "open " + source));
+  Handle type(check(H5Dget_type(src), "type of " + source));
+  Handle vspace(check(H5Screate_simple(static_cast<int>(shape.size()), shape.data(), nullptr), "dataspace " + name));
+  Handle dcpl(H5Pcreate(H5P_DATASET_CREATE));
+  const hsize_t elements = std::accumulate(count.begin(), count.end(), hsize_t{1}, std::multiplies<>());
+  if (elements > 0) {
+    // The source's extent as it is now: the view names records that exist.
+    std::vector<hsize_t> dims = this->shape(source);
+    Handle src_space(check(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), "dataspace"));
+    check_status(H5Sselect_hyperslab(src_space, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr),
+                 "select in " + source);
+    check_status(H5Pset_virtual(dcpl, vspace, ".", source.c_str(), src_space), "map " + name + " to " + source);
+  }
+  Handle set(check(H5Dcreate2(file_, name.c_str(), type, vspace, link_create_list(), dcpl, H5P_DEFAULT),
+                   "create " + name));
+}
+
+void File::remove(const std::string& name) {
+  check_status(H5Ldelete(file_, name.c_str(), H5P_DEFAULT), "remove " + name);
 }
 
 void File::truncate(const std::string& name, hsize_t records) {
@@ -284,6 +345,18 @@ void File::attribute(const std::string& object, const std::string& name, const s
 
 void File::attribute(const std::string& object, const std::string& name, std::int64_t value) {
   Handle obj = open_object(*this, object);
+  // An existing count is rewritten in place: one small write, where deleting and creating it
+  // again would change the object's header twice.
+  if (H5Aexists(obj, name.c_str()) > 0) {
+    Handle attr(check(H5Aopen(obj, name.c_str(), H5P_DEFAULT), "open attribute " + name));
+    Handle type(check(H5Aget_type(attr), "type of attribute " + name));
+    Handle old_space(check(H5Aget_space(attr), "dataspace of attribute " + name));
+    if (H5Tget_class(type) == H5T_INTEGER && H5Tget_size(type) == sizeof(std::int64_t) &&
+        H5Sget_simple_extent_type(old_space) == H5S_SCALAR) {
+      check_status(H5Awrite(attr, H5T_NATIVE_INT64, &value), "write attribute " + name);
+      return;
+    }
+  }
   Handle space(H5Screate(H5S_SCALAR));
   Handle attr = fresh_attribute(*this, obj, name, H5T_NATIVE_INT64, space);
   check_status(H5Awrite(attr, H5T_NATIVE_INT64, &value), "write attribute " + name);
@@ -366,7 +439,7 @@ std::vector<std::string> File::datasets() const {
   template void File::write<T>(const std::string&, const std::vector<T>&, std::vector<hsize_t>, bool);   \
   template std::vector<T> File::read<T>(const std::string&) const;                                        \
   template void File::overwrite<T>(const std::string&, const std::vector<T>&);                            \
-  template void File::create_series<T>(const std::string&, std::vector<hsize_t>, bool);                   \
+  template void File::create_series<T>(const std::string&, std::vector<hsize_t>, bool, hsize_t);          \
   template void File::append<T>(const std::string&, const std::vector<T>&);                               \
   template std::vector<T> File::read_records<T>(const std::string&, hsize_t, hsize_t) const;
 HLPM_H5_INSTANTIATE(double)

@@ -84,11 +84,22 @@ class File {
   void overwrite(const std::string& name, const std::vector<T>& values);
 
   // An extensible dataset whose first dimension grows by one record per append; row is the
-  // shape of one record (empty: scalars).
+  // shape of one record (empty: scalars). A compressed series holds records_per_chunk records
+  // a chunk (0: one); its appends must fill whole chunks (see append).
   template <class T>
-  void create_series(const std::string& name, std::vector<hsize_t> row, bool compress);
+  void create_series(const std::string& name, std::vector<hsize_t> row, bool compress,
+                     hsize_t records_per_chunk = 0);
   template <class T>
   void append(const std::string& name, const std::vector<T>& record);
+  // A dataset that holds no data of its own: its elements are the hyperslab (start, count) of
+  // source, in this file, seen with the given shape (an HDF5 virtual dataset). A readable name
+  // for one record of a series, for readers that take a dataset but no hyperslab.
+  void view(const std::string& name, const std::string& source, const std::vector<hsize_t>& start,
+            const std::vector<hsize_t>& count, const std::vector<hsize_t>& shape);
+  // Removes a dataset or group (its link; the space is not reclaimed).
+  void remove(const std::string& name);
+  // Records a chunk of an extensible dataset holds.
+  hsize_t chunk_records(const std::string& name) const;
   // Cuts an extensible dataset back to its first records.
   void truncate(const std::string& name, hsize_t records);
   std::vector<hsize_t> shape(const std::string& name) const;

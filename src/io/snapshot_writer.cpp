@@ -15,6 +15,13 @@ namespace hlpm {
 namespace fs = std::filesystem;
 namespace L = snapshot_layout;
 
+std::string snapshot_layout::particles_view(std::size_t snapshot) {
+  return std::string(kViews) + "/particles_" + std::to_string(snapshot);
+}
+std::string snapshot_layout::bonds_view(std::size_t snapshot) {
+  return std::string(kViews) + "/bonds_" + std::to_string(snapshot);
+}
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -25,6 +32,9 @@ struct Series {
 };
 constexpr Series kVectorSeries[] = {{L::kPosition, "cm"}, {L::kVelocity, "cm s-1"}};
 constexpr Series kScalarSeries[] = {{L::kFractureDensity, nullptr}, {L::kMaterial, nullptr}};
+
+// Rows of intact bond pairs a chunk of the compressed series holds (32 KiB).
+constexpr std::int64_t kPairRowsPerChunk = 4096;
 
 std::string path_of(const char* group, const char* leaf) { return std::string(group) + "/" + leaf; }
 
@@ -97,6 +107,12 @@ SnapshotWriter::SnapshotWriter(const fs::path& dir, const Simulation& sim, doubl
       for (const char* leaf : {"step", "time", "value"}) file_->truncate(path_of(group->group, leaf), count);
     for (const char* series : {L::kIntactOffset, L::kIntactCount}) file_->truncate(series, count);
     file_->truncate(L::kIntactPairs, static_cast<hsize_t>(pair_rows_));
+    // Views of snapshots past the checkpoint go; the continued run makes them again.
+    while (views_ < count && file_->exists(L::particles_view(views_))) ++views_;
+    for (std::size_t s = views_; file_->exists(L::particles_view(s)); ++s) {
+      file_->remove(L::particles_view(s));
+      if (file_->exists(L::bonds_view(s))) file_->remove(L::bonds_view(s));
+    }
     file_->overwrite(L::kBreakTime, break_time_);
     file_->attribute(L::kParameters, L::kComplete, static_cast<std::int64_t>(count));
     file_->flush();
@@ -154,10 +170,11 @@ SnapshotWriter::SnapshotWriter(const fs::path& dir, const Simulation& sim, doubl
   std::vector<std::int32_t> vertices(np);
   for (std::size_t p = 0; p < np; ++p) vertices[p] = static_cast<std::int32_t>(p);
   f.write(L::kVertices, vertices, {}, true);
-  f.create_series<std::int32_t>(L::kIntactPairs, {2}, true);
+  f.create_series<std::int32_t>(L::kIntactPairs, {2}, true, kPairRowsPerChunk);
   f.create_series<std::int64_t>(L::kIntactOffset, {}, false);
   f.create_series<std::int64_t>(L::kIntactCount, {}, false);
   f.attribute(L::kParameters, L::kComplete, std::int64_t{0});
+  f.group(L::kViews);
   f.flush();
 }
 
@@ -216,10 +233,14 @@ void SnapshotWriter::write(const Sample&, const Simulation& sim) {
         pairs.push_back(bond_pairs_[2 * b]);
         pairs.push_back(bond_pairs_[2 * b + 1]);
       }
+    const auto count = static_cast<std::int64_t>(pairs.size() / 2);
+    // Padded with (-1, -1) rows to whole chunks: a compressed chunk is written only once.
+    const std::int64_t padded = (count + kPairRowsPerChunk - 1) / kPairRowsPerChunk * kPairRowsPerChunk;
+    pairs.resize(2 * static_cast<std::size_t>(padded), -1);
     f.append(L::kIntactPairs, pairs);
     pair_offsets_.push_back(pair_rows_);
-    pair_counts_.push_back(static_cast<std::int64_t>(pairs.size() / 2));
-    pair_rows_ += pair_counts_.back();
+    pair_counts_.push_back(count);
+    pair_rows_ += padded;
     if (breaks_changed_) f.overwrite(L::kBreakTime, break_time_);
     breaks_changed_ = false;
   } else {
@@ -238,8 +259,24 @@ void SnapshotWriter::write(const Sample&, const Simulation& sim) {
 
 void SnapshotWriter::sync() const {
   if (breaks_changed_) file_->overwrite(L::kBreakTime, break_time_);
+  write_views();
   file_->flush();
   write_xdmf();
+}
+
+void SnapshotWriter::write_views() const {
+  const hsize_t np = particles_.size();
+  for (; views_ < times_.size(); ++views_) {
+    const hsize_t s = views_;
+    const std::string group = L::particles_view(views_);
+    file_->group(group);
+    file_->view(group + "/position", path_of(L::kPosition, "value"), {s, 0, 0}, {1, np, 2}, {np, 2});
+    file_->view(group + "/fracture_density", path_of(L::kFractureDensity, "value"), {s, 0}, {1, np}, {np});
+    file_->view(group + "/material", path_of(L::kMaterial, "value"), {s, 0}, {1, np}, {np});
+    const auto offset = static_cast<hsize_t>(pair_offsets_[views_]);
+    const auto count = static_cast<hsize_t>(pair_counts_[views_]);
+    file_->view(L::bonds_view(views_), L::kIntactPairs, {offset, 0}, {count, 2}, {count, 2});
+  }
 }
 
 void SnapshotWriter::save(Archive& a) const {
@@ -269,40 +306,33 @@ std::uintmax_t SnapshotWriter::file_bytes() const {
 
 // XDMF 2 as ParaView reads it: a temporal collection of particle grids (polyvertex, with the
 // fracture density and material) and one of bond grids (the intact bonds of each snapshot as
-// two-node polylines), each step a hyperslab of the H5MD datasets.
+// two-node polylines), each array a view of one snapshot in snapshots.h5.
 void SnapshotWriter::write_xdmf() const {
   const std::size_t np = particles_.size();
   const std::size_t n = times_.size();
-  const std::string h5 = "snapshots.h5:";
   std::ostringstream x;
   x.precision(17);
-  auto slab = [&](std::size_t s, const std::string& dataset, const std::string& number, int precision,
-                  bool vector) {
-    const std::string dims = vector ? std::to_string(np) + " 2" : std::to_string(np);
-    x << "          <DataItem ItemType=\"HyperSlab\" Dimensions=\"" << dims << "\" Type=\"HyperSlab\">\n"
-      << "            <DataItem Dimensions=\"3 " << (vector ? 3 : 2) << "\" Format=\"XML\">" << s
-      << (vector ? " 0 0 1 1 1 1 " : " 0 1 1 1 ") << np << (vector ? " 2" : "") << "</DataItem>\n"
-      << "            <DataItem Dimensions=\"" << n << " " << dims << "\" NumberType=\"" << number
-      << "\" Precision=\"" << precision << "\" Format=\"HDF\">" << h5 << dataset << "</DataItem>\n"
-      << "          </DataItem>\n";
+  auto item = [&](const std::string& dims, const char* number, int precision, const std::string& dataset) {
+    x << "          <DataItem Dimensions=\"" << dims << "\" NumberType=\"" << number << "\" Precision=\"" << precision
+      << "\" Format=\"HDF\">snapshots.h5:" << dataset << "</DataItem>\n";
   };
+  const std::string points = std::to_string(np);
   x << "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n<Xdmf Version=\"2.0\">\n  <Domain>\n";
   x << "    <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   for (std::size_t s = 0; s < n; ++s) {
+    const std::string view = L::particles_view(s);
     x << "      <Grid Name=\"particles_" << s << "\" GridType=\"Uniform\">\n"
       << "        <Time Value=\"" << times_[s] << "\"/>\n"
-      << "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << np << "\" NodesPerElement=\"1\">\n"
-      << "          <DataItem Dimensions=\"" << np << "\" NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">" << h5
-      << L::kVertices << "</DataItem>\n"
-      << "        </Topology>\n"
-      << "        <Geometry GeometryType=\"XY\">\n";
-    slab(s, std::string(L::kPosition) + "/value", "Float", 8, true);
+      << "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << np << "\" NodesPerElement=\"1\">\n";
+    item(points, "Int", 4, L::kVertices);
+    x << "        </Topology>\n        <Geometry GeometryType=\"XY\">\n";
+    item(points + " 2", "Float", 8, view + "/position");
     x << "        </Geometry>\n"
       << "        <Attribute Name=\"fracture_density\" AttributeType=\"Scalar\" Center=\"Node\">\n";
-    slab(s, std::string(L::kFractureDensity) + "/value", "Float", 8, false);
+    item(points, "Float", 8, view + "/fracture_density");
     x << "        </Attribute>\n"
       << "        <Attribute Name=\"material\" AttributeType=\"Scalar\" Center=\"Node\">\n";
-    slab(s, std::string(L::kMaterial) + "/value", "Int", 4, false);
+    item(points, "Int", 4, view + "/material");
     x << "        </Attribute>\n      </Grid>\n";
   }
   x << "    </Grid>\n";
@@ -311,15 +341,10 @@ void SnapshotWriter::write_xdmf() const {
     const auto count = static_cast<std::size_t>(pair_counts_[s]);
     x << "      <Grid Name=\"bonds_" << s << "\" GridType=\"Uniform\">\n"
       << "        <Time Value=\"" << times_[s] << "\"/>\n"
-      << "        <Topology TopologyType=\"Polyline\" NumberOfElements=\"" << count << "\" NodesPerElement=\"2\">\n"
-      << "          <DataItem ItemType=\"HyperSlab\" Dimensions=\"" << count << " 2\" Type=\"HyperSlab\">\n"
-      << "            <DataItem Dimensions=\"3 2\" Format=\"XML\">" << pair_offsets_[s] << " 0 1 1 " << count
-      << " 2</DataItem>\n"
-      << "            <DataItem Dimensions=\"" << pair_rows_ << " 2\" NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">"
-      << h5 << L::kIntactPairs << "</DataItem>\n"
-      << "          </DataItem>\n        </Topology>\n"
-      << "        <Geometry GeometryType=\"XY\">\n";
-    slab(s, std::string(L::kPosition) + "/value", "Float", 8, true);
+      << "        <Topology TopologyType=\"Polyline\" NumberOfElements=\"" << count << "\" NodesPerElement=\"2\">\n";
+    item(std::to_string(count) + " 2", "Int", 4, L::bonds_view(s));
+    x << "        </Topology>\n        <Geometry GeometryType=\"XY\">\n";
+    item(points + " 2", "Float", 8, L::particles_view(s) + "/position");
     x << "        </Geometry>\n      </Grid>\n";
   }
   x << "    </Grid>\n  </Domain>\n</Xdmf>\n";

@@ -25,6 +25,10 @@ inline constexpr const char* kIntactPairs = "/parameters/intact_bond_pairs";
 inline constexpr const char* kIntactOffset = "/parameters/intact_bond_offset";
 inline constexpr const char* kIntactCount = "/parameters/intact_bond_count";
 inline constexpr const char* kComplete = "complete_snapshots";  // attribute of /parameters
+// Views of one snapshot each (virtual datasets, no data of their own) that snapshots.xdmf names.
+inline constexpr const char* kViews = "/xdmf";
+std::string particles_view(std::size_t snapshot);  // group: position, fracture_density, material
+std::string bonds_view(std::size_t snapshot);      // the snapshot's intact bond pairs
 }  // namespace snapshot_layout
 
 // DIR/snapshots.h5 in the H5MD layout, a snapshot at the first sample at or after each multiple
@@ -33,7 +37,9 @@ inline constexpr const char* kComplete = "complete_snapshots";  // attribute of 
 // After each snapshot the file is flushed and /parameters@complete_snapshots counts it, so a
 // file cut short by a crash still opens and says which snapshot was the last whole one.
 // DIR/snapshots.xdmf beside it lets ParaView open the run (particles, and the intact bonds of
-// each snapshot) over time.
+// each snapshot) over time. It names a view of each snapshot rather than a hyperslab of the
+// series: XDMF readers do not agree on hyperslabs (libXdmf 3 applies them in reversed
+// dimension order).
 class SnapshotWriter final : public RunObserver {
  public:
   // With resume, the file of the run so far is cut back to the snapshots the archive counts.
@@ -52,6 +58,7 @@ class SnapshotWriter final : public RunObserver {
  private:
   void write(const Sample& s, const Simulation& sim);
   void sync() const;
+  void write_views() const;
   void write_xdmf() const;
 
   std::filesystem::path dir_;
@@ -67,6 +74,8 @@ class SnapshotWriter final : public RunObserver {
   std::int64_t pair_rows_ = 0;
   std::int64_t next_ = 0;  // index of the interval multiple the next snapshot waits for
   double seconds_ = 0;
+  // Snapshots that have their views; sync() adds the rest, as it brings the file up to date.
+  mutable std::size_t views_ = 0;
 };
 
 }  // namespace hlpm

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Checks a run's snapshots.h5 and snapshots.xdmf with readers that are not hlpm's: h5py for
-the H5MD structure, the XML parser for the XDMF, whose every dataset reference must name a
-dataset that exists with the stated dimensions.
+the H5MD structure and the chunk layout, the XML parser for the XDMF, whose every dataset
+reference must name a dataset that exists with the stated dimensions and holds the values of
+its snapshot in the H5MD series.
 
 Usage: check_snapshots.py RUN_DIR [--same-as OTHER_RUN_DIR]
 With --same-as, every dataset of the two snapshots.h5 must hold bitwise the same values.
@@ -64,13 +65,25 @@ def check_h5md(f):
     return complete
 
 
-def slab_selection(item):
-    """(start, stride, count) of a HyperSlab DataItem and its source DataItem."""
-    inner = item.findall("DataItem")
-    check(len(inner) == 2, "a HyperSlab needs a selection and a source")
-    numbers = [int(v) for v in inner[0].text.split()]
-    rank = len(numbers) // 3
-    return numbers[:rank], numbers[rank:2 * rank], numbers[2 * rank:], inner[1]
+def check_chunks_written_once(f, complete):
+    """A compressed chunk written a second time moves in the file, and a kill before the index
+    that points to it is flushed loses records already counted complete. So every compressed
+    series holds one record a chunk, or (the intact bond pairs) slabs that fill whole chunks."""
+    def visit(name, o):
+        if not isinstance(o, h5py.Dataset) or o.compression is None or o.maxshape[0] is not None:
+            return
+        if name == "parameters/intact_bond_pairs":
+            rows = o.chunks[0]
+            check(o.shape[0] % rows == 0, f"{name}: {o.shape[0]} rows, not whole chunks of {rows}")
+            offsets = f["parameters/intact_bond_offset"][:complete]
+            check(np.all(offsets % rows == 0), f"{name}: a snapshot's slab starts inside a chunk")
+            counts = f["parameters/intact_bond_count"][:complete]
+            for off, n in zip(offsets, counts):
+                pad = o[off + n:(off + n + rows - 1) // rows * rows]
+                check(np.all(pad == -1), f"{name}: padding after the slab at {off} is not (-1, -1)")
+        else:
+            check(o.chunks[0] == 1, f"{name}: compressed with {o.chunks[0]} records a chunk")
+    f.visititems(visit)
 
 
 def check_hdf_item(item, run, files):
@@ -82,17 +95,21 @@ def check_hdf_item(item, run, files):
         return None
     dims = tuple(int(v) for v in item.attrib["Dimensions"].split())
     check(f[path].shape == dims, f"XDMF gives {path} dimensions {dims}, the file {f[path].shape}")
-    return f[path]
+    return f[path][()]
 
 
 def check_xdmf(run, complete):
+    """Every array the XDMF names exists with the dimensions it states and holds the values of
+    its snapshot in the H5MD series (no hyperslabs: readers disagree on them)."""
     root = ET.parse(run / "snapshots.xdmf").getroot()
     check(root.tag == "Xdmf", "root element is not Xdmf")
+    check(not any(i.attrib.get("ItemType") == "HyperSlab" for i in root.iter("DataItem")), "a HyperSlab item")
     files = {}
     collections = root.findall("Domain/Grid")
     check([c.attrib.get("Name") for c in collections] == ["particles", "bonds"], "collections particles, bonds")
     h5 = h5py.File(run / "snapshots.h5", "r")
-    times = h5["particles/body/position/time"][:complete]
+    body = h5["particles/body"]
+    times = body["position/time"][:complete]
     for c in collections:
         check(c.attrib.get("CollectionType") == "Temporal", "a collection is not temporal")
         grids = c.findall("Grid")
@@ -100,29 +117,31 @@ def check_xdmf(run, complete):
         for s, g in enumerate(grids):
             check(float(g.find("Time").attrib["Value"]) == times[s], f"grid {s}: time differs from the file")
             for item in g.iter("DataItem"):
-                if item.attrib.get("Format") == "HDF":
-                    check_hdf_item(item, run, files)
-                if item.attrib.get("ItemType") != "HyperSlab":
-                    continue
-                start, stride, count, source = slab_selection(item)
-                data = check_hdf_item(source, run, files)
-                if data is None:
-                    continue
-                check(all(a + (k - 1) * st < d for a, st, k, d in zip(start, stride, count, data.shape)),
-                      f"grid {s}: hyperslab outside {source.text.strip()}")
-                want = int(np.prod([int(v) for v in item.attrib["Dimensions"].split()]))
-                check(int(np.prod(count)) == want, f"grid {s}: hyperslab of {np.prod(count)} values for {want}")
+                check(item.attrib.get("Format") == "HDF", f"grid {s}: a DataItem not in the HDF5 file")
+            xy = check_hdf_item(g.find("Geometry/DataItem"), run, files)
+            if xy is not None:
+                check(np.array_equal(xy, body["position/value"][s]), f"grid {s}: geometry is not snapshot {s}")
             topo = g.find("Topology")
+            cells = check_hdf_item(topo.find("DataItem"), run, files)
             if topo.attrib["TopologyType"] == "Polyline":
-                start, _, count, _ = slab_selection(topo.find("DataItem"))
-                check(int(topo.attrib["NumberOfElements"]) == count[0], f"grid {s}: bond count")
-                check(count[0] == int(h5["parameters/intact_bond_count"][s]), f"grid {s}: intact bond count")
+                off = int(h5["parameters/intact_bond_offset"][s])
+                n = int(h5["parameters/intact_bond_count"][s])
+                check(int(topo.attrib["NumberOfElements"]) == n, f"grid {s}: bond count")
+                if cells is not None:
+                    check(np.array_equal(cells, h5["parameters/intact_bond_pairs"][off:off + n]),
+                          f"grid {s}: bonds are not the snapshot's intact bonds")
+            for attr in g.findall("Attribute"):
+                name = attr.attrib["Name"]
+                values = check_hdf_item(attr.find("DataItem"), run, files)
+                if check(name in body, f"grid {s}: attribute {name} is not a series") and values is not None:
+                    check(np.array_equal(values, body[name]["value"][s]), f"grid {s}: {name} is not snapshot {s}")
 
 
 def main():
     run = Path(sys.argv[1])
     with h5py.File(run / "snapshots.h5", "r") as f:
         complete = check_h5md(f)
+        check_chunks_written_once(f, complete)
     check_xdmf(run, complete)
     if len(sys.argv) == 4 and sys.argv[2] == "--same-as":
         a, b = h5py.File(run / "snapshots.h5", "r"), h5py.File(Path(sys.argv[3]) / "snapshots.h5", "r")

@@ -163,6 +163,25 @@ TEST_CASE("A run killed by SIGKILL resumes from its last periodic checkpoint, bi
   require_same_run(tmp.path / "full", part, {"crack_tip.csv", "energy.csv", "load_displacement.csv"});
 }
 
+TEST_CASE("A run killed while it writes snapshots leaves every snapshot it counts readable", "[checkpoint]") {
+  TempDir tmp("killed-writes");
+  const fs::path scene = tmp.path / "beam.toml";
+  write_file(scene, beam_with_springs());
+  // A snapshot at every sample: the kill, sent as a row appears, lands in or near a write.
+  for (int rows : {15, 40, 65, 90, 115, 140, 165, 190, 215, 240}) {
+    INFO("killed after " << rows << " samples");
+    const fs::path part = tmp.path / ("killed" + std::to_string(rows));
+    REQUIRE(run_and_signal(scene, part, rows, "KILL", "--snapshots-every 0.01 --checkpoint-every 0") == 137);
+    CHECK(run_shell("h5dump -H '" + (part / "snapshots.h5").string() + "' > /dev/null") == 0);
+    const SnapshotReader reader(part / "snapshots.h5");
+    CHECK(reader.complete() >= 1);
+    for (std::size_t i = 0; i < reader.complete(); ++i) {
+      INFO("snapshot " << i << " of " << reader.complete());
+      CHECK_NOTHROW(reader.read(i));
+    }
+  }
+}
+
 TEST_CASE("Resuming with a changed scene or without a checkpoint is refused", "[checkpoint]") {
   TempDir tmp("refused");
   const fs::path scene = tmp.path / "plate.toml";
@@ -182,7 +201,7 @@ TEST_CASE("Resuming with a changed scene or without a checkpoint is refused", "[
   CHECK(read_file(err).find("no checkpoint") != std::string::npos);
 }
 
-TEST_CASE("snapshots.h5 passes h5dump and the H5MD checks, and the XDMF names datasets that exist", "[snapshots]") {
+TEST_CASE("snapshots.h5 passes h5dump and the H5MD checks, and the XDMF gives each snapshot its own values", "[snapshots]") {
   TempDir tmp("h5md");
   const fs::path run = tmp.path / "run";
   REQUIRE(run_shell(hlpm_cmd() + " run '" + source_dir() + "/experiments/ci/ci_plate_brittle.toml' --out " +
@@ -200,14 +219,18 @@ TEST_CASE("snapshots.h5 passes h5dump and the H5MD checks, and the XDMF names da
   CHECK(broken > 0);
   CHECK(last.intact_pairs.size() < reader.read(0).intact_pairs.size());
 
-  // The checker fails a file that names a dataset that is not there.
+  // Both checkers fail an XDMF that names a dataset that is not there, and one that gives a
+  // snapshot another snapshot's positions.
   const fs::path bad = tmp.path / "bad";
   fs::create_directories(bad);
   fs::copy_file(run / "snapshots.h5", bad / "snapshots.h5");
-  std::string xdmf = read_file(run / "snapshots.xdmf");
-  xdmf = replace(xdmf, "/particles/body/fracture_density/value", "/particles/body/fracture/value");
-  write_file(bad / "snapshots.xdmf", xdmf);
+  const std::string xdmf = read_file(run / "snapshots.xdmf");
+  write_file(bad / "snapshots.xdmf", replace(xdmf, "/xdmf/particles_3/fracture_density", "/xdmf/particles_3/fracture"));
   CHECK(run_shell(kPython + " " + checker() + " '" + bad.string() + "' > /dev/null") == 1);
+  CHECK(run_shell(std::string("'") + HLPM_XDMF_READ + "' '" + (bad / "snapshots.xdmf").string() + "' 2> /dev/null") != 0);
+  write_file(bad / "snapshots.xdmf", replace(xdmf, "particles_3/position<", "particles_2/position<"));
+  CHECK(run_shell(kPython + " " + checker() + " '" + bad.string() + "' > /dev/null") == 1);
+  CHECK(run_shell(std::string("'") + HLPM_XDMF_READ + "' '" + (bad / "snapshots.xdmf").string() + "' 2> /dev/null") == 1);
 }
 
 TEST_CASE("hlpm render --time draws a snapshot as the run drew its frame", "[snapshots]") {
