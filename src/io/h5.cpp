@@ -42,11 +42,18 @@ File::File(const std::filesystem::path& path, Mode mode) : path_(path) {
   initialise_library();
   switch (mode) {
     case Mode::Create: file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT); break;
+    case Mode::CreateForAppends: {
+      Handle fcpl(H5Pcreate(H5P_FILE_CREATE));
+      H5Pset_istore_k(fcpl, 128);
+      file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl, H5P_DEFAULT);
+      break;
+    }
     case Mode::ReadWrite: file_ = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT); break;
     case Mode::ReadOnly: file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT); break;
   }
   if (file_ < 0)
-    throw Error(path.string() + ": cannot " + (mode == Mode::Create ? "create" : "open") + " as an HDF5 file");
+    throw Error(path.string() + ": cannot " +
+                (mode == Mode::Create || mode == Mode::CreateForAppends ? "create" : "open") + " as an HDF5 file");
 }
 
 File::~File() {
@@ -54,6 +61,13 @@ File::~File() {
 }
 
 void File::flush() { check_status(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush"); }
+
+void File::move_to(const std::filesystem::path& to) {
+  std::error_code ec;
+  std::filesystem::rename(path_, to, ec);
+  if (ec) throw Error(path_.string() + ": cannot rename to " + to.string() + ": " + ec.message());
+  path_ = to;
+}
 
 void File::close() {
   if (file_ < 0) return;
@@ -207,12 +221,6 @@ hsize_t chunk_records_of(const File& f, hid_t dcpl, const std::string& name) {
 
 }  // namespace
 
-hsize_t File::chunk_records(const std::string& name) const {
-  Handle set(check(H5Dopen2(file_, name.c_str(), H5P_DEFAULT), "open " + name));
-  Handle dcpl(check(H5Dget_create_plist(set), "creation properties of " + name));
-  return chunk_records_of(*this, dcpl, name);
-}
-
 template <class T>
 void File::append(const std::string& name, const std::vector<T>& record) {
   Handle set(check(H5Dopen2(file_, name.c_str(), H5P_DEFAULT), "open " + name));
@@ -269,20 +277,6 @@ void File::view(const std::string& name, const std::string& source, const std::v
   }
   Handle set(check(H5Dcreate2(file_, name.c_str(), type, vspace, link_create_list(), dcpl, H5P_DEFAULT),
                    "create " + name));
-}
-
-void File::remove(const std::string& name) {
-  check_status(H5Ldelete(file_, name.c_str(), H5P_DEFAULT), "remove " + name);
-}
-
-void File::truncate(const std::string& name, hsize_t records) {
-  Handle set(check(H5Dopen2(file_, name.c_str(), H5P_DEFAULT), "open " + name));
-  std::vector<hsize_t> dims = shape(name);
-  if (records > dims[0])
-    throw Error(path_.string() + ": " + name + " holds " + std::to_string(dims[0]) + " records, fewer than the " +
-                std::to_string(records) + " the checkpoint names");
-  dims[0] = records;
-  check_status(H5Dset_extent(set, dims.data()), "truncate " + name);
 }
 
 template <class T>

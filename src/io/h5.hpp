@@ -53,7 +53,12 @@ template <> inline hid_t native_type<std::uint8_t>() { return H5T_NATIVE_UINT8; 
 // A file opened for the duration of an object; errors name it.
 class File {
  public:
-  enum class Mode { Create, ReadWrite, ReadOnly };
+  // CreateForAppends: chunk index nodes of 256 entries rather than 64, so that a series of a
+  // few hundred records never splits a node. A split moves entries of earlier records, and a
+  // flush cut short during one could lose them. (The HDF5 1.10 format, whose extensible-array
+  // index never moves entries, marks the file as open for writing, and after a kill no reader
+  // opens it without h5clear.)
+  enum class Mode { Create, CreateForAppends, ReadWrite, ReadOnly };
   File(const std::filesystem::path& path, Mode mode);
   ~File();
   File(const File&) = delete;
@@ -63,6 +68,8 @@ class File {
   const std::filesystem::path& path() const { return path_; }
   // Writes everything HDF5 holds in memory for this file to it.
   void flush();
+  // Renames the open file (a file built under a temporary name goes into place).
+  void move_to(const std::filesystem::path& to);
   void close();
 
   // Checks a status or identifier from the C API; throws Error naming the file and what.
@@ -96,12 +103,6 @@ class File {
   // for one record of a series, for readers that take a dataset but no hyperslab.
   void view(const std::string& name, const std::string& source, const std::vector<hsize_t>& start,
             const std::vector<hsize_t>& count, const std::vector<hsize_t>& shape);
-  // Removes a dataset or group (its link; the space is not reclaimed).
-  void remove(const std::string& name);
-  // Records a chunk of an extensible dataset holds.
-  hsize_t chunk_records(const std::string& name) const;
-  // Cuts an extensible dataset back to its first records.
-  void truncate(const std::string& name, hsize_t records);
   std::vector<hsize_t> shape(const std::string& name) const;
   // Records [first, first + count) of an extensible or fixed dataset.
   template <class T>

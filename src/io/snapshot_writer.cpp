@@ -88,9 +88,8 @@ SnapshotWriter::SnapshotWriter(const fs::path& dir, const Simulation& sim, doubl
       bond_pairs_.push_back(grid_particle[kp]);
     }
   break_time_.assign(bond_pairs_.size() / 2, std::numeric_limits<double>::quiet_NaN());
-  const hsize_t np = particles_.size();
   const fs::path path = dir / "snapshots.h5";
-
+  const fs::path temporary = dir / "snapshots.h5.tmp";
   if (resume) {
     const Archive& a = *resume;
     a.get("snapshots/break_time", break_time_);
@@ -101,25 +100,54 @@ SnapshotWriter::SnapshotWriter(const fs::path& dir, const Simulation& sim, doubl
     pair_rows_ = a.get_int("snapshots/pair_rows");
     next_ = a.get_int("snapshots/next");
     breaks_changed_ = a.get_int("snapshots/breaks_changed") != 0;
-    file_ = std::make_unique<h5::File>(path, h5::File::Mode::ReadWrite);
-    const hsize_t count = times_.size();
-    for (const Series* group : {&kVectorSeries[0], &kVectorSeries[1], &kScalarSeries[0], &kScalarSeries[1]})
-      for (const char* leaf : {"step", "time", "value"}) file_->truncate(path_of(group->group, leaf), count);
-    for (const char* series : {L::kIntactOffset, L::kIntactCount}) file_->truncate(series, count);
-    file_->truncate(L::kIntactPairs, static_cast<hsize_t>(pair_rows_));
-    // Views of snapshots past the checkpoint go; the continued run makes them again.
-    while (views_ < count && file_->exists(L::particles_view(views_))) ++views_;
-    for (std::size_t s = views_; file_->exists(L::particles_view(s)); ++s) {
-      file_->remove(L::particles_view(s));
-      if (file_->exists(L::bonds_view(s))) file_->remove(L::bonds_view(s));
-    }
-    file_->overwrite(L::kBreakTime, break_time_);
-    file_->attribute(L::kParameters, L::kComplete, static_cast<std::int64_t>(count));
-    file_->flush();
-    return;
   }
+  // The file is built under a temporary name and renamed into place once it opens, so a run
+  // stopped while it is made leaves no snapshots.h5 rather than one that does not open.
+  try {
+    create(temporary, sim, scene_name);
+    if (resume) copy_complete_snapshots(path);
+    file_->move_to(path);
+  } catch (...) {
+    file_.reset();
+    std::error_code ec;
+    fs::remove(temporary, ec);
+    throw;
+  }
+}
 
-  file_ = std::make_unique<h5::File>(path, h5::File::Mode::Create);
+// A resumed run copies the snapshots its checkpoint counts from the file of the interrupted
+// run into a fresh one, rather than cutting that file back: what a killed run wrote after its
+// last complete flush (chunk index entries past the file's recorded end) is never read.
+void SnapshotWriter::copy_complete_snapshots(const fs::path& from) {
+  const h5::File old(from, h5::File::Mode::ReadOnly);
+  h5::File& f = *file_;
+  const hsize_t count = times_.size();
+  for (const char* group : {L::kPosition, L::kVelocity, L::kFractureDensity, L::kMaterial}) {
+    f.append(path_of(group, "step"), steps_);
+    f.append(path_of(group, "time"), times_);
+    const std::string value = path_of(group, "value");
+    for (hsize_t s = 0; s < count; ++s) {
+      if (std::string(group) == L::kMaterial)
+        f.append(value, old.read_records<std::int32_t>(value, s, 1));
+      else
+        f.append(value, old.read_records<double>(value, s, 1));
+    }
+  }
+  // Whole chunks of the intact bond rows at a time (the rows are padded to whole chunks).
+  const hsize_t rows = static_cast<hsize_t>(pair_rows_), block = 64 * kPairRowsPerChunk;
+  for (hsize_t first = 0; first < rows; first += block)
+    f.append(L::kIntactPairs, old.read_records<std::int32_t>(L::kIntactPairs, first, std::min(block, rows - first)));
+  f.append(L::kIntactOffset, pair_offsets_);
+  f.append(L::kIntactCount, pair_counts_);
+  f.flush();
+  f.attribute(L::kParameters, L::kComplete, static_cast<std::int64_t>(count));
+  f.flush();
+}
+
+void SnapshotWriter::create(const fs::path& path, const Simulation& sim, const std::string& scene_name) {
+  const Body& body = sim.body();
+  const hsize_t np = particles_.size();
+  file_ = std::make_unique<h5::File>(path, h5::File::Mode::CreateForAppends);
   h5::File& f = *file_;
   f.group("/h5md");
   f.attribute("/h5md", "version", std::vector<std::int32_t>{1, 1});
@@ -251,7 +279,9 @@ void SnapshotWriter::write(const Sample&, const Simulation& sim) {
   f.append(L::kIntactCount, std::vector<std::int64_t>{pair_counts_.back()});
   times_.push_back(st.time);
   steps_.push_back(st.step);
-  // The count goes in last and is flushed with the data it counts.
+  // The count goes in by a flush of its own once its data is on the disk: a flush cut short
+  // can leave anything it was writing, but not a count of records it had not written.
+  f.flush();
   f.attribute(L::kParameters, L::kComplete, static_cast<std::int64_t>(times_.size()));
   f.flush();
   seconds_ += std::chrono::duration<double>(Clock::now() - t0).count();

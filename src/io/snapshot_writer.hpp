@@ -34,15 +34,17 @@ std::string bonds_view(std::size_t snapshot);      // the snapshot's intact bond
 // DIR/snapshots.h5 in the H5MD layout, a snapshot at the first sample at or after each multiple
 // of the interval: positions, velocities, fracture density and material per particle as time
 // series (step, time, value), the bonds once, and each bond's break time (NaN while intact).
-// After each snapshot the file is flushed and /parameters@complete_snapshots counts it, so a
-// file cut short by a crash still opens and says which snapshot was the last whole one.
+// The file is made under a temporary name; after each snapshot it is flushed, and then
+// /parameters@complete_snapshots counts it in a flush of its own, so a file cut short by a
+// kill still opens and says which snapshot was the last whole one.
 // DIR/snapshots.xdmf beside it lets ParaView open the run (particles, and the intact bonds of
 // each snapshot) over time. It names a view of each snapshot rather than a hyperslab of the
 // series: XDMF readers do not agree on hyperslabs (libXdmf 3 applies them in reversed
 // dimension order).
 class SnapshotWriter final : public RunObserver {
  public:
-  // With resume, the file of the run so far is cut back to the snapshots the archive counts.
+  // With resume, the snapshots the archive counts are copied from the file of the run so far
+  // into a fresh one.
   SnapshotWriter(const std::filesystem::path& dir, const Simulation& sim, double interval,
                  const std::string& scene_name, const Archive* resume = nullptr);
   void on_sample(const Sample& s, const Simulation& sim) override;
@@ -56,6 +58,8 @@ class SnapshotWriter final : public RunObserver {
   std::uintmax_t file_bytes() const;
 
  private:
+  void create(const std::filesystem::path& path, const Simulation& sim, const std::string& scene_name);
+  void copy_complete_snapshots(const std::filesystem::path& from);
   void write(const Sample& s, const Simulation& sim);
   void sync() const;
   void write_views() const;
