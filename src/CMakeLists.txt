@@ -1,6 +1,7 @@
 # The solver core: knows nothing of files, scenes or rendering.
 add_library(hlpm_core STATIC
   core/lattice.cpp
+  core/bond_law.cpp
   core/materials.cpp
   core/body.cpp
   core/axial_bonds.cpp

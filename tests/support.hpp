@@ -63,30 +63,24 @@ inline Body grid_body(const Material& m, double r0, int nx, int ny) {
 inline Material linear_material(double E_dyn_cm2, double failure_strain, double density, double r0) {
   Material m;
   m.name = "linear";
-  m.law = BondLawKind::LinearBrittle;
   m.density = density;
-  m.linear = linear_brittle_from_modulus(r0, E_dyn_cm2, failure_strain * E_dyn_cm2, 0.0);
+  m.law = linear_brittle_from_modulus(r0, E_dyn_cm2, failure_strain * E_dyn_cm2, 0.0);
   return m;
 }
 
 inline Material lj_material(double p, double q, double E_dyn_cm2, double density, double r0) {
   Material m;
   m.name = "lj";
-  m.law = BondLawKind::LennardJones;
   m.density = density;
-  m.lennard_jones = lennard_jones_from_modulus(p, q, r0, E_dyn_cm2);
+  m.law = lennard_jones_from_modulus(p, q, r0, E_dyn_cm2);
   return m;
 }
 
 // A simulation of one material's axial bonds on the body, at the given time step.
 inline std::unique_ptr<Simulation> bonds_only(Body body, double dt, double max_compression = 0.5) {
   const Material m = body.materials.front();
-  AxialLaw law;
-  law.kind = m.law;
-  law.lennard_jones = m.lennard_jones;
-  law.linear = m.linear;
   std::vector<std::unique_ptr<Effect>> effects;
-  effects.push_back(std::make_unique<AxialBonds>("bonds", body.lattice, law, body.bond,
+  effects.push_back(std::make_unique<AxialBonds>("bonds", body.lattice, m.law, body.bond,
                                                  particle_mass(m.density, body.lattice.spacing), max_compression));
   SimulationOptions options;
   options.time_step = dt;

@@ -63,11 +63,11 @@ int calibrate_command(const CalibrateOptions& options) {
   for (const Row& r : rows) {
     const Material m = material_from_spec(r.spec, r.r0);
     const double mass = particle_mass(m.density, r.r0);
-    const double dt = lattice_time_step(m.stiffness_at_rest(), mass);
+    const double dt = lattice_time_step(m.law.stiffness_at_rest(), mass);
     nlohmann::ordered_json j;
     j["name"] = r.name;
-    if (m.law == BondLawKind::LennardJones) {
-      const LennardJonesParams& lj = m.lennard_jones;
+    if (const auto* law = m.law.get_if<LennardJonesLaw>()) {
+      const LennardJonesLaw& lj = *law;
       j["p"] = lj.p;
       j["q"] = lj.q;
       j["r0_cm"] = r.r0;
@@ -86,14 +86,14 @@ int calibrate_command(const CalibrateOptions& options) {
     } else {
       j["law"] = "linear_brittle";
       j["r0_cm"] = r.r0;
-      j["S0_dyn_per_cm"] = m.linear.S0;
+      j["S0_dyn_per_cm"] = m.law.get<LinearBrittleLaw>().S0;
       j["E_GPa"] = *r.spec.youngs_modulus_GPa;
-      j["failure_strain"] = m.failure_strain();
+      j["failure_strain"] = m.law.failure_strain();
       j["sigma_TS_MPa"] = r.spec.tensile_strength_MPa;
       j["dt_stable_s"] = dt;
       if (!options.json)
         std::printf("%-14s linear  %-6g S0=%-11.4e E=%-7.3f eps_max=%-9.4g sigma_TS=%-8.1f dt=%-11.4e\n",
-                    r.name.c_str(), r.r0, m.linear.S0, *r.spec.youngs_modulus_GPa, m.failure_strain(),
+                    r.name.c_str(), r.r0, m.law.get<LinearBrittleLaw>().S0, *r.spec.youngs_modulus_GPa, m.law.failure_strain(),
                     r.spec.tensile_strength_MPa, dt);
     }
     out["materials"].push_back(j);

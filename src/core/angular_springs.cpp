@@ -139,9 +139,9 @@ std::size_t AngularSprings::intact_count() const {
 
 void AngularSprings::kill_springs_of(std::uint32_t slot, const State& s) {
   const TriangularLattice& lat = lattice_;
-  const std::size_t n = lat.size();
-  const int d = static_cast<int>(slot / n);
-  const std::size_t k = slot % n;
+  const BondSlot b = lat.unpack(slot);
+  const int d = b.direction_index();
+  const std::size_t k = b.owner;
   const int i = static_cast<int>(k % static_cast<std::size_t>(lat.nx));
   const int j = static_cast<int>(k / static_cast<std::size_t>(lat.nx));
   // The (triangle kind, owner, corner, corner) pairs whose springs use bond (d, k); see corner_bonds.

@@ -6,99 +6,10 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
-#include <variant>
 
 namespace hlpm {
 
-double AxialLaw::rest_length() const {
-  return kind == BondLawKind::LennardJones ? lennard_jones.r0 : linear.r0;
-}
-double AxialLaw::break_length() const {
-  return kind == BondLawKind::LennardJones ? lennard_jones.necking_length() : linear.rt;
-}
-double AxialLaw::compression_limit() const { return kind == BondLawKind::LennardJones ? 0.0 : linear.rc; }
-double AxialLaw::force(double r) const {
-  return kind == BondLawKind::LennardJones ? lennard_jones.force(r) : linear.force(r);
-}
-double AxialLaw::energy(double r) const {
-  if (kind == BondLawKind::LinearBrittle) return linear.potential(r);
-  return lennard_jones.potential(r) - lennard_jones.potential(lennard_jones.r0);
-}
-double AxialLaw::max_stiffness(double r_min) const {
-  if (kind == BondLawKind::LinearBrittle) return linear.S0;
-  // |dF/dr| falls monotonically from r_min to rd, where it is 0.
-  return std::max(std::abs(lennard_jones.stiffness(r_min)), std::abs(lennard_jones.stiffness(lennard_jones.r0)));
-}
-std::string AxialLaw::describe() const {
-  std::ostringstream s;
-  if (kind == BondLawKind::LennardJones)
-    s << "lennard_jones(p=" << lennard_jones.p << ", q=" << lennard_jones.q << ")";
-  else
-    s << "linear_brittle";
-  return s.str();
-}
-
 namespace {
-
-template <int N>
-inline double ipow(double x) {
-  if constexpr (N == 0) return 1.0;
-  else if constexpr (N == 1) return x;
-  else {
-    const double h = ipow<N / 2>(x);
-    if constexpr (N % 2 == 0) return h * h;
-    else return h * h * x;
-  }
-}
-
-// Each law gives F/r (so the force vector is F/r * (dx, dy)) and the intact test on r^2.
-template <int P, int Q>
-struct LennardJonesFixed {
-  double G, H, break2;
-  double force_over_r(double, double inv) const { return (-G * ipow<P>(inv) + H * ipow<Q>(inv)) * inv; }
-  bool intact(double r2) const { return r2 <= break2; }
-};
-
-struct LennardJonesAny {
-  double G, H, p, q, break2;
-  double force_over_r(double r2, double inv) const {
-    const double log_r = 0.5 * std::log(r2);
-    return (-G * std::exp(-p * log_r) + H * std::exp(-q * log_r)) * inv;
-  }
-  bool intact(double r2) const { return r2 <= break2; }
-};
-
-struct LinearBrittle {
-  double S0, r0, break2, compress2;
-  double force_over_r(double, double inv) const { return -S0 * (1.0 - r0 * inv); }
-  bool intact(double r2) const { return (r2 <= break2) & (r2 >= compress2); }
-};
-
-// Integer exponent pairs with their own compiled kernel; any other pair takes LennardJonesAny.
-using KernelLaw = std::variant<LennardJonesFixed<3, 5>, LennardJonesFixed<5, 10>, LennardJonesFixed<7, 14>,
-                               LennardJonesFixed<6, 12>, LennardJonesFixed<4, 8>, LennardJonesFixed<2, 4>,
-                               LennardJonesFixed<1, 2>, LennardJonesFixed<3, 6>, LennardJonesAny, LinearBrittle>;
-
-template <int P, int Q>
-bool try_fixed(const LennardJonesParams& lj, double break2, KernelLaw& out) {
-  if (lj.p != P || lj.q != Q) return false;
-  out = LennardJonesFixed<P, Q>{lj.G, lj.H, break2};
-  return true;
-}
-
-KernelLaw kernel_law(const AxialLaw& law) {
-  const double b = law.break_length();
-  if (law.kind == BondLawKind::LinearBrittle) {
-    const double c = law.compression_limit();
-    return LinearBrittle{law.linear.S0, law.linear.r0, b * b, c * c};
-  }
-  const LennardJonesParams& lj = law.lennard_jones;
-  KernelLaw k = LennardJonesAny{lj.G, lj.H, lj.p, lj.q, b * b};
-  (void)(try_fixed<3, 5>(lj, b * b, k) || try_fixed<5, 10>(lj, b * b, k) || try_fixed<7, 14>(lj, b * b, k) ||
-         try_fixed<6, 12>(lj, b * b, k) || try_fixed<4, 8>(lj, b * b, k) || try_fixed<2, 4>(lj, b * b, k) ||
-         try_fixed<1, 2>(lj, b * b, k) || try_fixed<3, 6>(lj, b * b, k));
-  return k;
-}
 
 // The bond loop: one row of one direction. No branches (the selects become blends) and only
 // integer-sum reductions, so the compiler vectorises it; x and y point at the row's first
@@ -133,7 +44,7 @@ void bond_row(const Law& law, const double* __restrict x, const double* __restri
 
 }  // namespace
 
-AxialBonds::AxialBonds(std::string name, const TriangularLattice& lattice, const AxialLaw& law,
+AxialBonds::AxialBonds(std::string name, const TriangularLattice& lattice, const BondLaw& law,
                        const std::array<std::vector<std::uint8_t>, kDirections>& members, double min_mass,
                        double max_compression)
     : name_(std::move(name)), lattice_(lattice), law_(law), min_mass_(min_mass), max_compression_(max_compression) {
@@ -177,7 +88,6 @@ std::size_t AxialBonds::intact_count() const {
 
 void AxialBonds::add_forces(ForceContext& ctx) {
   State& s = ctx.state;
-  const KernelLaw law = kernel_law(law_);
   const int rows = row_end_ - row_begin_;
   const double* x = s.x.data();
   const double* y = s.y.data();
@@ -185,6 +95,8 @@ void AxialBonds::add_forces(ForceContext& ctx) {
   const double guard2 = guard * guard;
   const double floor2 = 1e-20 * law_.rest_length() * law_.rest_length();
 
+  // The kernel is chosen once per evaluation; the loops below are compiled for each kernel.
+  law_.visit([&](const auto& law) { law.with_kernel([&](const auto& kernel) {
 #pragma omp parallel if (parallel_worthwhile(lattice_.size()))
   {
 #pragma omp for schedule(static)
@@ -200,12 +112,8 @@ void AxialBonds::add_forces(ForceContext& ctx) {
         const std::size_t l = local(k);
         const std::ptrdiff_t off = lattice_.partner_offset(dir, j);
         const int count = last - first;  // clang 14 cannot capture structured bindings
-        std::visit(
-            [&](const auto& lw) {
-              bond_row(lw, x + k, y + k, off, alive_[d].data() + l, fbx_[d].data() + l, fby_[d].data() + l,
-                       count, guard2, floor2, broke, compressed);
-            },
-            law);
+        bond_row(kernel, x + k, y + k, off, alive_[d].data() + l, fbx_[d].data() + l, fby_[d].data() + l, count,
+                 guard2, floor2, broke, compressed);
       }
       row_breaks_[static_cast<std::size_t>(r)] = broke;
       row_compressed_[static_cast<std::size_t>(r)] = compressed;
@@ -253,6 +161,7 @@ void AxialBonds::add_forces(ForceContext& ctx) {
       }
     }
   }
+  }); });
 
   bool any_break = false;
   over_compressed_ = false;
@@ -286,7 +195,6 @@ double AxialBonds::min_length_ratio(const State& s) const {
 }
 
 void AxialBonds::record_breaks(const State& s, std::vector<BreakEvent>& out, double time) {
-  const std::size_t grid = lattice_.size();
   for (std::size_t r = 0; r < row_breaks_.size(); ++r) {
     if (row_breaks_[r] == 0) continue;
     const int j = row_begin_ + static_cast<int>(r);
@@ -301,7 +209,7 @@ void AxialBonds::record_breaks(const State& s, std::vector<BreakEvent>& out, dou
         status_[d][l] = 2;
         const std::size_t kp = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(k) + off);
         const double length = std::sqrt((s.x[kp] - s.x[k]) * (s.x[kp] - s.x[k]) + (s.y[kp] - s.y[k]) * (s.y[kp] - s.y[k]));
-        out.push_back({static_cast<std::uint32_t>(static_cast<std::size_t>(d) * grid + k), time, law_.energy(length)});
+        out.push_back({lattice_.pack({dir, k}), time, law_.energy(length)});
       }
     }
   }
@@ -311,20 +219,13 @@ double AxialBonds::potential_energy(const State& s) const {
   // One pass for the energy and the shortest bond: both are read at every sample.
   double total = 0;
   double shortest = std::numeric_limits<double>::infinity();
-  if (law_.kind == BondLawKind::LennardJones) {
-    // phi(r0) once, not once a bond.
-    const LennardJonesParams& lj = law_.lennard_jones;
-    const double rest = lj.potential(lj.r0);
+  law_.visit([&](const auto& law) {
+    const auto energy = law.energy_evaluator();
     for_each_intact(s, [&](std::size_t, std::size_t, double r) {
-      total += lj.potential(r) - rest;
+      total += energy(r);
       shortest = std::min(shortest, r);
     });
-  } else {
-    for_each_intact(s, [&](std::size_t, std::size_t, double r) {
-      total += law_.energy(r);
-      shortest = std::min(shortest, r);
-    });
-  }
+  });
   sampled_min_ratio_ = std::isfinite(shortest) ? shortest / law_.rest_length() : 1.0;
   return total;
 }

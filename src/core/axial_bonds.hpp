@@ -5,26 +5,11 @@
 #include <vector>
 
 #include "core/body.hpp"
+#include "core/bond_law.hpp"
 #include "core/effect.hpp"
 #include "core/lattice.hpp"
 
 namespace hlpm {
-
-// The law of one group of axial bonds: LJ (SPEC 3.1) or linear elastic-brittle (SPEC 3.2).
-struct AxialLaw {
-  BondLawKind kind = BondLawKind::LennardJones;
-  LennardJonesParams lennard_jones;
-  LinearBrittleParams linear;
-
-  double rest_length() const;
-  double break_length() const;        // beyond it the bond breaks: rd (LJ) or rt (linear)
-  double compression_limit() const;   // below it the bond breaks: rc (linear), 0 if none
-  double force(double r) const;
-  double energy(double r) const;      // phi(r) - phi(r0), erg
-  // Largest |dF/dr| over [r_min, break length] (the LJ law stiffens steeply in compression).
-  double max_stiffness(double r_min) const;
-  std::string describe() const;
-};
 
 // Axial bonds of one law (one material, or one interface pair). The bonds of a lattice
 // direction form one slot per particle, so a row's bonds stream through memory with the
@@ -33,7 +18,7 @@ class AxialBonds final : public Effect {
  public:
   // members[d][k] = 1 for each bond slot of this group. max_compression bounds the
   // compression (1 - r/r0) the stable step is computed for.
-  AxialBonds(std::string name, const TriangularLattice& lattice, const AxialLaw& law,
+  AxialBonds(std::string name, const TriangularLattice& lattice, const BondLaw& law,
              const std::array<std::vector<std::uint8_t>, kDirections>& members, double min_mass,
              double max_compression);
 
@@ -49,7 +34,7 @@ class AxialBonds final : public Effect {
   std::string describe_particle(const State& s, std::size_t k) const override;
   void restore(const Archive& a, const std::string& prefix) override;
 
-  const AxialLaw& law() const { return law_; }
+  const BondLaw& law() const { return law_; }
   std::size_t bond_count() const { return bond_count_; }
   // 1 while the bond in slot (d, k) is intact; for readers of the state (tracker, output).
   bool intact(int d, std::size_t k) const;
@@ -65,7 +50,7 @@ class AxialBonds final : public Effect {
 
   std::string name_;
   TriangularLattice lattice_;
-  AxialLaw law_;
+  BondLaw law_;
   double min_mass_ = 0;
   double max_compression_ = 0;
   int row_begin_ = 0, row_end_ = 0;  // owner rows [begin, end)

@@ -7,15 +7,6 @@
 
 namespace hlpm {
 
-double Material::stiffness_at_rest() const {
-  return law == BondLawKind::LennardJones ? std::abs(lennard_jones.stiffness(lennard_jones.r0)) : linear.S0;
-}
-
-double Material::failure_strain() const {
-  return law == BondLawKind::LennardJones ? lennard_jones.necking_length() / lennard_jones.r0 - 1.0
-                                          : linear.rt / linear.r0 - 1.0;
-}
-
 namespace {
 
 struct Box {

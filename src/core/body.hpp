@@ -10,22 +10,6 @@
 
 namespace hlpm {
 
-enum class BondLawKind : std::uint8_t { LennardJones, LinearBrittle };
-
-// A material as the solver needs it: its axial law, its density and Poisson's ratio.
-struct Material {
-  std::string name;
-  BondLawKind law = BondLawKind::LennardJones;
-  LennardJonesParams lennard_jones;  // when law == LennardJones
-  LinearBrittleParams linear;        // when law == LinearBrittle
-  double density = 0;                // g/cm^3
-  double poisson_ratio = 1.0 / 3.0;
-  double angular_stiffness = 0;      // S_phi, dyn (SPEC 3.3); 0: no angular springs
-
-  double stiffness_at_rest() const;  // S0 = |dF/dr|(r0), dyn/cm
-  double failure_strain() const;     // LJ: rd/r0 - 1; linear: rt/r0 - 1
-};
-
 // A rectangle of the body. It holds the particles whose column (position before the odd-row
 // shift of +r0/2) and row lie inside it; so 64 cm at r0 = 0.2 cm gives 321 particles a row.
 struct Region {

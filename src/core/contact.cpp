@@ -15,7 +15,7 @@ Contact::Contact(const Body& body, double stiffness_override, double skin_fracti
     if (!body.present(k)) continue;
     present_.push_back(static_cast<std::uint32_t>(k));
     stiffness_[k] = stiffness_override > 0 ? stiffness_override
-                                           : body.materials[static_cast<std::size_t>(body.material[k])].stiffness_at_rest();
+                                           : body.materials[static_cast<std::size_t>(body.material[k])].law.stiffness_at_rest();
     max_stiffness_ = std::max(max_stiffness_, stiffness_[k]);
   }
   bonded_ = body.bond;
@@ -81,7 +81,7 @@ void Contact::rebuild(const State& s) {
       for (int d = 0; d < kDirections; ++d) {
         const auto [pi, pj] = lattice_.partner(static_cast<BondDirection>(d), i, j);
         if (pi < 0 || pi >= lattice_.nx || pj >= lattice_.ny) continue;
-        if (lattice_.index(pi, pj) == other) return static_cast<std::int64_t>(static_cast<std::size_t>(d) * n + owner);
+        if (lattice_.index(pi, pj) == other) return lattice_.pack({static_cast<BondDirection>(d), owner});
       }
     }
     return -1;
@@ -121,8 +121,10 @@ void Contact::rebuild(const State& s) {
 
 void Contact::add_forces(ForceContext& ctx) {
   State& s = ctx.state;
-  const std::size_t n = lattice_.size();
-  for (const BreakEvent& b : ctx.breaks) bonded_[b.slot / n][b.slot % n] = 0;
+  for (const BreakEvent& e : ctx.breaks) {
+    const BondSlot b = lattice_.unpack(e.slot);
+    bonded_[b.direction_index()][b.owner] = 0;
+  }
   if (needs_rebuild(s)) rebuild(s);
   const double r02 = r0_ * r0_;
   const std::size_t count = present_.size();
@@ -138,7 +140,7 @@ void Contact::add_forces(ForceContext& ctx) {
       const double r2 = dx * dx + dy * dy;
       if (r2 >= r02) continue;
       const std::int64_t slot = bond_slot_[q];
-      if (slot >= 0 && bonded_[static_cast<std::size_t>(slot) / n][static_cast<std::size_t>(slot) % n]) continue;
+      if (slot >= 0 && bonded(static_cast<std::uint32_t>(slot))) continue;
       // The floor keeps two coincident points finite; it is far below any real distance.
       const double d = std::sqrt(r2 + 1e-24 * r02);
       const double push = pair_stiffness(k, o) * (r0_ - d) / d;
@@ -152,7 +154,6 @@ void Contact::add_forces(ForceContext& ctx) {
 
 double Contact::potential_energy(const State& s) const {
   if (!built_) return 0.0;
-  const std::size_t n = lattice_.size();
   double total = 0;
   for (std::uint32_t k : present_)
     for (std::uint32_t q = begin_[k]; q < begin_[k + 1]; ++q) {
@@ -161,7 +162,7 @@ double Contact::potential_energy(const State& s) const {
       const double d = std::hypot(s.x[k] - s.x[o], s.y[k] - s.y[o]);
       if (d >= r0_) continue;
       const std::int64_t slot = bond_slot_[q];
-      if (slot >= 0 && bonded_[static_cast<std::size_t>(slot) / n][static_cast<std::size_t>(slot) % n]) continue;
+      if (slot >= 0 && bonded(static_cast<std::uint32_t>(slot))) continue;
       total += 0.5 * pair_stiffness(k, o) * (r0_ - d) * (r0_ - d);
     }
   return total;

@@ -38,6 +38,11 @@ class Contact final : public Effect {
   void rebuild(const State& s);
   bool needs_rebuild(const State& s) const;
   double pair_stiffness(std::size_t a, std::size_t b) const;
+  // The lattice bond in this packed slot is still intact.
+  bool bonded(std::uint32_t slot) const {
+    const BondSlot b = lattice_.unpack(slot);
+    return bonded_[b.direction_index()][b.owner] != 0;
+  }
 
   TriangularLattice lattice_;
   double r0_;

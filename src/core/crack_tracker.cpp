@@ -22,16 +22,14 @@ CrackTracker::CrackTracker(const Body& body, double mouth_x, double mouth_y, dou
   const std::size_t n = lattice_.size();
   for (int d = 0; d < kDirections; ++d)
     for (std::size_t k = 0; k < n; ++k)
-      if (body.notch[d][k]) attach(static_cast<std::uint32_t>(static_cast<std::size_t>(d) * n + k), false);
+      if (body.notch[d][k]) attach(lattice_.pack({static_cast<BondDirection>(d), k}), false);
 }
 
 CrackTracker::Point CrackTracker::midpoint(std::uint32_t slot) const {
-  const std::size_t n = lattice_.size();
-  const auto d = static_cast<BondDirection>(slot / n);
-  const std::size_t k = slot % n;
-  const int i = static_cast<int>(k % static_cast<std::size_t>(lattice_.nx));
-  const int j = static_cast<int>(k / static_cast<std::size_t>(lattice_.nx));
-  const auto [pi, pj] = lattice_.partner(d, i, j);
+  const BondSlot b = lattice_.unpack(slot);
+  const int i = static_cast<int>(b.owner % static_cast<std::size_t>(lattice_.nx));
+  const int j = static_cast<int>(b.owner / static_cast<std::size_t>(lattice_.nx));
+  const auto [pi, pj] = lattice_.partner(b.direction, i, j);
   const double mx = 0.5 * (lattice_.x(i, j) + lattice_.x(pi, pj)) - mouth_x_;
   const double my = 0.5 * (lattice_.y(j) + lattice_.y(pj)) - mouth_y_;
   return {mx * dir_x_ + my * dir_y_, -mx * dir_y_ + my * dir_x_};
@@ -60,17 +58,13 @@ void CrackTracker::attach(std::uint32_t slot, bool counts) {
   points_.push_back(midpoint(slot));
   parent_.push_back(node);
   bonds_.push_back(counts ? 1 : 0);
-  const std::size_t n = lattice_.size();
-  const auto d = static_cast<BondDirection>(slot / n);
-  const std::size_t k = slot % n;
-  const int j = static_cast<int>(k / static_cast<std::size_t>(lattice_.nx));
-  const std::size_t kp = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(k) + lattice_.partner_offset(d, j));
-  for (std::size_t p : {k, kp}) {
+  const auto ends = lattice_.bond_ends(slot);
+  for (std::size_t p : ends) {
     if (particle_node_[p] >= 0) unite(node, particle_node_[p]);
     else particle_node_[p] = node;
   }
   if (bridge_neighbours_) {
-    for (std::size_t p : {k, kp}) {
+    for (std::size_t p : ends) {
       const int i = static_cast<int>(p % static_cast<std::size_t>(lattice_.nx));
       const int row = static_cast<int>(p / static_cast<std::size_t>(lattice_.nx));
       const int odd = row & 1;

@@ -11,6 +11,15 @@ namespace hlpm {
 enum class BondDirection : std::uint8_t { East = 0, NorthEast = 1, NorthWest = 2 };
 inline constexpr int kDirections = 3;
 
+// One bond of the lattice: its direction and the particle that owns it (its lower-left end).
+// Break events and archives carry it packed as direction * grid size + owner (BondSlot::pack).
+struct BondSlot {
+  BondDirection direction = BondDirection::East;
+  std::size_t owner = 0;
+
+  int direction_index() const { return static_cast<int>(direction); }
+};
+
 // A 2D triangular lattice on a rectangular grid: rows along x with spacing r0, row pitch
 // r0*sqrt(3)/2, odd rows shifted by +r0/2 (SPEC 1). Particle (i, j) has index j*nx + i.
 struct TriangularLattice {
@@ -34,6 +43,18 @@ struct TriangularLattice {
   std::array<int, 2> partner(BondDirection d, int i, int j) const;
   // The columns i of row j whose partner in direction d lies inside the grid: [first, last).
   std::array<int, 2> valid_columns(BondDirection d, int j) const;
+  // The packed slot of bond (d, owner) and back; the two particles a packed slot joins.
+  std::uint32_t pack(BondSlot b) const {
+    return static_cast<std::uint32_t>(static_cast<std::size_t>(b.direction) * size() + b.owner);
+  }
+  BondSlot unpack(std::uint32_t slot) const {
+    return {static_cast<BondDirection>(slot / size()), slot % size()};
+  }
+  std::array<std::size_t, 2> bond_ends(BondSlot b) const {
+    const int j = static_cast<int>(b.owner / static_cast<std::size_t>(nx));
+    return {b.owner, static_cast<std::size_t>(static_cast<std::ptrdiff_t>(b.owner) + partner_offset(b.direction, j))};
+  }
+  std::array<std::size_t, 2> bond_ends(std::uint32_t slot) const { return bond_ends(unpack(slot)); }
   // Rows j whose bonds in direction d can exist: East in every row, the others below the top.
   int last_row(BondDirection d) const { return d == BondDirection::East ? ny : ny - 1; }
 };

@@ -61,13 +61,8 @@ double Simulation::potential_energy() const {
 }
 
 void Simulation::apply_breaks() {
-  const std::size_t n = body_.lattice.size();
   for (const BreakEvent& b : breaks_) {
-    const auto d = static_cast<BondDirection>(b.slot / n);
-    const std::size_t k = b.slot % n;
-    const int j = static_cast<int>(k / static_cast<std::size_t>(body_.lattice.nx));
-    const std::size_t kp = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(k) + body_.lattice.partner_offset(d, j));
-    for (std::size_t p : {k, kp}) {
+    for (std::size_t p : body_.lattice.bond_ends(b.slot)) {
       ++broken_per_particle_[p];
       max_fracture_density_ = std::max(max_fracture_density_, fracture_density(p));
     }

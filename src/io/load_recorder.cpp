@@ -74,12 +74,8 @@ int LoadRecorder::find(int a) {
 void LoadRecorder::on_breaks(const std::vector<BreakEvent>& breaks, const Simulation& sim) {
   const Body& body = sim.body();
   const TriangularLattice& lat = body.lattice;
-  const std::size_t n = lat.size();
   for (const BreakEvent& e : breaks) {
-    const auto d = static_cast<BondDirection>(e.slot / n);
-    const std::size_t k = e.slot % n;
-    const int j = static_cast<int>(k / static_cast<std::size_t>(lat.nx));
-    const std::size_t kp = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(k) + lat.partner_offset(d, j));
+    const auto [k, kp] = lat.bond_ends(e.slot);
     const int ma = body.material[k], mb = body.material[kp];
     const bool inside = ma == mb;
     if (inside) ++broken_[static_cast<std::size_t>(ma)];

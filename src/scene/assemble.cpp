@@ -30,13 +30,11 @@ Material material_from_spec(const MaterialSpec& spec, double spacing_cm) {
                                : lennard_jones_from_G(spec.p, spec.q, spacing_cm, *spec.G).youngs_modulus();
   const double E_bond = exact ? lattice_exact_bond_modulus(E_nominal, spec.poisson_ratio) : E_nominal;
   if (spec.law == "lennard_jones") {
-    m.law = BondLawKind::LennardJones;
-    m.lennard_jones = spec.G && !exact ? lennard_jones_from_G(spec.p, spec.q, spacing_cm, *spec.G)
-                                       : lennard_jones_from_modulus(spec.p, spec.q, spacing_cm, E_bond);
+    m.law = spec.G && !exact ? lennard_jones_from_G(spec.p, spec.q, spacing_cm, *spec.G)
+                             : lennard_jones_from_modulus(spec.p, spec.q, spacing_cm, E_bond);
   } else {
-    m.law = BondLawKind::LinearBrittle;
     const double scale = E_bond / E_nominal;
-    m.linear = linear_brittle_from_modulus(spacing_cm, E_bond, spec.tensile_strength_MPa * units::dyn_per_cm2_per_MPa * scale,
+    m.law = linear_brittle_from_modulus(spacing_cm, E_bond, spec.tensile_strength_MPa * units::dyn_per_cm2_per_MPa * scale,
                                            spec.compressive_strength_MPa * units::dyn_per_cm2_per_MPa * scale);
   }
   m.angular_stiffness = angular_spring_stiffness(E_nominal, spec.poisson_ratio, spacing_cm);
@@ -69,23 +67,15 @@ namespace {
 
 // SPEC 3.4: an interface bond is linear elastic-brittle, two half-bonds in series, failing at
 // the smaller of the two materials' failure strains (unless the scene overrides either).
-AxialLaw interface_law(const Material& a, const Material& b, const InterfaceOverride& o, double r0) {
-  const double sa = a.stiffness_at_rest(), sb = b.stiffness_at_rest();
-  AxialLaw law;
-  law.kind = BondLawKind::LinearBrittle;
-  law.linear.r0 = r0;
-  law.linear.S0 = o.stiffness > 0 ? o.stiffness : 2.0 * sa * sb / (sa + sb);
-  const double strain = o.failure_strain > 0 ? o.failure_strain : std::min(a.failure_strain(), b.failure_strain());
-  law.linear.rt = r0 * (1.0 + strain);
-  law.linear.rc = 0.0;
-  return law;
-}
-
-AxialLaw material_law(const Material& m) {
-  AxialLaw law;
-  law.kind = m.law;
-  law.lennard_jones = m.lennard_jones;
-  law.linear = m.linear;
+LinearBrittleLaw interface_law(const Material& a, const Material& b, const InterfaceOverride& o, double r0) {
+  const double sa = a.law.stiffness_at_rest(), sb = b.law.stiffness_at_rest();
+  LinearBrittleLaw law;
+  law.r0 = r0;
+  law.S0 = o.stiffness > 0 ? o.stiffness : 2.0 * sa * sb / (sa + sb);
+  const double strain =
+      o.failure_strain > 0 ? o.failure_strain : std::min(a.law.failure_strain(), b.law.failure_strain());
+  law.rt = r0 * (1.0 + strain);
+  law.rc = 0.0;
   return law;
 }
 
@@ -163,9 +153,8 @@ Assembly assemble(const Scene& scene) {
     const Material& a = body.materials[static_cast<std::size_t>(pair.first)];
     const Material& b = body.materials[static_cast<std::size_t>(pair.second)];
     const bool same = pair.first == pair.second;
-    const AxialLaw law = same ? material_law(a) : interface_law(a, b, body.interface_override, lat.spacing);
-    const std::string name = same ? (a.law == BondLawKind::LennardJones ? "lennard_jones_bonds(" : "linear_bonds(") +
-                                        a.name + ")"
+    const BondLaw law = same ? a.law : BondLaw(interface_law(a, b, body.interface_override, lat.spacing));
+    const std::string name = same ? std::string(a.law.bonds_effect()) + "(" + a.name + ")"
                                   : "interface_bonds(" + a.name + "|" + b.name + ")";
     const double min_mass = particle_mass(std::min(a.density, b.density), lat.spacing);
     effects.push_back(std::make_unique<AxialBonds>(name, lat, law, members, min_mass, scene.max_compression));
@@ -237,7 +226,7 @@ Assembly assemble(const Scene& scene) {
   }
   for (const Material& mat : body.materials) {
     out.material_names.push_back(mat.name);
-    out.material_brittle.push_back(mat.law == BondLawKind::LinearBrittle);
+    out.material_brittle.push_back(mat.law.elastic_brittle());
   }
 
   out.stable_time_step = stable_time_step(effects, particle_sets);

@@ -148,13 +148,13 @@ VirtualTestResult virtual_tension_test(const Scene& scene, const std::string& ma
   out.rows = o.rows;
   out.nu_nominal = spec.poisson_ratio;
   if (spec.law == "lennard_jones") {
-    out.E_nominal = nominal.lennard_jones.youngs_modulus();
-    out.strength_nominal = nominal.lennard_jones.tensile_strength();
+    out.E_nominal = nominal.law.get<LennardJonesLaw>().youngs_modulus();
+    out.strength_nominal = nominal.law.get<LennardJonesLaw>().tensile_strength();
   } else {
     out.E_nominal = *spec.youngs_modulus_GPa * units::dyn_per_cm2_per_GPa;
     out.strength_nominal = spec.tensile_strength_MPa * units::dyn_per_cm2_per_MPa;
   }
-  const LatticeElasticity theory = lattice_elasticity(used.stiffness_at_rest(), used.angular_stiffness, a);
+  const LatticeElasticity theory = lattice_elasticity(used.law.stiffness_at_rest(), used.angular_stiffness, a);
   out.E_lattice_theory = theory.youngs_modulus;
   out.nu_lattice_theory = theory.poisson_ratio;
 
@@ -179,7 +179,7 @@ VirtualTestResult virtual_tension_test(const Scene& scene, const std::string& ma
     out.nu_measured = -slope(exx, eyy);
   }
   {
-    const double failure_strain = used.failure_strain();
+    const double failure_strain = used.law.failure_strain();
     const double duration = o.failure_transits * transit * 1.6;
     Patch p = build_patch(scene, spec, o, 0.5 * 1.6 * failure_strain * length / duration, damping);
     drive(p, duration, [&](const Reading& r) {

@@ -25,15 +25,16 @@ TEST_CASE("beam: interface bonds: two half-bonds in series, the smaller failure 
   const AxialBonds* iface = find_group(*a.simulation, "interface_bonds(beam|layer)");
   REQUIRE(iface);
   REQUIRE(iface->bond_count() > 0);
-  const double sa = beam.stiffness_at_rest(), sb = layer.stiffness_at_rest();
+  const double sa = beam.law.stiffness_at_rest(), sb = layer.law.stiffness_at_rest();
   REQUIRE(sa == Approx(3.0e10 * 0.1));
   REQUIRE(sb == Approx(15.457e10 * 0.1));
-  CHECK(iface->law().kind == BondLawKind::LinearBrittle);
-  CHECK(iface->law().linear.S0 == Approx(2 * sa * sb / (sa + sb)));
+  const auto* law = iface->law().get_if<LinearBrittleLaw>();
+  REQUIRE(law);
+  CHECK(law->S0 == Approx(2 * sa * sb / (sa + sb)));
   // The beam fails at 60 MPa / 3 GPa = 2% strain, the layer necks at 1.29 r0: 2% wins.
-  CHECK(iface->law().linear.rt == Approx(0.1 * 1.02));
-  CHECK(layer.failure_strain() == Approx(std::pow(5.0 / 3.0, 0.5) - 1.0));
-  CHECK(iface->law().linear.rc == 0.0);
+  CHECK(law->rt == Approx(0.1 * 1.02));
+  CHECK(layer.law.failure_strain() == Approx(std::pow(5.0 / 3.0, 0.5) - 1.0));
+  CHECK(law->rc == 0.0);
 }
 
 TEST_CASE("beam: interface bonds: a scene can set stiffness and failure strain explicitly", "[beam][interface]") {
@@ -43,8 +44,9 @@ TEST_CASE("beam: interface bonds: a scene can set stiffness and failure strain e
   const Assembly a = assemble(scene);
   const AxialBonds* iface = find_group(*a.simulation, "interface_bonds(beam|layer)");
   REQUIRE(iface);
-  CHECK(iface->law().linear.S0 == Approx(1.0e9));
-  CHECK(iface->law().linear.rt == Approx(0.1 * 1.005));
+  const auto& law = iface->law().get<LinearBrittleLaw>();
+  CHECK(law.S0 == Approx(1.0e9));
+  CHECK(law.rt == Approx(0.1 * 1.005));
 }
 
 TEST_CASE("beam: stable step: groups on disjoint particles take the max, the interface adds", "[beam][interface]") {

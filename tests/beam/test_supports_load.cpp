@@ -45,7 +45,7 @@ TEST_CASE("beam: supports hold v_y = 0, the load follows its displacement and it
   // One more force evaluation, then the reaction against a direct sum of the linear bond forces
   // on the patch (no bond is broken, so contact adds nothing).
   sim.step(false);
-  const LinearBrittleParams& law = body.materials[0].linear;
+  const auto& law = body.materials[0].law.get<LinearBrittleLaw>();
   double pull_y = 0;
   // The step moved the positions after evaluating the forces; undo that drift to recover them.
   std::vector<double> px = s.x, py = s.y;

@@ -13,7 +13,8 @@ constexpr double kR0 = 0.2;
 
 TEST_CASE("a bond stretched past rd breaks and stays broken", "[bonds]") {
   const Material m = lj_material(7, 14, 1.5e12, 2.0, kR0);
-  const double rd = m.lennard_jones.necking_length();
+  const auto& lj = m.law.get<LennardJonesLaw>();
+  const double rd = lj.necking_length();
   auto sim = bonds_only(grid_body(m, kR0, 2, 1), 1e-9);
   State& s = sim->state();
 
@@ -21,13 +22,12 @@ TEST_CASE("a bond stretched past rd breaks and stays broken", "[bonds]") {
   s.x[1] = s.x[0] + 0.999 * rd;
   sim->step(false);
   CHECK(sim->broken_bonds() == 0);
-  CHECK(s.fx[1] == Approx(m.lennard_jones.force(0.999 * rd)));
+  CHECK(s.fx[1] == Approx(lj.force(0.999 * rd)));
 
   // Past rd: breaks, once, with the energy phi(r) - phi(r0) it held.
   s.x[1] = s.x[0] + 1.001 * rd;
   sim->step(false);
   REQUIRE(sim->last_breaks().size() == 1);
-  const auto& lj = m.lennard_jones;
   CHECK(sim->last_breaks()[0].energy == Approx(lj.potential(1.001 * rd) - lj.potential(kR0)).epsilon(1e-6));
   CHECK(s.fx[1] == 0.0);
 

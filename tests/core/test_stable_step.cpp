@@ -80,8 +80,7 @@ TEST_CASE("Eq. 21's single-bond limit is unsafe on the lattice", "[stable_step]"
 
 TEST_CASE("the LJ step accounts for compression", "[stable_step]") {
   const auto lj = lennard_jones_from_modulus(7, 14, kR0, kE);
-  AxialLaw law;
-  law.lennard_jones = lj;
+  const BondLaw law = lj;
   CHECK(law.max_stiffness(kR0) == Approx(kE * kR0));
   // At 0.9 r0 the (7,14) bond is 7.4 times stiffer than at rest: the step must shrink.
   CHECK(law.max_stiffness(0.9 * kR0) / (kE * kR0) == Approx(std::abs(lj.stiffness(0.9 * kR0)) / (kE * kR0)));
@@ -93,10 +92,8 @@ namespace {
 std::unique_ptr<Simulation> collision(bool adaptive, double v, double fraction) {
   Body body = grid_body(lj_material(7, 14, kE, kRho, kR0), kR0, 2, 1);
   const Material m = body.materials.front();
-  AxialLaw law;
-  law.lennard_jones = m.lennard_jones;
   std::vector<std::unique_ptr<Effect>> effects;
-  effects.push_back(std::make_unique<AxialBonds>("bonds", body.lattice, law, body.bond, particle_mass(kRho, kR0), 0.0));
+  effects.push_back(std::make_unique<AxialBonds>("bonds", body.lattice, m.law, body.bond, particle_mass(kRho, kR0), 0.0));
   SimulationOptions o;
   o.step_fraction = fraction;
   effects.front()->set_compression_allowance(0.05);

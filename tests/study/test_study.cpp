@@ -151,5 +151,5 @@ TEST_CASE("study: refining keeps E, (p, q) and the geometry in cm", "[study]") {
   const hlpm::Scene gr = hlpm::study::refine_scene(g, 4, nullptr);
   REQUIRE(gr.materials[0].youngs_modulus_GPa);
   const double E = hlpm::lennard_jones_from_G(7, 14, 0.2, 1.102e5).youngs_modulus();
-  CHECK(hlpm::material_from_spec(gr.materials[0], gr.spacing_cm).lennard_jones.youngs_modulus() == Approx(E));
+  CHECK(hlpm::material_from_spec(gr.materials[0], gr.spacing_cm).law.get<hlpm::LennardJonesLaw>().youngs_modulus() == Approx(E));
 }
