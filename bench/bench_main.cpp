@@ -73,7 +73,7 @@ Scene lattice_scene(double particles) {
 // A whole run with tracking and the CSV outputs on, as `hlpm run` does it.
 // With snapshots_ms > 0, snapshots.h5 is written too at that interval, as `hlpm run` does.
 Result whole_run(const std::string& name, Scene scene, int threads, double end_ms, double snapshots_ms = 0) {
-  scene.end_ms = end_ms;
+  scene.time.end_ms = end_ms;
   omp_set_num_threads(threads);
   Assembly a = assemble(scene);
   const fs::path dir = fs::temp_directory_path() / ("hlpm-bench-" + std::to_string(::getpid()));
@@ -179,7 +179,7 @@ const std::vector<BreakEvent>& plate_breaks() {
     } collect;
     omp_set_num_threads(1);
     Scene s = experiment("notched_plate_brittle");
-    s.end_ms = 1.9;
+    s.time.end_ms = 1.9;
     Assembly a = assemble(s);
     run(*a.simulation, *a.tracker, a.control, collect);
     return collect.all;
@@ -358,7 +358,7 @@ int main(int argc, char** argv) {
     // The plate through initiation and propagation (3 ms), tracking and CSVs on.
     report(best_of_3([&] { return whole_run("plate_brittle_run", plate, threads, 3.0); }));
     // The same with snapshots at the scenes' default interval: their share of a run.
-    report(best_of_3([&] { return whole_run("plate_brittle_run_snapshots", plate, threads, 3.0, plate.snapshots_every_ms); }));
+    report(best_of_3([&] { return whole_run("plate_brittle_run_snapshots", plate, threads, 3.0, plate.output.snapshots_every_ms); }));
     report(best_of_3([&] { return bond_kernel("plate_brittle_bond_kernel", plate, threads, 20000); }));
     report(best_of_3([&] { return whole_run("lattice_1e5_run", lattice_scene(1e5), threads, 0.05); }));
     report(best_of_3([&] { return whole_run("lattice_1e6_run", lattice_scene(1e6), threads, 0.01); }));

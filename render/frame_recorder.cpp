@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 
-#include "core/axial_bonds.hpp"
 #include "render/module_loader.hpp"
 
 namespace hlpm::render {
@@ -34,9 +33,10 @@ WorldRect run_view_bounds(const Simulation& sim, double end_time) {
   };
   for (std::size_t k = 0; k < s.size(); ++k)
     if (body.present(k)) include(s.x[k], s.y[k]);
-  const double travel = std::max(0.0, end_time - s.time);
-  for (const PrescribedMotion& m : sim.motions())
-    for (std::uint32_t k : m.particles()) include(s.x[k] + m.vx() * travel, s.y[k] + m.vy() * travel);
+  for (const PrescribedMotion& m : sim.motions()) {
+    const auto travel = m.displacement(s.time, std::max(s.time, end_time));
+    for (std::uint32_t k : m.particles()) include(s.x[k] + travel[0], s.y[k] + travel[1]);
+  }
   if (!(b.x1 >= b.x0)) throw RenderError("the body has no particles to render");
   return b;
 }
@@ -135,22 +135,7 @@ void FrameRecorder::write(const CrackReading& crack, const Simulation& sim) {
   in.fit_bounds = bounds_;
   if (options_.settings.bonds) {
     bonds_.clear();
-    const TriangularLattice& L = body.lattice;
-    for (const auto& effect : sim.effects()) {
-      const auto* axial = dynamic_cast<const AxialBonds*>(effect.get());
-      if (!axial) continue;
-      for (int d = 0; d < kDirections; ++d)
-        for (int j = 0; j < L.last_row(static_cast<BondDirection>(d)); ++j) {
-          const auto cols = L.valid_columns(static_cast<BondDirection>(d), j);
-          const std::ptrdiff_t off = L.partner_offset(static_cast<BondDirection>(d), j);
-          for (int i = cols[0]; i < cols[1]; ++i) {
-            const std::size_t k = L.index(i, j);
-            if (!axial->intact(d, k)) continue;
-            bonds_.push_back(static_cast<std::uint32_t>(k));
-            bonds_.push_back(static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(k) + off));
-          }
-        }
-    }
+    for (const auto& effect : sim.effects()) effect->append_intact_bonds(bonds_);
     in.bond_ends = bonds_.data();
     in.bond_count = bonds_.size() / 2;
   }

@@ -13,7 +13,7 @@ plate_titles = "'ductile LJ (3,5)' 'intermediate LJ (5,10)' 'brittle LJ (7,14)'"
 colors = "#1f77b4 #ff7f0e #d62728"
 
 set output out.'/figures/crack_tip_vs_time.png'
-set multiplot layout 2,1 title "Notched plates: the main crack (SPEC 5's tracker, the scenes' crack.join)"
+set multiplot layout 2,1 title "Notched plates: the main crack's tip (each scene's crack.join)"
 set ylabel 'tip x (cm)'
 set xlabel 'time (ms)'
 plot for [i=1:3] out.'/'.word(plates,i).'/crack_tip.csv' using 'time_ms':'tip_x_cm' \

@@ -12,7 +12,7 @@ for e in "${experiments[@]}"; do
   "$hlpm" run "$e" --out "out/$e" --force "${frames[@]}" "${extra[@]}"
 done
 python3 scripts/summary_table.py "${experiments[@]/#/out/}"
-# The beams (SPEC 6.2-6.3): bare, retrofitted on top and at the bottom, and the nu = 0.2 variant.
+# The beams (docs/model.md 6.2-6.3): bare, retrofitted on top and at the bottom, and the nu = 0.2 variant.
 beams=(beam_bare beam_retrofit_top beam_retrofit_bottom beam_bare_nu020)
 for e in "${beams[@]}"; do
   "$hlpm" run "$e" --out "out/$e" --force --frames-every 0.1 --video

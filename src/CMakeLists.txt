@@ -47,13 +47,19 @@ add_library(hlpm_io STATIC
   io/snapshot_reader.cpp
 )
 target_include_directories(hlpm_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hlpm_io PUBLIC hlpm_core hlpm_scene nlohmann_json::nlohmann_json HDF5::HDF5 PRIVATE hlpm_warnings)
+target_link_libraries(hlpm_io PUBLIC hlpm_core nlohmann_json::nlohmann_json HDF5::HDF5 PRIVATE tomlplusplus::tomlplusplus hlpm_warnings)
 target_compile_definitions(hlpm_io PRIVATE HLPM_VERSION="${PROJECT_VERSION}")
+
+# The run service: an assembled scene into a run directory (recorders, frames, checkpoints,
+# summary.json), for every command that runs scenes.
+add_library(hlpm_run STATIC run/run_service.cpp)
+target_include_directories(hlpm_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hlpm_run PUBLIC hlpm_io hlpm_scene hlpm_frames PRIVATE hlpm_warnings)
 
 # The accuracy/cost study: a scene over time-step fractions and lattice spacings.
 add_library(hlpm_study STATIC study/study.cpp)
 target_include_directories(hlpm_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hlpm_study PUBLIC hlpm_io PRIVATE hlpm_warnings)
+target_link_libraries(hlpm_study PUBLIC hlpm_run PRIVATE hlpm_warnings)
 
 add_library(hlpm_cli_lib STATIC
   cli/commands.cpp
@@ -68,9 +74,7 @@ add_library(hlpm_cli_lib STATIC
   cli/study_command.cpp
 )
 target_include_directories(hlpm_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hlpm_cli_lib PUBLIC hlpm_io hlpm_study CLI11::CLI11 PRIVATE hlpm_warnings)
-# Frames (render/hlpm_frames): the renderer itself is a module loaded only when frames are asked for.
-target_link_libraries(hlpm_cli_lib PRIVATE hlpm_frames)
+target_link_libraries(hlpm_cli_lib PUBLIC hlpm_run hlpm_study CLI11::CLI11 PRIVATE hlpm_warnings)
 target_compile_definitions(hlpm_cli_lib PRIVATE HLPM_EXPERIMENTS_DIR="${PROJECT_SOURCE_DIR}/experiments")
 
 add_executable(hlpm cli/main.cpp)

@@ -18,7 +18,7 @@ struct Row {
   double r0;
 };
 
-// SPEC 3.1, Table 2 of the paper: r0 = 0.2 cm, rho = 2.0 g/cm^3 (SPEC 6.1's choice).
+// docs/model.md 3.1, Table 2 of the paper: r0 = 0.2 cm, rho = 2.0 g/cm^3 (docs/model.md 6.1's choice).
 std::vector<Row> paper_materials() {
   std::vector<Row> rows;
   const struct {
@@ -28,9 +28,11 @@ std::vector<Row> paper_materials() {
   for (const auto& t : table) {
     MaterialSpec m;
     m.name = t.name;
-    m.p = t.p;
-    m.q = t.q;
-    m.youngs_modulus_GPa = t.E;
+    LennardJonesSpec lj;
+    lj.p = t.p;
+    lj.q = t.q;
+    lj.youngs_modulus_GPa = t.E;
+    m.law = lj;
     m.density_g_cm3 = 2.0;
     rows.push_back({t.name, m, 0.2});
   }
@@ -48,7 +50,7 @@ int calibrate_command(const CalibrateOptions& options) {
   } else {
     try {
       const Scene s = load_scene(resolve_scene(options.scene));
-      for (const auto& m : s.materials) rows.push_back({m.name, m, s.spacing_cm});
+      for (const auto& m : s.materials) rows.push_back({m.name, m, s.lattice.spacing_cm});
     } catch (const std::exception& e) {
       std::cerr << e.what() << "\n";
       return kExitBadInput;
@@ -87,14 +89,15 @@ int calibrate_command(const CalibrateOptions& options) {
       j["law"] = "linear_brittle";
       j["r0_cm"] = r.r0;
       j["S0_dyn_per_cm"] = m.law.get<LinearBrittleLaw>().S0;
-      j["E_GPa"] = *r.spec.youngs_modulus_GPa;
+      const auto& lb = std::get<LinearBrittleSpec>(r.spec.law);
+      j["E_GPa"] = lb.youngs_modulus_GPa;
       j["failure_strain"] = m.law.failure_strain();
-      j["sigma_TS_MPa"] = r.spec.tensile_strength_MPa;
+      j["sigma_TS_MPa"] = lb.tensile_strength_MPa;
       j["dt_stable_s"] = dt;
       if (!options.json)
         std::printf("%-14s linear  %-6g S0=%-11.4e E=%-7.3f eps_max=%-9.4g sigma_TS=%-8.1f dt=%-11.4e\n",
-                    r.name.c_str(), r.r0, m.law.get<LinearBrittleLaw>().S0, *r.spec.youngs_modulus_GPa, m.law.failure_strain(),
-                    r.spec.tensile_strength_MPa, dt);
+                    r.name.c_str(), r.r0, m.law.get<LinearBrittleLaw>().S0, lb.youngs_modulus_GPa, m.law.failure_strain(),
+                    lb.tensile_strength_MPa, dt);
     }
     out["materials"].push_back(j);
   }
@@ -102,7 +105,7 @@ int calibrate_command(const CalibrateOptions& options) {
     std::cout << out.dump(2) << "\n";
   } else {
     std::printf(
-        "\nsigma_TS = |F(rd)|/r0^2 (consistent, SPEC 3.1); paper_conv = |F(rd)|/rd^2 with the paper's factor-10 unit\n"
+        "\nsigma_TS = |F(rd)|/r0^2 (consistent, docs/model.md 3.1); paper_conv = |F(rd)|/rd^2 with the paper's factor-10 unit\n"
         "slip, as printed in its Table 2. dt_stable = 2/sqrt(6 S0/m), the triangular lattice's limit at rest\n"
         "stiffness (Eq. 21's single-spring limit is sqrt(6) = 2.45 times larger and unsafe); a run's step also\n"
         "allows for compression (time.max_compression).\n");

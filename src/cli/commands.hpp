@@ -41,7 +41,7 @@ struct RenderOptions {
 struct CalibrateOptions {
   std::string scene;  // empty: the paper's three LJ materials at r0 = 0.2 cm
   bool json = false;
-  std::string test;         // --test SCENE: the virtual tension test (SPEC 3.3)
+  std::string test;         // --test SCENE: the virtual tension test (docs/model.md 3.3)
   std::string material;     // --material NAME, with --test
   std::string calibration;  // --calibration paper|lattice-exact; empty: the scene's setting
 };

@@ -75,7 +75,7 @@ int render_command(const RenderOptions& options) {
     const Snapshot snap = reader.read(reader.nearest(options.time_ms * 1e-3));
 
     RunOptions ro;
-    ro.frames_every_ms = scene.frames.every_ms.value_or(render::kDefaultFrameIntervalMs);
+    ro.frames_every_ms = scene.output.frames_every_ms.value_or(render::kDefaultFrameIntervalMs);
     ro.frame_size = options.frame_size;
     const auto frames = frame_options(scene, ro, dir, assembly);
     const Simulation& sim = *assembly.simulation;

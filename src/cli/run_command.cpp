@@ -15,11 +15,8 @@
 #include "cli/stop_signal.hpp"
 #include "io/checkpoint_file.hpp"
 #include "io/run_directory.hpp"
-#include "io/snapshot_writer.hpp"
-#include "io/load_recorder.hpp"
-#include "io/run_recorder.hpp"
-#include "render/frame_recorder.hpp"
 #include "render/video.hpp"
+#include "run/run_service.hpp"
 #include "scene/assemble.hpp"
 #include "scene/scene_loader.hpp"
 
@@ -30,13 +27,14 @@ namespace fs = std::filesystem;
 namespace {
 
 // Frames written, their share of the run's time, and the video when asked for.
-void report_frames(const render::FrameRecorder& frames, double wall_time_s, const RunOptions& options) {
+void report_frames(const RunOutcome& run, const RunOptions& options) {
+  const double wall_time_s = run.facts.wall_time_s;
   if (!options.quiet)
-    std::fprintf(stderr, "hlpm: %zu frames in %.2f s (%.1f%% of the run's wall time) -> %s\n", frames.frames(),
-                 frames.seconds(), wall_time_s > 0 ? 100.0 * frames.seconds() / wall_time_s : 0.0,
-                 frames.directory().string().c_str());
+    std::fprintf(stderr, "hlpm: %zu frames in %.2f s (%.1f%% of the run's wall time) -> %s\n", run.frames.count,
+                 run.frames.seconds, wall_time_s > 0 ? 100.0 * run.frames.seconds / wall_time_s : 0.0,
+                 run.frames_dir.string().c_str());
   if (!options.video) return;
-  const render::VideoResult video = render::assemble_video(frames.directory().parent_path());
+  const render::VideoResult video = render::assemble_video(run.frames_dir.parent_path());
   if (!options.quiet || !video.made) std::cerr << "hlpm: " << video.note << "\n";
 }
 
@@ -66,48 +64,6 @@ void apply_options_json(const std::string& text, RunOptions& o) {
   o.snapshots_every_ms = number("snapshots_every_ms");
   o.checkpoint_every_ms = number("checkpoint_every_ms");
 }
-
-// DIR/checkpoint.h5, replaced whole at each checkpoint; the state at a failure goes to
-// DIR/checkpoint_failed.h5 instead, for inspection, and leaves the last good one in place.
-class FileCheckpoints final : public CheckpointSink {
- public:
-  FileCheckpoints(fs::path dir, CheckpointHeader header) : dir_(std::move(dir)), header_(std::move(header)) {}
-  void write(const Archive& a) override {
-    const auto start = std::chrono::steady_clock::now();
-    CheckpointHeader h = header_;
-    h.time = a.get_double("state/time");
-    h.step = a.get_int("state/step");
-    write_checkpoint(dir_ / (a.has("failed") ? "checkpoint_failed.h5" : "checkpoint.h5"), a, h);
-    ++written_;
-    seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  }
-  std::size_t written() const { return written_; }
-  double seconds() const { return seconds_; }
-
- private:
-  fs::path dir_;
-  CheckpointHeader header_;
-  std::size_t written_ = 0;
-  double seconds_ = 0;
-};
-
-// Fans samples out to several observers, in order, and gathers their checkpoint state.
-class ObserverList final : public RunObserver {
- public:
-  void add(RunObserver& o) { list_.push_back(&o); }
-  void on_sample(const Sample& s, const Simulation& sim) override {
-    for (RunObserver* o : list_) o->on_sample(s, sim);
-  }
-  void on_breaks(const std::vector<BreakEvent>& breaks, const Simulation& sim) override {
-    for (RunObserver* o : list_) o->on_breaks(breaks, sim);
-  }
-  void save(Archive& a) const override {
-    for (const RunObserver* o : list_) o->save(a);
-  }
-
- private:
-  std::vector<RunObserver*> list_;
-};
 
 }  // namespace
 
@@ -167,8 +123,8 @@ int run_command(const RunOptions& given) {
     std::cerr << "hlpm: " << e.what() << "\n";
     return kExitBadInput;
   }
-  const double snapshots_ms = options.snapshots_every_ms.value_or(scene.snapshots_every_ms);
-  const double checkpoint_ms = options.checkpoint_every_ms.value_or(scene.checkpoint_every_ms);
+  const double snapshots_ms = options.snapshots_every_ms.value_or(scene.output.snapshots_every_ms);
+  const double checkpoint_ms = options.checkpoint_every_ms.value_or(scene.output.checkpoint_every_ms);
   if (!resume) {
     try {
       prepare_run_directory(dir, options.force);
@@ -182,132 +138,62 @@ int run_command(const RunOptions& given) {
     }
   }
 
-  Simulation& sim = *assembly.simulation;
-  RunFacts facts;
-  facts.scene_name = scene.name;
-  facts.particles = sim.body().particle_count;
-  facts.bonds = sim.body().bond_count;
-  facts.dt = sim.time_step();
-  facts.stable_dt = assembly.stable_time_step;
-  facts.step_fraction = scene.step_fraction;
-  facts.threads = threads;
-  facts.effects = assembly.effect_names;
-
+  const Simulation& sim = *assembly.simulation;
   if (!options.quiet) {
-    std::cerr << "hlpm: " << scene.name << ": " << facts.particles << " particles, " << facts.bonds
-              << " bonds, dt = " << facts.dt << " s, " << threads << " thread(s) -> " << dir.string() << "\n";
+    std::cerr << "hlpm: " << scene.name << ": " << sim.body().particle_count << " particles, " << sim.body().bond_count
+              << " bonds, dt = " << sim.time_step() << " s, " << threads << " thread(s) -> " << dir.string() << "\n";
     if (resume)
       std::cerr << "hlpm: resuming at step " << resumed.step << " (t = " << resumed.time * 1e3 << " ms)\n";
   }
 
-  CheckpointHeader header;
-  header.scene_hash = hash;
-  header.scene_path = resume ? resumed.scene_path : fs::absolute(scene.source_path).string();
-  header.options_json = options_json(options);
-  FileCheckpoints checkpoints(dir, header);
+  RunRequest request;
+  request.dir = dir;
+  request.snapshots_every_ms = snapshots_ms;
+  request.checkpoints = true;
+  request.checkpoint_every_ms = checkpoint_ms;
+  request.checkpoint_header.scene_hash = hash;
+  request.checkpoint_header.scene_path = resume ? resumed.scene_path : fs::absolute(scene.source_path).string();
+  request.checkpoint_header.options_json = options_json(options);
+  request.frames = frames;
+  request.resume = resume ? &*resume : nullptr;
+  request.stop_requested = &stop_requested();
+  request.threads = threads;
+  Progress progress(assembly.control.end_time, sim.body().particle_count, options.quiet);
+  request.observers.push_back(&progress);
 
   install_stop_handlers();
-  int rc = kExitOk;
-  RunSummary summary;
-  std::unique_ptr<RunRecorder> recorder;
-  std::unique_ptr<LoadRecorder> load_recorder;
-  std::unique_ptr<SnapshotWriter> snapshots;
-  std::unique_ptr<render::FrameRecorder> frame_recorder;
-  const Archive* from = resume ? &*resume : nullptr;
-  const auto start = std::chrono::steady_clock::now();
-  try {
-    recorder = std::make_unique<RunRecorder>(dir, from);
-    Progress progress(assembly.control.end_time, facts.particles, options.quiet);
-    ObserverList observers;
-    observers.add(*recorder);
-    observers.add(progress);
-    // load_displacement.csv only for a scene with a displacement-controlled load (SPEC 4).
-    if (assembly.load) {
-      load_recorder = std::make_unique<LoadRecorder>(dir, sim, *assembly.load, assembly.material_names,
-                                                     assembly.material_brittle, from);
-      observers.add(*load_recorder);
-    }
-    if (snapshots_ms > 0) {
-      snapshots = std::make_unique<SnapshotWriter>(dir, sim, snapshots_ms * 1e-3, scene.name, from);
-      observers.add(*snapshots);
-    }
-    // The renderer module and its GL context exist only when frames are asked for.
-    if (frames) {
-      frame_recorder = std::make_unique<render::FrameRecorder>(*frames, sim, from);
-      observers.add(*frame_recorder);
-    }
-    RunExtras extras;
-    extras.stop_requested = &stop_requested();
-    extras.checkpoints = &checkpoints;
-    extras.checkpoint_interval = checkpoint_ms * 1e-3;
-    extras.resume = from;
-    summary = run(sim, *assembly.tracker, assembly.control, observers, extras);
-    if (frame_recorder) frame_recorder->finish(sim);
-    if (!summary.failure.empty()) {
-      facts.status = "failed";
-      facts.failure = summary.failure;
-      std::cerr << "\nhlpm: simulation failed: " << summary.failure << "\n";
-      rc = kExitSimulationFailed;
-    } else if (stop_requested().load()) {
-      facts.status = "interrupted";
-      rc = stop_exit_code();
-      if (!options.quiet)
-        std::cerr << "\nhlpm: stopped; continue with: hlpm run --resume " << dir.string() << "\n";
-    } else {
-      facts.status = "completed";
-    }
-    progress.finish();
-    recorder->close();
-    if (load_recorder) load_recorder->close();
-    if (snapshots) snapshots->close();
-  } catch (const Archive::Mismatch& e) {
-    std::cerr << "\nhlpm: " << options.resume << ": " << e.what() << "\n";
+  const RunOutcome run = run_scene(scene, assembly, request);
+  if (!run.resume_mismatch.empty()) {
+    std::cerr << "\nhlpm: " << options.resume << ": " << run.resume_mismatch << "\n";
     return kExitBadInput;
-  } catch (const std::exception& e) {
-    // An output that cannot be written (a full disk, a file-size limit): the run stops there.
-    std::cerr << "\nhlpm: " << e.what() << "\n";
-    facts.status = "failed";
-    facts.failure = e.what();
-    rc = kExitSimulationFailed;
-    summary.steps = sim.state().step;
-    summary.end_time = recorder && recorder->has_sample() ? recorder->last().time : 0.0;
-    summary.step_changes = sim.step_changes();
-    summary.final_dt = sim.time_step();
-    // Whatever can still be closed is closed (snapshots.xdmf for the snapshots written); an
-    // output that failed is not reported twice.
-    auto quietly = [](auto&& close) {
-      try {
-        close();
-      } catch (const std::exception&) {
-      }
-    };
-    if (recorder) quietly([&] { recorder->close(); });
-    if (load_recorder) quietly([&] { load_recorder->close(); });
-    if (snapshots) quietly([&] { snapshots->close(); });
   }
-  facts.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (frame_recorder) report_frames(*frame_recorder, facts.wall_time_s, options);
-  if (checkpoints.written() > 0 && !options.quiet)
+  int rc = kExitOk;
+  if (run.output_failed) {
+    std::cerr << "\nhlpm: " << run.facts.failure << "\n";
+    rc = kExitSimulationFailed;
+  } else if (run.facts.status == "failed") {
+    std::cerr << "\nhlpm: simulation failed: " << run.facts.failure << "\n";
+    rc = kExitSimulationFailed;
+  } else if (run.facts.status == "interrupted") {
+    rc = stop_exit_code();
+    if (!options.quiet) std::cerr << "\nhlpm: stopped; continue with: hlpm run --resume " << dir.string() << "\n";
+  }
+  if (!run.output_failed) progress.finish();
+  const double wall = run.facts.wall_time_s;
+  if (frames) report_frames(run, options);
+  if (run.checkpoints.count > 0 && !options.quiet)
     std::fprintf(stderr, "hlpm: %zu checkpoints in %.3f s (%.2f%% of the run's wall time) -> %s\n",
-                 checkpoints.written(), checkpoints.seconds(),
-                 facts.wall_time_s > 0 ? 100.0 * checkpoints.seconds() / facts.wall_time_s : 0.0,
+                 run.checkpoints.count, run.checkpoints.seconds, wall > 0 ? 100.0 * run.checkpoints.seconds / wall : 0.0,
                  (dir / "checkpoint.h5").string().c_str());
-  if (snapshots && !options.quiet)
+  if (snapshots_ms > 0 && !options.quiet)
     std::fprintf(stderr, "hlpm: %zu snapshots in %.3f s (%.2f%% of the run's wall time), %.1f MB -> %s\n",
-                 snapshots->snapshots(), snapshots->seconds(),
-                 facts.wall_time_s > 0 ? 100.0 * snapshots->seconds() / facts.wall_time_s : 0.0,
-                 static_cast<double>(snapshots->file_bytes()) / 1e6, (dir / "snapshots.h5").string().c_str());
-  facts.peak_rss_mb = peak_rss_mb();
-  try {
-    const Sample* last = recorder && recorder->has_sample() ? &recorder->last() : nullptr;
-    nlohmann::ordered_json json = summary_json(summary, facts, last);
-    if (load_recorder) load_recorder->add_to_summary(json);
-    write_file_atomically(dir / "summary.json", json.dump(2) + "\n");
-  } catch (const std::exception& e) {
-    std::cerr << "hlpm: " << e.what() << "\n";
+                 run.snapshots.count, run.snapshots.seconds, wall > 0 ? 100.0 * run.snapshots.seconds / wall : 0.0,
+                 static_cast<double>(run.snapshots.bytes) / 1e6, (dir / "snapshots.h5").string().c_str());
+  if (!run.summary_error.empty()) {
+    std::cerr << "hlpm: " << run.summary_error << "\n";
     return kExitSimulationFailed;
   }
-  if (!options.quiet) std::cerr << "hlpm: " << facts.status << ": " << dir.string() << "\n";
+  if (!options.quiet) std::cerr << "hlpm: " << run.facts.status << ": " << dir.string() << "\n";
   return rc;
 }
 

@@ -26,7 +26,8 @@ int study_command(const StudyOptions& options) {
   if (!options.refinements.empty()) so.refinements = options.refinements;
   so.end_ms = options.end_ms;
   so.tip_times_ms = options.tip_times_ms;
-  if (!options.crack_join.empty()) so.bridge_neighbours = options.crack_join == "neighbours";
+  for (const auto& join : kCrackJoinNames)
+    if (options.crack_join == join.name) so.crack_join = join.value;
 
   std::vector<study::Case> cases;
   std::vector<std::string> notes;
@@ -40,7 +41,7 @@ int study_command(const StudyOptions& options) {
     for (const study::Case& c : cases) {
       const Assembly a = assemble(c.scene);
       particles.push_back(a.simulation->body().particle_count);
-      predicted.push_back(static_cast<double>(particles.back()) * c.scene.end_ms * units::s_per_ms /
+      predicted.push_back(static_cast<double>(particles.back()) * c.scene.time.end_ms * units::s_per_ms /
                           a.simulation->time_step());
     }
   } catch (const SceneError& e) {
@@ -83,7 +84,7 @@ int study_command(const StudyOptions& options) {
         std::fprintf(stderr, "hlpm: study ETA %.0f s at the %.3g particle-steps/s so far\n",
                      (total - done) / (done / wall), done / wall);
     }
-    Progress progress(c.scene.end_ms * units::s_per_ms, particles[i], options.quiet);
+    Progress progress(c.scene.time.end_ms * units::s_per_ms, particles[i], options.quiet);
     try {
       results.push_back(study::run_case(c, dir / "runs" / c.id, &progress, &stop_requested()));
     } catch (const std::exception& e) {

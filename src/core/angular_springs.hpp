@@ -12,7 +12,7 @@ namespace hlpm {
 // Eq. 17: S_phi = sqrt(3) (1 - 3 nu) E r0^2 / (18 (1 - nu^2)), dyn; 0 at nu = 1/3.
 double angular_spring_stiffness(double youngs_modulus_dyn_cm2, double poisson_ratio, double r0);
 
-// Angular springs of one material (SPEC 3.3, Eqs. 16-17). Choice: each pair of adjacent bonds
+// Angular springs of one material (docs/model.md 3.3, Eqs. 16-17). Choice: each pair of adjacent bonds
 // at a particle stores U = 1/2 S_phi r0 (phi - phi0)^2 with phi0 = 60 deg, and the forces are
 // its exact gradient. The angles are those of the lattice triangles: every triangle whose three
 // particles are of this material and whose three bonds exist holds three springs, one at each
@@ -29,6 +29,8 @@ class AngularSprings final : public Effect {
                  double max_compression);
 
   std::string name() const override { return name_; }
+  // A spring dies with either of its bonds in the evaluation that breaks it.
+  EffectPhase phase() const override { return EffectPhase::AfterBreaks; }
   // Must run after the axial bonds of the same step: it reads their break events.
   void add_forces(ForceContext& ctx) override;
   double potential_energy(const State& s) const override;

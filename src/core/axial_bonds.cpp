@@ -231,7 +231,7 @@ double AxialBonds::potential_energy(const State& s) const {
 }
 
 double AxialBonds::max_frequency_squared() const {
-  // SPEC 2: the highest mode of a triangular lattice of central springs k is 6k/m.
+  // docs/model.md 2: the highest mode of a triangular lattice of central springs k is 6k/m.
   const double k = law_.max_stiffness(law_.rest_length() * (1.0 - max_compression_));
   return 6.0 * k / min_mass_;
 }
@@ -254,6 +254,23 @@ void AxialBonds::restore(const Archive& a, const std::string& prefix) {
   max_compression_ = a.get_double(prefix + "max_compression");
   over_compressed_ = a.get_int(prefix + "over_compressed") != 0;
   sampled_min_ratio_ = a.get_double(prefix + "sampled_min_ratio");
+}
+
+void AxialBonds::append_intact_bonds(std::vector<std::uint32_t>& ends) const {
+  // Direction by direction, row by row: the order the frames have always drawn them in.
+  for (int d = 0; d < kDirections; ++d) {
+    const auto dir = static_cast<BondDirection>(d);
+    for (int j = row_begin_; j < row_end_; ++j) {
+      const auto [first, last] = lattice_.valid_columns(dir, j);
+      const std::ptrdiff_t off = lattice_.partner_offset(dir, j);
+      for (int i = first; i < last; ++i) {
+        const std::size_t k = lattice_.index(i, j);
+        if (status_[d][local(k)] != 1) continue;
+        ends.push_back(static_cast<std::uint32_t>(k));
+        ends.push_back(static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(k) + off));
+      }
+    }
+  }
 }
 
 std::string AxialBonds::describe_particle(const State& s, std::size_t k) const {

@@ -23,6 +23,7 @@ class AxialBonds final : public Effect {
              double max_compression);
 
   std::string name() const override { return name_; }
+  EffectPhase phase() const override { return EffectPhase::Bonds; }
   void add_forces(ForceContext& ctx) override;
   double potential_energy(const State& s) const override;
   double max_frequency_squared() const override;
@@ -31,6 +32,7 @@ class AxialBonds final : public Effect {
   double min_length_ratio(const State& s) const override;
   double sampled_min_length_ratio() const override { return sampled_min_ratio_; }
   void save(Archive& a, const std::string& prefix) const override;
+  void append_intact_bonds(std::vector<std::uint32_t>& ends) const override;
   std::string describe_particle(const State& s, std::size_t k) const override;
   void restore(const Archive& a, const std::string& prefix) override;
 

@@ -18,13 +18,13 @@ struct Region {
   bool hole = false;  // removes the particles it holds
 };
 
-// A cut: bonds that cross the segment are never created (SPEC 6.1's edge crack). The notch
+// A cut: bonds that cross the segment are never created (docs/model.md 6.1's edge crack). The notch
 // runs from its mouth (start) to its tip (end); the crack tracker seeds the main crack here.
 struct Notch {
   double x_start = 0, y_start = 0, x_end = 0, y_end = 0;  // cm
 };
 
-// Overrides of the interface-bond rule of SPEC 3.4 (0: use the rule).
+// Overrides of the interface-bond rule of docs/model.md 3.4 (0: use the rule).
 struct InterfaceOverride {
   double stiffness = 0;       // S0, dyn/cm
   double failure_strain = 0;  // (rt - r0)/r0

@@ -16,7 +16,7 @@ struct LatticeElasticity {
 LatticeElasticity lattice_elasticity(double S0, double S_phi, double r0);
 
 // The modulus to calibrate the axial bonds with so that the lattice has modulus E and ratio nu
-// ("lattice-exact", SPEC 3.3): S0 = E r0 / (sqrt(3) (1 - nu)). With that S0, Eq. 17's S_phi is
+// ("lattice-exact", docs/model.md 3.3): S0 = E r0 / (sqrt(3) (1 - nu)). With that S0, Eq. 17's S_phi is
 // already the exact angular stiffness, so only the bonds change; at nu = 1/3 the factor is
 // sqrt(3)/2, which removes the 2/sqrt(3) excess of the paper's S0 = E r0.
 double lattice_exact_bond_modulus(double youngs_modulus, double poisson_ratio);

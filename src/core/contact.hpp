@@ -9,7 +9,7 @@
 
 namespace hlpm {
 
-// Repulsive-only contact between unbonded particles closer than r0 (SPEC 3.5). Choice: the
+// Repulsive-only contact between unbonded particles closer than r0 (docs/model.md 3.5). Choice: the
 // linear law of the softer of the two materials, F = S (r0 - d) along the line of centres, only
 // in compression. Pairs joined by an intact bond are left to the bond.
 //
@@ -22,6 +22,8 @@ class Contact final : public Effect {
   Contact(const Body& body, double stiffness_override, double skin_fraction, double min_mass);
 
   std::string name() const override { return "contact"; }
+  // Two particles whose bond broke in this evaluation repel from the same evaluation on.
+  EffectPhase phase() const override { return EffectPhase::AfterBreaks; }
   // Must run after the axial bonds of the same step: a pair whose bond broke in this
   // evaluation is in contact from this evaluation on.
   void add_forces(ForceContext& ctx) override;

@@ -9,7 +9,7 @@
 
 namespace hlpm {
 
-// One reading of the main crack (SPEC 5). Geometry is in the reference (undeformed)
+// One reading of the main crack (docs/model.md 5). Geometry is in the reference (undeformed)
 // configuration, so lengths are material lengths and do not grow with the body's stretch.
 struct CrackReading {
   bool main_crack = false;       // a main crack exists (the notch, or a first broken bond)

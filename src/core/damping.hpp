@@ -9,6 +9,7 @@ class Damping final : public Effect {
  public:
   explicit Damping(double coefficient_per_s) : c_(coefficient_per_s) {}
   std::string name() const override { return "damping"; }
+  EffectPhase phase() const override { return EffectPhase::Velocities; }
   void add_forces(ForceContext& ctx) override;
   double dissipated_last_step() const override { return dissipated_; }
   double max_frequency_squared() const override { return 0.0; }

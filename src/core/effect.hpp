@@ -9,7 +9,7 @@
 
 namespace hlpm {
 
-// A bond that broke during a force evaluation (SPEC 3.1: permanently, once r > rd).
+// A bond that broke during a force evaluation (docs/model.md 3.1: permanently, once r > rd).
 struct BreakEvent {
   std::uint32_t slot = 0;  // direction * grid size + owning particle
   double time = 0;         // s
@@ -22,22 +22,29 @@ struct ForceContext {
   double dt = 0;                    // s, the step that follows this evaluation
 };
 
+// When an effect's forces are evaluated within a step. Bonds come first; the effects that read
+// the break events of the same evaluation (angular springs die with their bonds, contact acts
+// between particles that just lost one) come after them; damping, which reads only velocities,
+// comes last. Effects of one phase keep the order they were assembled in.
+enum class EffectPhase : std::uint8_t { Bonds = 0, AfterBreaks = 1, Velocities = 2 };
+
 // One physical effect (axial bonds of one law, damping, ...). A simulation holds only the
 // effects its scene needs; an absent effect allocates nothing and is never called.
 class Effect {
  public:
   virtual ~Effect() = default;
   virtual std::string name() const = 0;
+  virtual EffectPhase phase() const = 0;
   // Adds this effect's forces at the current positions (and half-step velocities) to fx, fy.
   virtual void add_forces(ForceContext& ctx) = 0;
   // Stored energy at the current positions, erg (0 for effects that store none).
   virtual double potential_energy(const State&) const { return 0.0; }
   // Energy dissipated over the last step of length dt, erg (damping).
   virtual double dissipated_last_step() const { return 0.0; }
-  // An upper bound on omega^2 of the fastest mode this effect adds, 1/s^2 (SPEC 2).
+  // An upper bound on omega^2 of the fastest mode this effect adds, 1/s^2 (docs/model.md 2).
   virtual double max_frequency_squared() const { return 0.0; }
   // True when the last evaluation found an intact bond shorter than the compression range
-  // the stable step was computed for (SPEC 2).
+  // the stable step was computed for (docs/model.md 2).
   virtual bool over_compressed() const { return false; }
   // Widens the compression range (1 - r/r0) the stiffness bound above is taken over.
   virtual void set_compression_allowance(double) {}
@@ -50,6 +57,8 @@ class Effect {
   // compression allowance), under names that begin with prefix. An effect whose forces depend
   // only on the state needs neither.
   virtual void save(Archive&, const std::string& /*prefix*/) const {}
+  // Appends the two particle indices of each intact bond this effect holds (for drawing them).
+  virtual void append_intact_bonds(std::vector<std::uint32_t>& /*ends*/) const {}
   // This effect's bonds at particle k, for a failure report ("" when it has none there).
   virtual std::string describe_particle(const State&, std::size_t /*k*/) const { return {}; }
   virtual void restore(const Archive&, const std::string& /*prefix*/) {}

@@ -21,7 +21,7 @@ struct BondSlot {
 };
 
 // A 2D triangular lattice on a rectangular grid: rows along x with spacing r0, row pitch
-// r0*sqrt(3)/2, odd rows shifted by +r0/2 (SPEC 1). Particle (i, j) has index j*nx + i.
+// r0*sqrt(3)/2, odd rows shifted by +r0/2 (docs/model.md 1). Particle (i, j) has index j*nx + i.
 struct TriangularLattice {
   int nx = 0;           // particles per row
   int ny = 0;           // rows

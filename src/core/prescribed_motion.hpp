@@ -2,39 +2,65 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "core/state.hpp"
 
 namespace hlpm {
 
+// How a prescribed particle set moves: the family of motion profiles. Each gives its velocity
+// at a time and the displacement between two times; the integrator, the energy books and the
+// renderer ask the profile, never assume one.
+struct ConstantVelocity {
+  double vx = 0, vy = 0;  // cm/s
+
+  std::array<double, 2> velocity(double /*t*/) const { return {vx, vy}; }
+  // cm, from t0 to t1 (s)
+  std::array<double, 2> displacement(double t0, double t1) const { return {vx * (t1 - t0), vy * (t1 - t0)}; }
+};
+
+using MotionProfile = std::variant<ConstantVelocity>;
+
 // Particles that move exactly as prescribed (grips, roller supports, a displacement-controlled
-// load; SPEC 4): a constrained component moves at a constant velocity, whatever the forces.
+// load; docs/model.md 4): a constrained component follows its profile, whatever the forces.
 // The force that holds them on their path is recorded as the reaction.
 class PrescribedMotion {
  public:
   PrescribedMotion(std::string name, std::vector<std::uint32_t> particles, bool hold_x, bool hold_y,
-                   double vx, double vy);
+                   MotionProfile profile);
+  PrescribedMotion(std::string name, std::vector<std::uint32_t> particles, bool hold_x, bool hold_y, double vx,
+                   double vy)
+      : PrescribedMotion(std::move(name), std::move(particles), hold_x, hold_y, ConstantVelocity{vx, vy}) {}
 
-  // Sets the constrained velocity components and zeroes their inverse mass, so the
-  // integrator moves them with no branch.
+  // Sets the constrained velocity components (at the state's time) and zeroes their inverse
+  // mass, so the integrator moves them with no branch.
   void apply(State& s) const;
   // The force the constraint exerts on its particles: minus the sum of the internal forces
   // on the constrained components, dyn.
   std::array<double, 2> reaction(const State& s) const;
-  // Power the constraint puts in at the current forces, erg/s.
-  double power(const State& s) const;
+  // Power the constraint puts in at the current forces and time t, erg/s.
+  double power(const State& s, double t) const;
 
+  std::array<double, 2> velocity(double t) const;                  // cm/s
+  std::array<double, 2> displacement(double t0, double t1) const;  // cm
   const std::string& name() const { return name_; }
   const std::vector<std::uint32_t>& particles() const { return particles_; }
-  double vx() const { return vx_; }
-  double vy() const { return vy_; }
+  bool holds_x() const { return hold_x_; }
+  bool holds_y() const { return hold_y_; }
 
  private:
   std::string name_;
   std::vector<std::uint32_t> particles_;
   bool hold_x_, hold_y_;
-  double vx_, vy_;
+  MotionProfile profile_;
+};
+
+// The displacement-controlled load of a scene (docs/model.md 4), for its load-displacement record.
+struct LoadSetup {
+  std::size_t motion = 0;                  // index in Simulation::motions()
+  std::array<double, 2> direction{0, -1};  // unit vector of the prescribed motion
+  std::uint32_t bottom_particle = 0;       // bottom-surface particle nearest the load's mean x
 };
 
 }  // namespace hlpm

@@ -10,7 +10,7 @@
 
 namespace hlpm {
 
-// When a run samples and when it stops (SPEC 6.1: 1 ms after the tip reaches x = 63 cm, or 12 ms).
+// When a run samples and when it stops (docs/model.md 6.1: 1 ms after the tip reaches x = 63 cm, or 12 ms).
 struct RunControl {
   double end_time = 0;         // s
   double sample_interval = 0;  // s

@@ -22,8 +22,26 @@ Simulation::Simulation(Body body, std::vector<std::unique_ptr<Effect>> effects, 
       options_(options),
       dt_(options.time_step),
       compression_(options.max_compression) {
+  order_effects_by_phase();
   initialise_state();
   broken_per_particle_.assign(body_.lattice.size(), 0);
+}
+
+void Simulation::order_effects_by_phase() {
+  std::vector<std::size_t> order(effects_.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return effects_[a]->phase() < effects_[b]->phase(); });
+  // The particle sets follow their effects; an effect without one spans sets (-1).
+  std::vector<std::unique_ptr<Effect>> effects;
+  std::vector<int> sets;
+  const std::vector<int>& given = options_.particle_sets;
+  for (std::size_t i : order) {
+    effects.push_back(std::move(effects_[i]));
+    sets.push_back(i < given.size() ? given[i] : -1);
+  }
+  effects_ = std::move(effects);
+  options_.particle_sets = std::move(sets);
 }
 
 void Simulation::initialise_state() {
@@ -90,7 +108,7 @@ void Simulation::step(bool measure) {
 
   // Work of the prescribed motions by the trapezoid rule over the steps.
   double power = 0;
-  for (const PrescribedMotion& pm : motions_) power += pm.power(s);
+  for (const PrescribedMotion& pm : motions_) power += pm.power(s, s.time);
   if (s.step > 0) external_work_ += 0.5 * (last_power_ + power) * previous_dt_;
   last_power_ = power;
 
@@ -166,7 +184,7 @@ void Simulation::guard_compression() {
   for (const auto& e : effects_)
     if (e->over_compressed()) worst = e.get();
   if (!worst) return;
-  // SPEC 2: the step was computed for bonds no shorter than (1 - c) r0. Past that, an adaptive
+  // docs/model.md 2: the step was computed for bonds no shorter than (1 - c) r0. Past that, an adaptive
   // run widens c and shortens the step for the rest of the run (never back, which keeps the
   // run deterministic and the leapfrog symmetric between changes); otherwise it stops.
   double ratio = 1.0;

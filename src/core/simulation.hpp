@@ -19,7 +19,7 @@ class SimulationFailure : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Energy bookkeeping at an integer time (SPEC 5), erg.
+// Energy bookkeeping at an integer time (docs/model.md 5), erg.
 struct EnergyReading {
   double time = 0;
   double kinetic = 0;
@@ -42,10 +42,10 @@ struct SimulationOptions {
   bool adaptive = false;
   double step_fraction = 1.0;
   double compression_limit = 0.5;
-  std::vector<int> particle_sets;  // for stable_time_step(effects, sets)
+  std::vector<int> particle_sets;  // per effect, for stable_time_step(effects, sets)
 };
 
-// A body, the effects acting on it, and the leapfrog that advances them (SPEC 2):
+// A body, the effects acting on it, and the leapfrog that advances them (docs/model.md 2):
 //   v(1/2) = v(0) + dt/2 a(0);  v(k+1/2) = v(k-1/2) + dt a(k);  r(k+1) = r(k) + dt v(k+1/2).
 class Simulation {
  public:
@@ -82,6 +82,8 @@ class Simulation {
   void restore(const Archive& a);
 
  private:
+  // Each step evaluates the effects phase by phase (EffectPhase), whatever order they came in.
+  void order_effects_by_phase();
   void initialise_state();
   void guard_compression();
   [[noreturn]] void report_runaway(double vmax) const;

@@ -6,7 +6,7 @@
 
 namespace hlpm {
 
-// The leapfrog is stable while omega_max * dt < 2 (SPEC 2). Eq. 21 takes omega for ONE
+// The leapfrog is stable while omega_max * dt < 2 (docs/model.md 2). Eq. 21 takes omega for ONE
 // spring, sqrt(k/m); the triangular lattice's highest mode is sqrt(6k/m), so its limit is
 // 2/sqrt(6k/m), 2.45 times smaller. Each effect bounds the omega^2 it adds; the bounds add
 // (the largest eigenvalue of a sum is at most the sum of the largest ones).

@@ -6,7 +6,7 @@ namespace hlpm {
 
 // The dynamic state, one flat array per component so the loops stream through memory.
 // Between steps, positions are at the integer time t = step*dt and velocities at the half
-// step t - dt/2 (leapfrog, SPEC 2), except before the first step, where they are v(0).
+// step t - dt/2 (leapfrog, docs/model.md 2), except before the first step, where they are v(0).
 struct State {
   std::vector<double> x, y;    // cm
   std::vector<double> vx, vy;  // cm/s

@@ -7,7 +7,7 @@
 
 #include "core/run_loop.hpp"
 #include "io/csv_writer.hpp"
-#include "scene/assemble.hpp"
+#include "core/prescribed_motion.hpp"
 
 namespace hlpm {
 
@@ -15,7 +15,7 @@ namespace hlpm {
 // interface_broken_bonds.
 std::vector<std::string> load_displacement_columns(const std::vector<std::string>& material_names);
 
-// Writes load_displacement.csv for a scene with a displacement-controlled load (SPEC 4) and
+// Writes load_displacement.csv for a scene with a displacement-controlled load (docs/model.md 4) and
 // follows the damage by material: bonds broken inside each material and across interfaces,
 // and whether a crack that started in a brittle material broke bonds inside a layer (a
 // material with another law). Cracks are clusters of broken bonds joined when they share a

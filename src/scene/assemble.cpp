@@ -22,20 +22,23 @@ Material material_from_spec(const MaterialSpec& spec, double spacing_cm) {
   m.name = spec.name;
   m.density = spec.density_g_cm3;
   m.poisson_ratio = spec.poisson_ratio;
-  // SPEC 3.3: "lattice-exact" calibrates the bonds with a scaled modulus and keeps the failure
-  // strains; a material given by G keeps its G (its nominal E is what G gives).
-  const bool exact = spec.calibration == "lattice-exact";
-  const double E_nominal = spec.youngs_modulus_GPa
-                               ? *spec.youngs_modulus_GPa * units::dyn_per_cm2_per_GPa
-                               : lennard_jones_from_G(spec.p, spec.q, spacing_cm, *spec.G).youngs_modulus();
-  const double E_bond = exact ? lattice_exact_bond_modulus(E_nominal, spec.poisson_ratio) : E_nominal;
-  if (spec.law == "lennard_jones") {
-    m.law = spec.G && !exact ? lennard_jones_from_G(spec.p, spec.q, spacing_cm, *spec.G)
-                             : lennard_jones_from_modulus(spec.p, spec.q, spacing_cm, E_bond);
+  // docs/model.md 3.3: "lattice-exact" calibrates the bonds with a scaled modulus and keeps the
+  // failure strains; a material given by G keeps its G (its nominal E is what G gives).
+  const bool exact = spec.calibration == Calibration::LatticeExact;
+  double E_nominal = 0;
+  if (const auto* lj = std::get_if<LennardJonesSpec>(&spec.law)) {
+    E_nominal = lj->youngs_modulus_GPa ? *lj->youngs_modulus_GPa * units::dyn_per_cm2_per_GPa
+                                       : lennard_jones_from_G(lj->p, lj->q, spacing_cm, *lj->G).youngs_modulus();
+    const double E_bond = exact ? lattice_exact_bond_modulus(E_nominal, spec.poisson_ratio) : E_nominal;
+    m.law = lj->G && !exact ? lennard_jones_from_G(lj->p, lj->q, spacing_cm, *lj->G)
+                            : lennard_jones_from_modulus(lj->p, lj->q, spacing_cm, E_bond);
   } else {
+    const auto& lb = std::get<LinearBrittleSpec>(spec.law);
+    E_nominal = lb.youngs_modulus_GPa * units::dyn_per_cm2_per_GPa;
+    const double E_bond = exact ? lattice_exact_bond_modulus(E_nominal, spec.poisson_ratio) : E_nominal;
     const double scale = E_bond / E_nominal;
-    m.law = linear_brittle_from_modulus(spacing_cm, E_bond, spec.tensile_strength_MPa * units::dyn_per_cm2_per_MPa * scale,
-                                           spec.compressive_strength_MPa * units::dyn_per_cm2_per_MPa * scale);
+    m.law = linear_brittle_from_modulus(spacing_cm, E_bond, lb.tensile_strength_MPa * units::dyn_per_cm2_per_MPa * scale,
+                                        lb.compressive_strength_MPa * units::dyn_per_cm2_per_MPa * scale);
   }
   m.angular_stiffness = angular_spring_stiffness(E_nominal, spec.poisson_ratio, spacing_cm);
   // Round-off in nu = 1/3 must not create springs of stiffness 1e-17 E r0^2.
@@ -45,8 +48,8 @@ Material material_from_spec(const MaterialSpec& spec, double spacing_cm) {
 
 BodyDefinition body_definition(const Scene& scene) {
   BodyDefinition def;
-  def.spacing = scene.spacing_cm;
-  for (const auto& m : scene.materials) def.materials.push_back(material_from_spec(m, scene.spacing_cm));
+  def.spacing = scene.lattice.spacing_cm;
+  for (const auto& m : scene.materials) def.materials.push_back(material_from_spec(m, def.spacing));
   for (const auto& r : scene.regions) {
     Region reg;
     reg.x_min = r.x_cm[0];
@@ -59,13 +62,13 @@ BodyDefinition body_definition(const Scene& scene) {
     def.regions.push_back(reg);
   }
   for (const auto& n : scene.notches) def.notches.push_back({n.from_cm[0], n.from_cm[1], n.to_cm[0], n.to_cm[1]});
-  def.interface_override = {scene.interface_override[0], scene.interface_override[1]};
+  def.interface_override = {scene.interface.stiffness_dyn_per_cm, scene.interface.failure_strain};
   return def;
 }
 
 namespace {
 
-// SPEC 3.4: an interface bond is linear elastic-brittle, two half-bonds in series, failing at
+// docs/model.md 3.4: an interface bond is linear elastic-brittle, two half-bonds in series, failing at
 // the smaller of the two materials' failure strains (unless the scene overrides either).
 LinearBrittleLaw interface_law(const Material& a, const Material& b, const InterfaceOverride& o, double r0) {
   const double sa = a.law.stiffness_at_rest(), sb = b.law.stiffness_at_rest();
@@ -81,7 +84,7 @@ LinearBrittleLaw interface_law(const Material& a, const Material& b, const Inter
 
 // The particles of one edge: the top (bottom) row holding any particle, or the first (last)
 // particle of each row.
-std::vector<std::uint32_t> edge_particles(const Body& body, const std::string& edge) {
+std::vector<std::uint32_t> edge_particles(const Body& body, Edge edge) {
   const TriangularLattice& lat = body.lattice;
   std::vector<std::uint32_t> out;
   auto row_has = [&](int j) {
@@ -89,16 +92,16 @@ std::vector<std::uint32_t> edge_particles(const Body& body, const std::string& e
       if (body.present(lat.index(i, j))) return true;
     return false;
   };
-  if (edge == "top" || edge == "bottom") {
-    int j = edge == "top" ? lat.ny - 1 : 0;
-    const int step = edge == "top" ? -1 : 1;
+  if (edge == Edge::Top || edge == Edge::Bottom) {
+    int j = edge == Edge::Top ? lat.ny - 1 : 0;
+    const int step = edge == Edge::Top ? -1 : 1;
     while (j >= 0 && j < lat.ny && !row_has(j)) j += step;
     for (int i = 0; i < lat.nx; ++i)
       if (j >= 0 && j < lat.ny && body.present(lat.index(i, j))) out.push_back(static_cast<std::uint32_t>(lat.index(i, j)));
   } else {
     for (int j = 0; j < lat.ny; ++j) {
       for (int t = 0; t < lat.nx; ++t) {
-        const int i = edge == "left" ? t : lat.nx - 1 - t;
+        const int i = edge == Edge::Left ? t : lat.nx - 1 - t;
         if (body.present(lat.index(i, j))) {
           out.push_back(static_cast<std::uint32_t>(lat.index(i, j)));
           break;
@@ -157,72 +160,85 @@ Assembly assemble(const Scene& scene) {
     const std::string name = same ? std::string(a.law.bonds_effect()) + "(" + a.name + ")"
                                   : "interface_bonds(" + a.name + "|" + b.name + ")";
     const double min_mass = particle_mass(std::min(a.density, b.density), lat.spacing);
-    effects.push_back(std::make_unique<AxialBonds>(name, lat, law, members, min_mass, scene.max_compression));
+    effects.push_back(std::make_unique<AxialBonds>(name, lat, law, members, min_mass, scene.time.max_compression));
     particle_sets.push_back(same ? pair.first : -1);
   }
 
-  // Angular springs (SPEC 3.3) and contact (SPEC 3.5) come after the axial bonds: they read the
+  // Angular springs (docs/model.md 3.3) and contact (docs/model.md 3.5) come after the axial bonds: they read the
   // bonds' break events of the same evaluation. Neither exists unless a material or the scene asks.
   for (std::size_t m = 0; m < body.materials.size(); ++m) {
     const Material& mat = body.materials[m];
     if (mat.angular_stiffness <= 0) continue;
     auto springs = std::make_unique<AngularSprings>("angular_springs(" + mat.name + ")", body, static_cast<int>(m),
                                                     mat.angular_stiffness, particle_mass(mat.density, lat.spacing),
-                                                    scene.max_compression);
+                                                    scene.time.max_compression);
     if (springs->spring_count() == 0) continue;
     effects.push_back(std::move(springs));
     particle_sets.push_back(static_cast<int>(m));
   }
-  if (scene.contact) {
+  if (scene.contact.enabled) {
     double lightest = std::numeric_limits<double>::max();
     for (const Material& mat : body.materials) lightest = std::min(lightest, particle_mass(mat.density, lat.spacing));
-    effects.push_back(std::make_unique<Contact>(body, scene.contact_stiffness, scene.contact_skin, lightest));
+    effects.push_back(std::make_unique<Contact>(body, scene.contact.stiffness_dyn_per_cm, scene.contact.skin, lightest));
     particle_sets.push_back(-1);
   }
 
+  // Grips, then supports, then the load: the order of Simulation::motions().
   std::vector<PrescribedMotion> motions;
-  for (const GripSpec& g : scene.grips)
-    motions.emplace_back("grip_" + g.edge, edge_particles(body, g.edge), true, true, g.velocity_cm_s[0],
-                         g.velocity_cm_s[1]);
+  std::optional<std::size_t> top_grip, bottom_grip;
+  for (const GripSpec& g : scene.grips) {
+    if (g.edge == Edge::Top) top_grip = motions.size();
+    if (g.edge == Edge::Bottom) bottom_grip = motions.size();
+    motions.emplace_back(std::string("grip_") + edge_name(g.edge), edge_particles(body, g.edge), true, g.hold_y,
+                         ConstantVelocity{g.velocity_cm_s[0], g.velocity_cm_s[1]});
+  }
 
-  Assembly out;
-  for (const PatchMotionSpec& pm : scene.patch_motions) {
+  // The particles of a patch: its edge's, with x in x_cm when given.
+  auto patch_particles = [&](Edge edge, const std::optional<std::array<double, 2>>& x_cm, long line,
+                             const char* table) {
     std::vector<std::uint32_t> particles;
-    for (std::uint32_t k : edge_particles(body, pm.edge)) {
+    for (std::uint32_t k : edge_particles(body, edge)) {
       const double x = lat.x(static_cast<int>(k % static_cast<std::size_t>(lat.nx)),
                              static_cast<int>(k / static_cast<std::size_t>(lat.nx)));
       const double tol = 1e-6 * lat.spacing;
-      if (!pm.x_cm || (x >= (*pm.x_cm)[0] - tol && x <= (*pm.x_cm)[1] + tol)) particles.push_back(k);
+      if (!x_cm || (x >= (*x_cm)[0] - tol && x <= (*x_cm)[1] + tol)) particles.push_back(k);
     }
     if (particles.empty()) {
       std::ostringstream v;
-      if (pm.x_cm) v << "[" << (*pm.x_cm)[0] << ", " << (*pm.x_cm)[1] << "]";
-      throw SceneError(scene.source_path, pm.line, pm.role + ".x_cm", v.str(),
-                       "a range holding at least one particle of the " + pm.edge + " edge");
+      if (x_cm) v << "[" << (*x_cm)[0] << ", " << (*x_cm)[1] << "]";
+      throw SceneError(scene.source_path, line, std::string(table) + ".x_cm", v.str(),
+                       std::string("a range holding at least one particle of the ") + edge_name(edge) + " edge");
     }
-    if (pm.role == "load") {
-      out.load = LoadSetup{};
-      out.load->motion = motions.size();
-      const double speed = std::hypot(pm.velocity_cm_s[0], pm.velocity_cm_s[1]);
-      out.load->direction = {pm.velocity_cm_s[0] / speed, pm.velocity_cm_s[1] / speed};
-      // The deflection is read at the bottom-surface particle nearest the load's mean x.
-      double centre = 0;
-      for (std::uint32_t k : particles) centre += lat.x(static_cast<int>(k % static_cast<std::size_t>(lat.nx)),
-                                                         static_cast<int>(k / static_cast<std::size_t>(lat.nx)));
-      centre /= static_cast<double>(particles.size());
-      double best = std::numeric_limits<double>::max();
-      for (std::uint32_t k : edge_particles(body, "bottom")) {
-        const double dx = std::abs(lat.x(static_cast<int>(k % static_cast<std::size_t>(lat.nx)),
-                                         static_cast<int>(k / static_cast<std::size_t>(lat.nx))) -
-                                   centre);
-        if (dx < best) {
-          best = dx;
-          out.load->bottom_particle = k;
-        }
+    return particles;
+  };
+  Assembly out;
+  for (const SupportSpec& sp : scene.supports)
+    motions.emplace_back("support_" + std::string(edge_name(sp.edge)) + "_" + std::to_string(motions.size()),
+                         patch_particles(sp.edge, sp.x_cm, sp.line, "support"), false, true, ConstantVelocity{0, 0});
+  if (scene.load) {
+    const LoadSpec& ld = *scene.load;
+    std::vector<std::uint32_t> particles = patch_particles(ld.edge, ld.x_cm, ld.line, "load");
+    out.load = LoadSetup{};
+    out.load->motion = motions.size();
+    const double speed = std::hypot(ld.velocity_cm_s[0], ld.velocity_cm_s[1]);
+    out.load->direction = {ld.velocity_cm_s[0] / speed, ld.velocity_cm_s[1] / speed};
+    // The deflection is read at the bottom-surface particle nearest the load's mean x.
+    double centre = 0;
+    for (std::uint32_t k : particles) centre += lat.x(static_cast<int>(k % static_cast<std::size_t>(lat.nx)),
+                                                       static_cast<int>(k / static_cast<std::size_t>(lat.nx)));
+    centre /= static_cast<double>(particles.size());
+    double best = std::numeric_limits<double>::max();
+    for (std::uint32_t k : edge_particles(body, Edge::Bottom)) {
+      const double dx = std::abs(lat.x(static_cast<int>(k % static_cast<std::size_t>(lat.nx)),
+                                       static_cast<int>(k / static_cast<std::size_t>(lat.nx))) -
+                                 centre);
+      if (dx < best) {
+        best = dx;
+        out.load->bottom_particle = k;
       }
     }
-    motions.emplace_back(pm.role == "load" ? "load" : "support_" + pm.edge + "_" + std::to_string(motions.size()),
-                         std::move(particles), pm.hold_x, pm.hold_y, pm.velocity_cm_s[0], pm.velocity_cm_s[1]);
+    motions.emplace_back("load", std::move(particles), ld.hold_x, true,
+                         ConstantVelocity{ld.velocity_cm_s[0], ld.velocity_cm_s[1]});
   }
   for (const Material& mat : body.materials) {
     out.material_names.push_back(mat.name);
@@ -231,12 +247,12 @@ Assembly assemble(const Scene& scene) {
 
   out.stable_time_step = stable_time_step(effects, particle_sets);
   SimulationOptions simulation_options;
-  simulation_options.time_step = scene.step_fraction * out.stable_time_step;
-  simulation_options.max_compression = scene.max_compression;
-  simulation_options.adaptive = scene.adaptive_step;
-  simulation_options.step_fraction = scene.step_fraction;
+  simulation_options.time_step = scene.time.step_fraction * out.stable_time_step;
+  simulation_options.max_compression = scene.time.max_compression;
+  simulation_options.adaptive = scene.time.adaptive;
+  simulation_options.step_fraction = scene.time.step_fraction;
   simulation_options.particle_sets = particle_sets;
-  if (scene.damping_per_s > 0) effects.push_back(std::make_unique<Damping>(scene.damping_per_s));
+  if (scene.damping.coefficient_per_s > 0) effects.push_back(std::make_unique<Damping>(scene.damping.coefficient_per_s));
   for (const auto& e : effects) out.effect_names.push_back(e->name());
   for (const auto& m : motions) out.effect_names.push_back("prescribed_motion(" + m.name() + ")");
 
@@ -248,40 +264,39 @@ Assembly assemble(const Scene& scene) {
     dir_x = notch.to_cm[0] - notch.from_cm[0];
     dir_y = notch.to_cm[1] - notch.from_cm[1];
   }
-  if (scene.crack_mouth_cm) std::tie(mouth_x, mouth_y) = std::pair((*scene.crack_mouth_cm)[0], (*scene.crack_mouth_cm)[1]);
-  if (scene.crack_direction) std::tie(dir_x, dir_y) = std::pair((*scene.crack_direction)[0], (*scene.crack_direction)[1]);
-  out.tracker = std::make_unique<CrackTracker>(body, mouth_x, mouth_y, dir_x, dir_y, scene.crack_bridge_neighbours);
+  if (scene.crack.mouth_cm) std::tie(mouth_x, mouth_y) = std::pair((*scene.crack.mouth_cm)[0], (*scene.crack.mouth_cm)[1]);
+  if (scene.crack.direction)
+    std::tie(dir_x, dir_y) = std::pair((*scene.crack.direction)[0], (*scene.crack.direction)[1]);
+  out.tracker = std::make_unique<CrackTracker>(body, mouth_x, mouth_y, dir_x, dir_y,
+                                               scene.crack.join == CrackJoin::Neighbours);
 
   out.simulation = std::make_unique<Simulation>(std::move(body), std::move(effects), std::move(motions),
                                                 simulation_options);
 
-  // Choice (SPEC 4): optionally start the interior with the grips' linear velocity profile.
-  if (scene.initial_velocity_profile) {
-    const PrescribedMotion* top = nullptr;
-    const PrescribedMotion* bottom = nullptr;
-    for (const auto& m : out.simulation->motions()) {
-      if (m.name() == "grip_top") top = &m;
-      if (m.name() == "grip_bottom") bottom = &m;
-    }
-    if (!top || !bottom)
+  // Choice (docs/model.md 4): optionally start the interior with the grips' linear velocity profile.
+  if (scene.initial.velocity_profile) {
+    if (!top_grip || !bottom_grip)
       throw SceneError(scene.source_path, 1, "initial.velocity_profile", "true", "needs a top and a bottom grip");
+    const PrescribedMotion& top = out.simulation->motions()[*top_grip];
+    const PrescribedMotion& bottom = out.simulation->motions()[*bottom_grip];
     State& s = out.simulation->state();
-    const double y0 = s.y[bottom->particles().front()], y1 = s.y[top->particles().front()];
+    const double y0 = s.y[bottom.particles().front()], y1 = s.y[top.particles().front()];
+    const auto v0 = bottom.velocity(s.time), v1 = top.velocity(s.time);
     for (std::size_t k = 0; k < s.size(); ++k) {
       if (s.inv_mass_y[k] == 0) continue;
       const double w = (s.y[k] - y0) / (y1 - y0);
-      s.vx[k] = bottom->vx() + w * (top->vx() - bottom->vx());
-      s.vy[k] = bottom->vy() + w * (top->vy() - bottom->vy());
+      s.vx[k] = v0[0] + w * (v1[0] - v0[0]);
+      s.vy[k] = v0[1] + w * (v1[1] - v0[1]);
     }
   }
 
-  out.control.end_time = scene.end_ms * units::s_per_ms;
-  out.control.sample_interval = scene.sample_interval_ms * units::s_per_ms;
-  out.control.speed_window = scene.speed_window_ms * units::s_per_ms;
-  out.control.stop_tip_x = scene.stop_tip_x_cm;
-  out.control.stop_tip_y = scene.stop_tip_y_cm;
-  out.control.stop_delay = scene.stop_delay_ms * units::s_per_ms;
-  out.control.max_energy_error = scene.max_energy_error;
+  out.control.end_time = scene.time.end_ms * units::s_per_ms;
+  out.control.sample_interval = scene.output.sample_interval_ms * units::s_per_ms;
+  out.control.speed_window = scene.crack.speed_window_ms * units::s_per_ms;
+  out.control.stop_tip_x = scene.stop.tip_reaches_x_cm;
+  out.control.stop_tip_y = scene.stop.tip_reaches_y_cm;
+  out.control.stop_delay = scene.stop.delay_ms * units::s_per_ms;
+  out.control.max_energy_error = scene.time.max_energy_error;
   return out;
 }
 

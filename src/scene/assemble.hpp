@@ -8,22 +8,16 @@
 
 #include "core/body.hpp"
 #include "core/crack_tracker.hpp"
+#include "core/prescribed_motion.hpp"
 #include "core/run_loop.hpp"
 #include "core/simulation.hpp"
 #include "scene/scene.hpp"
 
 namespace hlpm {
 
-// A material of the scene as the solver needs it, at the scene's spacing (SPEC 3.1, 3.2).
+// A material of the scene as the solver needs it, at the scene's spacing (docs/model.md 3.1, 3.2).
 Material material_from_spec(const MaterialSpec& spec, double spacing_cm);
 BodyDefinition body_definition(const Scene& scene);
-
-// The displacement-controlled load of a scene (SPEC 4), for its load-displacement record.
-struct LoadSetup {
-  std::size_t motion = 0;                // index in Simulation::motions()
-  std::array<double, 2> direction{0, -1};  // unit vector of the prescribed motion
-  std::uint32_t bottom_particle = 0;     // bottom-surface particle nearest the load's mean x
-};
 
 // Everything a run needs, built from a validated scene: only the effects the scene names
 // or its materials need are created.

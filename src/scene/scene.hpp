@@ -1,26 +1,80 @@
 #pragma once
+// A scene as written in its TOML file, after validation: one struct per table, whose member
+// initialisers are that table's defaults (docs/scenes.md lists them). Every field has its unit
+// in its name; options are enums from the moment the file is read.
 #include <array>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace hlpm {
 
-// A scene as written in its TOML file, after validation. Every field has its unit in its
-// name; the defaults are the paper's (SPEC 6) where it gives one.
+enum class Edge { Top, Bottom, Left, Right };
+// docs/model.md 3.3: "paper" maps E, nu to S0 = E r0 and Eq. 17's S_phi; "lattice-exact" picks
+// the bond stiffness so the lattice's measured E and nu are the targets.
+enum class Calibration { Paper, LatticeExact };
+// docs/model.md 5: which broken bonds belong to one crack.
+enum class CrackJoin { SharedParticle, Neighbours };
+enum class FrameLayout { Auto, Single, BandAndCloseup };
+enum class FrameView { Auto, Fit, Window, FollowTip };
+enum class MaterialOutlines { Auto, On, Off };
+
+// The names a scene file uses for each option, in the order error messages list them.
+template <class E>
+struct OptionName {
+  const char* name;
+  E value;
+};
+inline constexpr OptionName<Edge> kEdgeNames[] = {
+    {"top", Edge::Top}, {"bottom", Edge::Bottom}, {"left", Edge::Left}, {"right", Edge::Right}};
+inline constexpr OptionName<Calibration> kCalibrationNames[] = {{"paper", Calibration::Paper},
+                                                                {"lattice-exact", Calibration::LatticeExact}};
+inline constexpr OptionName<CrackJoin> kCrackJoinNames[] = {{"shared_particle", CrackJoin::SharedParticle},
+                                                            {"neighbours", CrackJoin::Neighbours}};
+inline constexpr OptionName<FrameLayout> kFrameLayoutNames[] = {
+    {"auto", FrameLayout::Auto}, {"single", FrameLayout::Single}, {"band_and_closeup", FrameLayout::BandAndCloseup}};
+inline constexpr OptionName<FrameView> kFrameViewNames[] = {
+    {"auto", FrameView::Auto}, {"fit", FrameView::Fit}, {"window", FrameView::Window}, {"follow_tip", FrameView::FollowTip}};
+inline constexpr OptionName<MaterialOutlines> kMaterialOutlinesNames[] = {
+    {"auto", MaterialOutlines::Auto}, {"on", MaterialOutlines::On}, {"off", MaterialOutlines::Off}};
+
+template <class E, std::size_t N>
+constexpr const char* option_name(const OptionName<E> (&names)[N], E value) {
+  for (const auto& n : names)
+    if (n.value == value) return n.name;
+  return "?";
+}
+inline const char* edge_name(Edge e) { return option_name(kEdgeNames, e); }
+
+struct LatticeSpec {
+  double spacing_cm = 0;  // r0; required
+  long line = 1;          // of spacing_cm, for errors found when the body is built
+};
+
+// [[material]] law = "lennard_jones": F = -G/r^p + H/r^q (docs/model.md 3.1), given by E or by G.
+struct LennardJonesSpec {
+  double p = 0, q = 0;
+  std::optional<double> youngs_modulus_GPa;
+  std::optional<double> G;  // CGS, instead of E
+};
+
+// [[material]] law = "linear_brittle" (docs/model.md 3.2).
+struct LinearBrittleSpec {
+  double youngs_modulus_GPa = 0;
+  double tensile_strength_MPa = 0;      // failure strain sigma_TS/E
+  double compressive_strength_MPa = 0;  // 0: no compressive failure
+};
+
 struct MaterialSpec {
   std::string name;
-  std::string law = "lennard_jones";  // or "linear_brittle"
-  double p = 0, q = 0;                // LJ exponents
-  std::optional<double> youngs_modulus_GPa;
-  std::optional<double> G;            // LJ attraction coefficient, CGS (instead of E)
-  double tensile_strength_MPa = 0;    // linear_brittle
-  double compressive_strength_MPa = 0;  // linear_brittle, 0: no compressive failure
+  std::variant<LennardJonesSpec, LinearBrittleSpec> law;
   double density_g_cm3 = 0;
   double poisson_ratio = 1.0 / 3.0;
-  // SPEC 3.3: "paper" maps E, nu to S0 = E r0 and Eq. 17's S_phi; "lattice-exact" picks the
-  // bond stiffness so the lattice's measured E and nu are the targets.
-  std::string calibration = "paper";
+  Calibration calibration = Calibration::Paper;
+
+  // The nominal Young's modulus as the scene gives it (an LJ material given by G has none).
+  std::optional<double> youngs_modulus_GPa() const;
 };
 
 struct RegionSpec {
@@ -35,35 +89,98 @@ struct NotchSpec {
   std::array<double, 2> to_cm{0, 0};    // the tip
 };
 
-// Particles of one edge (optionally those with x in x_cm) that move as prescribed (SPEC 4):
-// a roller support ([[support]]: v_y = 0, x free) or the displacement-controlled load ([load]).
-struct PatchMotionSpec {
-  std::string role;  // "support" or "load"
-  std::string edge;  // "top", "bottom", "left", "right"
-  std::optional<std::array<double, 2>> x_cm;
-  bool hold_x = false, hold_y = true;
+// [[grip]]: the particles of an edge move at a fixed velocity, both components held.
+struct GripSpec {
+  Edge edge = Edge::Top;
   std::array<double, 2> velocity_cm_s{0, 0};
+  // Not a scene key: the virtual material test holds only the component it pulls along.
+  bool hold_y = true;
+};
+
+// [[support]]: a roller, the edge's particles (with x in x_cm on a top or bottom edge) hold
+// v_y = 0 with x free (docs/model.md 4).
+struct SupportSpec {
+  Edge edge = Edge::Bottom;
+  std::optional<std::array<double, 2>> x_cm;
   long line = 1;  // of its table, for errors found when the body is built
 };
 
-struct GripSpec {
-  std::string edge;                         // "top", "bottom", "left", "right"
+// [load]: displacement control, the patch moves exactly at its velocity (docs/model.md 4).
+struct LoadSpec {
+  Edge edge = Edge::Top;
+  std::optional<std::array<double, 2>> x_cm;
   std::array<double, 2> velocity_cm_s{0, 0};
+  bool hold_x = true;  // false lets the patch slide in x
+  long line = 1;
 };
 
-// Frames of the run ([output] frames_*, [render]); off unless frames_every_ms is given here or
-// the command line asks for frames. Strings are the TOML values; render/ interprets them.
-struct FramesSpec {
-  std::optional<double> every_ms;                 // simulated time between frames
-  std::optional<std::array<int, 2>> size_px;      // width, height; default 1920 x 1080
-  std::string layout = "auto";                    // "auto", "single", "band_and_closeup"
-  std::string view = "auto";                      // "auto", "fit", "window", "follow_tip"
+// [interface]: overrides of the interface-bond rule (docs/model.md 3.4); 0 keeps the rule.
+struct InterfaceSpec {
+  double stiffness_dyn_per_cm = 0;
+  double failure_strain = 0;
+};
+
+// [contact] (docs/model.md 3.5): off unless the scene needs it.
+struct ContactSpec {
+  bool enabled = false;
+  double stiffness_dyn_per_cm = 0;  // 0: the softer material's S0 per pair
+  double skin = 0.3;                // of r0: the neighbour lists' margin
+};
+
+struct TimeSpec {
+  double step_fraction = 0.9;    // of the stable limit
+  double max_compression = 0.1;  // 1 - r/r0 the stable step is first computed for
+  bool adaptive = true;          // past it, widen the range and shorten the step (else fail)
+  // A sample whose energy balance error exceeds this (a fraction) stops the run as failed: the
+  // result would be numerically meaningless, not a physical outcome.
+  double max_energy_error = 0.5;
+  double end_ms = 12.0;  // required
+};
+
+struct DampingSpec {
+  double coefficient_per_s = 0;  // 0: no damping effect
+};
+
+struct InitialSpec {
+  bool velocity_profile = false;  // start the interior with the grips' linear profile
+};
+
+// [stop]: end delay_ms after the main crack's tip reaches x (or y).
+struct StopSpec {
+  std::optional<double> tip_reaches_x_cm;
+  std::optional<double> tip_reaches_y_cm;
+  double delay_ms = 1.0;
+};
+
+// [crack]: the main crack's direction and mouth (default: the first notch's, else +x from the
+// body's lower-left corner) and the rule that joins broken bonds into cracks.
+struct CrackSpec {
+  std::optional<std::array<double, 2>> direction;
+  std::optional<std::array<double, 2>> mouth_cm;
+  CrackJoin join = CrackJoin::SharedParticle;
+  double speed_window_ms = 0.1;
+};
+
+struct OutputSpec {
+  double sample_interval_ms = 0.01;
+  // Frames are off unless this is given here or the command line asks for frames.
+  std::optional<double> frames_every_ms;
+  std::optional<std::array<int, 2>> frame_size_px;  // width, height; default 1920 x 1080
+  // snapshots.h5 at this interval of simulated time (0: none; at most time.end_ms) and
+  // checkpoint.h5 at this one (0: only when the run is stopped by a signal).
+  double snapshots_every_ms = 0.5;
+  double checkpoint_every_ms = 1.0;
+};
+
+struct RenderSpec {
+  FrameLayout layout = FrameLayout::Auto;
+  FrameView view = FrameView::Auto;
   std::optional<std::array<double, 2>> window_x_cm, window_y_cm;  // view = "window"
-  double closeup_width_cm = 0;                    // follow_tip: 0 lets the body's height decide
-  std::optional<double> margin_cm;                // around the fitted body; default automatic
-  bool bonds = false;                             // intact bonds as lines
-  std::string material_outlines = "auto";         // "auto" (several materials), "on", "off"
-  bool closeup_frames = false;                    // also closeup_NNNNNN.png, the close-up alone
+  double closeup_width_cm = 0;      // follow_tip: 0 lets the body's height decide
+  std::optional<double> margin_cm;  // around the fitted body; default automatic
+  bool bonds = false;               // intact bonds as lines
+  MaterialOutlines material_outlines = MaterialOutlines::Auto;
+  bool closeup_frames = false;      // also closeup_NNNNNN.png, the close-up alone
 };
 
 struct Scene {
@@ -72,47 +189,22 @@ struct Scene {
   std::string source_path;
   std::string source_text;  // the file as read, copied into the run directory
 
-  double spacing_cm = 0;
+  LatticeSpec lattice;
   std::vector<MaterialSpec> materials;
   std::vector<RegionSpec> regions;
   std::vector<NotchSpec> notches;
   std::vector<GripSpec> grips;
-  std::array<double, 2> interface_override{0, 0};  // stiffness dyn/cm, failure strain; 0: SPEC 3.4 rule
-  std::vector<PatchMotionSpec> patch_motions;     // supports, then the load
-
-  bool contact = false;              // SPEC 3.5: off unless the scene needs it
-  double contact_stiffness = 0;      // dyn/cm; 0: the softer material's S0 per pair
-  double contact_skin = 0.3;         // of r0: the neighbour lists' margin
-
-  double step_fraction = 0.9;     // of the stable limit
-  double max_compression = 0.1;  // 1 - r/r0 the stable step is first computed for
-  bool adaptive_step = true;     // past it, widen the range and shorten the step (else fail)
-  // A sample whose energy balance error exceeds this (a fraction) stops the run as failed: the
-  // result would be numerically meaningless, not a physical outcome.
-  double max_energy_error = 0.5;
-  double end_ms = 12.0;
-  double damping_per_s = 0.0;     // 0: no damping effect
-  bool initial_velocity_profile = false;  // start the interior with the grips' linear profile
-
-  std::optional<double> stop_tip_x_cm;  // stop delay_ms after the main crack's tip reaches it
-  std::optional<double> stop_tip_y_cm;
-  double stop_delay_ms = 1.0;
-
-  // Direction and mouth of the main crack; by default the first notch's, else +x from the
-  // body's lower-left corner.
-  std::optional<std::array<double, 2>> crack_direction;
-  std::optional<std::array<double, 2>> crack_mouth_cm;
-  // SPEC 5 joins broken bonds that share a particle; "neighbours" also joins bonds one intact
-  // bond apart, so a crack stepping between row gaps stays one crack.
-  bool crack_bridge_neighbours = false;
-  double sample_interval_ms = 0.01;
-  double speed_window_ms = 0.1;
-
-  FramesSpec frames;
-  // HDF5 outputs ([output]): snapshots.h5 at this interval of simulated time (0: none) and
-  // checkpoint.h5 at this one (0: only when the run is stopped by a signal).
-  double snapshots_every_ms = 0.5;
-  double checkpoint_every_ms = 1.0;
+  std::vector<SupportSpec> supports;
+  std::optional<LoadSpec> load;
+  InterfaceSpec interface;
+  ContactSpec contact;
+  TimeSpec time;
+  DampingSpec damping;
+  InitialSpec initial;
+  StopSpec stop;
+  CrackSpec crack;
+  OutputSpec output;
+  RenderSpec render;
 };
 
 }  // namespace hlpm

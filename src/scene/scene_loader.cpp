@@ -9,6 +9,11 @@
 
 namespace hlpm {
 
+std::optional<double> MaterialSpec::youngs_modulus_GPa() const {
+  if (const auto* lj = std::get_if<LennardJonesSpec>(&law)) return lj->youngs_modulus_GPa;
+  return std::get<LinearBrittleSpec>(law).youngs_modulus_GPa;
+}
+
 namespace {
 
 constexpr double kBig = 1e6;  // cm, ms: far beyond any scene this runner is for
@@ -25,35 +30,269 @@ std::string show(const std::array<double, 2>& v) {
   return s.str();
 }
 
+// The body's bounding box of its non-hole regions, cm: what notches must lie in.
+struct Extent {
+  double x0 = kBig, x1 = -kBig, y0 = kBig, y1 = -kBig;
+};
+
+// Each reader takes one table and returns its spec, with the spec's own initialisers as the
+// defaults of every key it does not find; a reader that needs another table's values (a
+// material's name, the body's extent, the run's end) takes them as arguments.
+
+LatticeSpec read_lattice(TableReader t) {
+  LatticeSpec l;
+  l.spacing_cm = t.required_number("spacing_cm", open_closed(0, 100));
+  l.line = t.line_of("spacing_cm");
+  t.finish();
+  return l;
+}
+
+LennardJonesSpec read_lennard_jones(TableReader& t) {
+  LennardJonesSpec lj;
+  lj.p = t.required_number("p", closed(1, 64));
+  lj.q = t.required_number("q", closed(1, 128));
+  if (lj.q <= lj.p) t.fail("q", show(lj.q), "must exceed p = " + show(lj.p) + " (q > p >= 1)");
+  lj.youngs_modulus_GPa = t.optional_number("youngs_modulus_GPa", open_closed(0, 1e4));
+  lj.G = t.optional_number("G", positive());
+  if (lj.youngs_modulus_GPa.has_value() == lj.G.has_value())
+    t.fail(lj.youngs_modulus_GPa ? "G" : "youngs_modulus_GPa", lj.G ? "(both given)" : "(missing)",
+           "exactly one of youngs_modulus_GPa and G");
+  return lj;
+}
+
+LinearBrittleSpec read_linear_brittle(TableReader& t) {
+  LinearBrittleSpec lb;
+  lb.youngs_modulus_GPa = t.required_number("youngs_modulus_GPa", open_closed(0, 1e4));
+  lb.tensile_strength_MPa = t.required_number("tensile_strength_MPa", open_closed(0, 1e6));
+  lb.compressive_strength_MPa = t.number("compressive_strength_MPa", lb.compressive_strength_MPa, closed(0, 1e6));
+  if (lb.tensile_strength_MPa * 1e-3 >= lb.youngs_modulus_GPa)
+    t.fail("tensile_strength_MPa", show(lb.tensile_strength_MPa), "below youngs_modulus_GPa (failure strain < 1)");
+  if (lb.compressive_strength_MPa * 1e-3 >= lb.youngs_modulus_GPa)
+    t.fail("compressive_strength_MPa", show(lb.compressive_strength_MPa),
+           "below youngs_modulus_GPa (failure strain < 1)");
+  return lb;
+}
+
 MaterialSpec read_material(TableReader& t) {
   MaterialSpec m;
   m.name = t.required_string("name");
-  m.law = t.string("law", "lennard_jones", {"lennard_jones", "linear_brittle"});
+  const bool linear = t.string("law", "lennard_jones", {"lennard_jones", "linear_brittle"}) == "linear_brittle";
   m.density_g_cm3 = t.required_number("density_g_cm3", open_closed(0, 1e3));
-  // nu <= 1/3 keeps the angular-spring stiffness S_phi >= 0 (SPEC 3.3).
-  m.poisson_ratio = t.number("poisson_ratio", 1.0 / 3.0, {-1.0, 1.0 / 3.0 + 1e-12, true, false});
-  m.calibration = t.string("calibration", "paper", {"paper", "lattice-exact"});
-  if (m.law == "lennard_jones") {
-    m.p = t.required_number("p", closed(1, 64));
-    m.q = t.required_number("q", closed(1, 128));
-    if (m.q <= m.p) t.fail("q", show(m.q), "must exceed p = " + show(m.p) + " (q > p >= 1)");
-    m.youngs_modulus_GPa = t.optional_number("youngs_modulus_GPa", open_closed(0, 1e4));
-    m.G = t.optional_number("G", positive());
-    if (m.youngs_modulus_GPa.has_value() == m.G.has_value())
-      t.fail(m.youngs_modulus_GPa ? "G" : "youngs_modulus_GPa", m.G ? "(both given)" : "(missing)",
-             "exactly one of youngs_modulus_GPa and G");
-  } else {
-    m.youngs_modulus_GPa = t.required_number("youngs_modulus_GPa", open_closed(0, 1e4));
-    m.tensile_strength_MPa = t.required_number("tensile_strength_MPa", open_closed(0, 1e6));
-    m.compressive_strength_MPa = t.number("compressive_strength_MPa", 0.0, closed(0, 1e6));
-    if (m.tensile_strength_MPa * 1e-3 >= *m.youngs_modulus_GPa)
-      t.fail("tensile_strength_MPa", show(m.tensile_strength_MPa), "below youngs_modulus_GPa (failure strain < 1)");
-    if (m.compressive_strength_MPa * 1e-3 >= *m.youngs_modulus_GPa)
-      t.fail("compressive_strength_MPa", show(m.compressive_strength_MPa),
-             "below youngs_modulus_GPa (failure strain < 1)");
-  }
+  // nu <= 1/3 keeps the angular-spring stiffness S_phi >= 0 (docs/model.md 3.3).
+  m.poisson_ratio = t.number("poisson_ratio", m.poisson_ratio, {-1.0, 1.0 / 3.0 + 1e-12, true, false});
+  m.calibration = t.choice("calibration", m.calibration, kCalibrationNames);
+  if (linear) m.law = read_linear_brittle(t);
+  else m.law = read_lennard_jones(t);
   t.finish();
   return m;
+}
+
+RegionSpec read_region(TableReader& t, const std::vector<std::string>& materials, double row_pitch) {
+  RegionSpec r;
+  r.hole = t.boolean("hole", r.hole);
+  if (!r.hole) r.material = t.required_string("material", materials);
+  r.x_cm = t.required_pair("x_cm", closed(-kBig, kBig));
+  if (t.has("rows")) {
+    const auto rows = t.required_pair("rows", closed(0, 1e7));
+    if (rows[0] != std::floor(rows[0]) || rows[1] != std::floor(rows[1])) t.fail("rows", show(rows), "two whole row numbers");
+    r.y_cm = {rows[0] * row_pitch, rows[1] * row_pitch};
+    if (t.has("y_cm")) t.fail("y_cm", "(with rows)", "exactly one of y_cm and rows");
+  } else {
+    r.y_cm = t.required_pair("y_cm", closed(-kBig, kBig));
+  }
+  if (r.x_cm[1] < r.x_cm[0]) t.fail("x_cm", show(r.x_cm), "[min, max] with min <= max");
+  if (r.y_cm[1] < r.y_cm[0]) t.fail(t.has("rows") ? "rows" : "y_cm", show(r.y_cm), "[min, max] with min <= max");
+  t.finish();
+  return r;
+}
+
+Extent extent_of(const std::vector<RegionSpec>& regions) {
+  Extent e;
+  for (const auto& r : regions) {
+    if (r.hole) continue;
+    e.x0 = std::min(e.x0, r.x_cm[0]);
+    e.x1 = std::max(e.x1, r.x_cm[1]);
+    e.y0 = std::min(e.y0, r.y_cm[0]);
+    e.y1 = std::max(e.y1, r.y_cm[1]);
+  }
+  return e;
+}
+
+NotchSpec read_notch(TableReader& t, const Extent& e, double spacing, double row_pitch) {
+  NotchSpec n;
+  if (t.has("above_row")) {
+    const double row = t.required_number("above_row", closed(0, 1e7));
+    if (row != std::floor(row)) t.fail("above_row", show(row), "a whole row number");
+    const auto x = t.required_pair("x_cm", closed(-kBig, kBig));
+    const double y = (row + 0.5) * row_pitch + e.y0;
+    n.from_cm = {x[0], y};
+    n.to_cm = {x[1], y};
+  } else {
+    n.from_cm = t.required_pair("from_cm", closed(-kBig, kBig));
+    n.to_cm = t.required_pair("to_cm", closed(-kBig, kBig));
+  }
+  const double tol = 1e-9 + 1e-6 * spacing;
+  auto inside = [&](const std::array<double, 2>& p) {
+    return p[0] >= e.x0 - tol && p[0] <= e.x1 + spacing + tol && p[1] >= e.y0 - tol && p[1] <= e.y1 + tol;
+  };
+  const char* key = t.has("above_row") ? "x_cm" : "to_cm";
+  if (!inside(n.from_cm) || !inside(n.to_cm))
+    t.fail(key, show(n.from_cm) + " to " + show(n.to_cm),
+           "inside the body [" + show(e.x0) + ", " + show(e.x1) + "] x [" + show(e.y0) + ", " + show(e.y1) +
+               "] cm (a notch no longer than the body)");
+  if (n.from_cm == n.to_cm) t.fail(key, show(n.to_cm), "a notch of non-zero length");
+  t.finish();
+  return n;
+}
+
+GripSpec read_grip(TableReader& t) {
+  GripSpec g;
+  g.edge = t.required_choice("edge", kEdgeNames);
+  g.velocity_cm_s = t.required_pair("velocity_cm_s", closed(-1e7, 1e7));
+  t.finish();
+  return g;
+}
+
+// The particles a support or the load acts on: an edge, optionally only those with x in x_cm
+// (top and bottom edges).
+template <class Patch>
+void read_patch(TableReader& t, Patch& p) {
+  p.line = t.line();
+  p.edge = t.required_choice("edge", kEdgeNames);
+  p.x_cm = t.optional_pair("x_cm", closed(-kBig, kBig));
+  if (p.x_cm && (*p.x_cm)[1] < (*p.x_cm)[0]) t.fail("x_cm", show(*p.x_cm), "[min, max] with min <= max");
+  if (p.x_cm && p.edge != Edge::Top && p.edge != Edge::Bottom)
+    t.fail("x_cm", show(*p.x_cm), "only with edge \"top\" or \"bottom\"");
+}
+
+SupportSpec read_support(TableReader& t) {
+  SupportSpec s;
+  read_patch(t, s);
+  t.finish();
+  return s;
+}
+
+LoadSpec read_load(TableReader t) {
+  LoadSpec l;
+  read_patch(t, l);
+  l.velocity_cm_s = t.required_pair("velocity_cm_s", closed(-1e7, 1e7));
+  if (l.velocity_cm_s[0] == 0.0 && l.velocity_cm_s[1] == 0.0)
+    t.fail("velocity_cm_s", show(l.velocity_cm_s), "a non-zero velocity (displacement control)");
+  l.hold_x = t.boolean("hold_x", l.hold_x);
+  t.finish();
+  return l;
+}
+
+ContactSpec read_contact(TableReader t) {
+  ContactSpec c;
+  c.enabled = t.boolean("enabled", c.enabled);
+  c.stiffness_dyn_per_cm = t.number("stiffness_dyn_per_cm", c.stiffness_dyn_per_cm, closed(0, 1e30));
+  c.skin = t.number("skin", c.skin, {0.0, 1.0, true, false});
+  t.finish();
+  return c;
+}
+
+InterfaceSpec read_interface(TableReader t) {
+  InterfaceSpec i;
+  i.stiffness_dyn_per_cm = t.number("stiffness_dyn_per_cm", i.stiffness_dyn_per_cm, closed(0, 1e30));
+  i.failure_strain = t.number("failure_strain", i.failure_strain, closed(0, 10));
+  t.finish();
+  return i;
+}
+
+TimeSpec read_time(TableReader t) {
+  TimeSpec s;
+  s.step_fraction = t.number("step_fraction", s.step_fraction, open_closed(0, 1));
+  s.max_compression = t.number("max_compression", s.max_compression, {0.0, 0.5, false, true});
+  s.adaptive = t.boolean("adaptive", s.adaptive);
+  s.max_energy_error = t.number("max_energy_error", s.max_energy_error, open_closed(0, kBig));
+  s.end_ms = t.required_number("end_ms", open_closed(0, kBig));
+  t.finish();
+  return s;
+}
+
+DampingSpec read_damping(TableReader t) {
+  DampingSpec d;
+  d.coefficient_per_s = t.number("coefficient_per_s", d.coefficient_per_s, closed(0, 1e12));
+  t.finish();
+  return d;
+}
+
+InitialSpec read_initial(TableReader t) {
+  InitialSpec i;
+  i.velocity_profile = t.boolean("velocity_profile", i.velocity_profile);
+  t.finish();
+  return i;
+}
+
+StopSpec read_stop(TableReader t) {
+  StopSpec s;
+  s.tip_reaches_x_cm = t.optional_number("tip_reaches_x_cm", closed(-kBig, kBig));
+  s.tip_reaches_y_cm = t.optional_number("tip_reaches_y_cm", closed(-kBig, kBig));
+  s.delay_ms = t.number("delay_ms", s.delay_ms, closed(0, kBig));
+  t.finish();
+  return s;
+}
+
+CrackSpec read_crack(TableReader t) {
+  CrackSpec c;
+  c.direction = t.optional_pair("direction", closed(-1, 1));
+  if (c.direction && std::hypot((*c.direction)[0], (*c.direction)[1]) < 1e-6)
+    t.fail("direction", show(*c.direction), "a non-zero direction");
+  c.mouth_cm = t.optional_pair("mouth_cm", closed(-kBig, kBig));
+  c.join = t.choice("join", c.join, kCrackJoinNames);
+  c.speed_window_ms = t.number("speed_window_ms", c.speed_window_ms, open_closed(0, kBig));
+  t.finish();
+  return c;
+}
+
+OutputSpec read_output(TableReader t, double end_ms) {
+  OutputSpec o;
+  o.sample_interval_ms = t.number("sample_interval_ms", o.sample_interval_ms, open_closed(0, kBig));
+  if (o.sample_interval_ms > end_ms)
+    t.fail("sample_interval_ms", show(o.sample_interval_ms), "at most time.end_ms = " + show(end_ms));
+  // Frames are drawn at samples, so they cannot come more often than samples do.
+  o.frames_every_ms = t.optional_number("frames_every_ms", closed(o.sample_interval_ms, end_ms));
+  // Snapshots too are taken at samples; 0 turns them off.
+  o.snapshots_every_ms = t.number("snapshots_every_ms", std::min(o.snapshots_every_ms, end_ms), closed(0, end_ms));
+  if (o.snapshots_every_ms > 0 && o.snapshots_every_ms < o.sample_interval_ms)
+    t.fail("snapshots_every_ms", show(o.snapshots_every_ms),
+           "0 (none) or at least output.sample_interval_ms = " + show(o.sample_interval_ms));
+  o.checkpoint_every_ms = t.number("checkpoint_every_ms", o.checkpoint_every_ms, closed(0, kBig));
+  if (const auto size = t.optional_pair("frame_size", closed(150, 8192))) {
+    if ((*size)[0] != std::floor((*size)[0]) || (*size)[1] != std::floor((*size)[1]) || (*size)[0] < 200)
+      t.fail("frame_size", show(*size), "[width, height] in whole pixels, width in [200, 8192], height in [150, 8192]");
+    o.frame_size_px = std::array<int, 2>{static_cast<int>((*size)[0]), static_cast<int>((*size)[1])};
+  }
+  t.finish();
+  return o;
+}
+
+RenderSpec read_render(TableReader t) {
+  RenderSpec r;
+  r.layout = t.choice("layout", r.layout, kFrameLayoutNames);
+  r.view = t.choice("view", r.view, kFrameViewNames);
+  r.window_x_cm = t.optional_pair("window_x_cm", closed(-kBig, kBig));
+  r.window_y_cm = t.optional_pair("window_y_cm", closed(-kBig, kBig));
+  if (r.view == FrameView::Window) {
+    for (const char* key : {"window_x_cm", "window_y_cm"}) {
+      const auto& w = std::string(key) == "window_x_cm" ? r.window_x_cm : r.window_y_cm;
+      if (!w) t.fail(key, "(missing)", "[min, max] in cm, needed by view = \"window\"");
+      if (!((*w)[1] > (*w)[0])) t.fail(key, show(*w), "[min, max] with min < max");
+    }
+  } else if (r.window_x_cm || r.window_y_cm) {
+    t.fail(r.window_x_cm ? "window_x_cm" : "window_y_cm",
+           std::string("(with view = \"") + option_name(kFrameViewNames, r.view) + "\")", "only with view = \"window\"");
+  }
+  if (r.layout == FrameLayout::BandAndCloseup && r.view == FrameView::Fit)
+    t.fail("view", "\"fit\"", "\"auto\", \"window\" or \"follow_tip\" (the close-up of band_and_closeup)");
+  r.closeup_width_cm = t.number("closeup_width_cm", r.closeup_width_cm, closed(0, kBig));
+  r.margin_cm = t.optional_number("margin_cm", closed(0, kBig));
+  r.bonds = t.boolean("bonds", r.bonds);
+  r.material_outlines = t.choice("material_outlines", r.material_outlines, kMaterialOutlinesNames);
+  r.closeup_frames = t.boolean("closeup_frames", r.closeup_frames);
+  t.finish();
+  return r;
 }
 
 }  // namespace
@@ -75,9 +314,7 @@ Scene parse_scene(const std::string& text, const std::string& path) {
     top.fail("name", "\"" + s.name + "\"", "a non-empty name without spaces or slashes (it names the run directory)");
   s.description = top.string("description", "");
 
-  TableReader lattice = top.table("lattice");
-  s.spacing_cm = lattice.required_number("spacing_cm", open_closed(0, 100));
-  lattice.finish();
+  s.lattice = read_lattice(top.table("lattice"));
 
   for (TableReader& t : top.tables("material")) s.materials.push_back(read_material(t));
   if (s.materials.empty()) top.fail("material", "(missing)", "at least one [[material]]");
@@ -88,189 +325,25 @@ Scene parse_scene(const std::string& text, const std::string& path) {
   std::vector<std::string> names;
   for (const auto& m : s.materials) names.push_back(m.name);
 
-  const double row_pitch = s.spacing_cm * std::sqrt(3.0) / 2.0;
-  for (TableReader& t : top.tables("region")) {
-    RegionSpec r;
-    r.hole = t.boolean("hole", false);
-    if (!r.hole) r.material = t.required_string("material", names);
-    r.x_cm = t.required_pair("x_cm", closed(-kBig, kBig));
-    if (t.has("rows")) {
-      const auto rows = t.required_pair("rows", closed(0, 1e7));
-      if (rows[0] != std::floor(rows[0]) || rows[1] != std::floor(rows[1]))
-        t.fail("rows", show(rows), "two whole row numbers");
-      r.y_cm = {rows[0] * row_pitch, rows[1] * row_pitch};
-      if (t.has("y_cm")) t.fail("y_cm", "(with rows)", "exactly one of y_cm and rows");
-    } else {
-      r.y_cm = t.required_pair("y_cm", closed(-kBig, kBig));
-    }
-    if (r.x_cm[1] < r.x_cm[0]) t.fail("x_cm", show(r.x_cm), "[min, max] with min <= max");
-    if (r.y_cm[1] < r.y_cm[0]) t.fail(t.has("rows") ? "rows" : "y_cm", show(r.y_cm), "[min, max] with min <= max");
-    t.finish();
-    s.regions.push_back(r);
-  }
+  const double row_pitch = s.lattice.spacing_cm * std::sqrt(3.0) / 2.0;
+  for (TableReader& t : top.tables("region")) s.regions.push_back(read_region(t, names, row_pitch));
   if (std::none_of(s.regions.begin(), s.regions.end(), [](const RegionSpec& r) { return !r.hole; }))
     top.fail("region", "(missing)", "at least one [[region]] that is not a hole");
 
-  double x0 = kBig, x1 = -kBig, y0 = kBig, y1 = -kBig;
-  for (const auto& r : s.regions) {
-    if (r.hole) continue;
-    x0 = std::min(x0, r.x_cm[0]);
-    x1 = std::max(x1, r.x_cm[1]);
-    y0 = std::min(y0, r.y_cm[0]);
-    y1 = std::max(y1, r.y_cm[1]);
-  }
-  const double tol = 1e-9 + 1e-6 * s.spacing_cm;
-  auto inside = [&](const std::array<double, 2>& p) {
-    return p[0] >= x0 - tol && p[0] <= x1 + s.spacing_cm + tol && p[1] >= y0 - tol && p[1] <= y1 + tol;
-  };
-
-  for (TableReader& t : top.tables("notch")) {
-    NotchSpec n;
-    if (t.has("above_row")) {
-      const double row = t.required_number("above_row", closed(0, 1e7));
-      if (row != std::floor(row)) t.fail("above_row", show(row), "a whole row number");
-      const auto x = t.required_pair("x_cm", closed(-kBig, kBig));
-      const double y = (row + 0.5) * row_pitch + y0;
-      n.from_cm = {x[0], y};
-      n.to_cm = {x[1], y};
-    } else {
-      n.from_cm = t.required_pair("from_cm", closed(-kBig, kBig));
-      n.to_cm = t.required_pair("to_cm", closed(-kBig, kBig));
-    }
-    const char* key = t.has("above_row") ? "x_cm" : "to_cm";
-    if (!inside(n.from_cm) || !inside(n.to_cm))
-      t.fail(key, show(n.from_cm) + " to " + show(n.to_cm),
-             "inside the body [" + show(x0) + ", " + show(x1) + "] x [" + show(y0) + ", " + show(y1) +
-                 "] cm (a notch no longer than the body)");
-    if (n.from_cm == n.to_cm) t.fail(key, show(n.to_cm), "a notch of non-zero length");
-    t.finish();
-    s.notches.push_back(n);
-  }
-
-  for (TableReader& t : top.tables("grip")) {
-    GripSpec g;
-    g.edge = t.required_string("edge", {"top", "bottom", "left", "right"});
-    g.velocity_cm_s = t.required_pair("velocity_cm_s", closed(-1e7, 1e7));
-    t.finish();
-    s.grips.push_back(g);
-  }
-
-  // Roller supports and the point load (SPEC 4): the particles of an edge, optionally only those
-  // with x in x_cm (top and bottom edges).
-  auto read_patch = [&](TableReader& t, PatchMotionSpec& m) {
-    m.line = t.line();
-    m.edge = t.required_string("edge", {"top", "bottom", "left", "right"});
-    m.x_cm = t.optional_pair("x_cm", closed(-kBig, kBig));
-    if (m.x_cm && (*m.x_cm)[1] < (*m.x_cm)[0]) t.fail("x_cm", show(*m.x_cm), "[min, max] with min <= max");
-    if (m.x_cm && m.edge != "top" && m.edge != "bottom")
-      t.fail("x_cm", show(*m.x_cm), "only with edge \"top\" or \"bottom\"");
-  };
-  for (TableReader& t : top.tables("support")) {
-    PatchMotionSpec m;
-    m.role = "support";
-    read_patch(t, m);
-    t.finish();
-    s.patch_motions.push_back(m);
-  }
-  if (top.has("load")) {
-    TableReader t = top.table("load");
-    PatchMotionSpec m;
-    m.role = "load";
-    read_patch(t, m);
-    m.velocity_cm_s = t.required_pair("velocity_cm_s", closed(-1e7, 1e7));
-    if (m.velocity_cm_s[0] == 0.0 && m.velocity_cm_s[1] == 0.0)
-      t.fail("velocity_cm_s", show(m.velocity_cm_s), "a non-zero velocity (displacement control)");
-    m.hold_x = t.boolean("hold_x", true);
-    m.hold_y = true;
-    t.finish();
-    s.patch_motions.push_back(m);
-  }
-
-  TableReader contact = top.table("contact");
-  s.contact = contact.boolean("enabled", false);
-  s.contact_stiffness = contact.number("stiffness_dyn_per_cm", 0.0, closed(0, 1e30));
-  s.contact_skin = contact.number("skin", s.contact_skin, {0.0, 1.0, true, false});
-  contact.finish();
-
-  TableReader iface = top.table("interface");
-  s.interface_override = {iface.number("stiffness_dyn_per_cm", 0.0, closed(0, 1e30)),
-                          iface.number("failure_strain", 0.0, closed(0, 10))};
-  iface.finish();
-
-  TableReader time = top.table("time");
-  s.step_fraction = time.number("step_fraction", s.step_fraction, open_closed(0, 1));
-  s.max_compression = time.number("max_compression", s.max_compression, {0.0, 0.5, false, true});
-  s.adaptive_step = time.boolean("adaptive", s.adaptive_step);
-  s.max_energy_error = time.number("max_energy_error", s.max_energy_error, open_closed(0, kBig));
-  s.end_ms = time.required_number("end_ms", open_closed(0, kBig));
-  time.finish();
-
-  TableReader damping = top.table("damping");
-  s.damping_per_s = damping.number("coefficient_per_s", 0.0, closed(0, 1e12));
-  damping.finish();
-
-  TableReader initial = top.table("initial");
-  s.initial_velocity_profile = initial.boolean("velocity_profile", false);
-  initial.finish();
-
-  TableReader stop = top.table("stop");
-  s.stop_tip_x_cm = stop.optional_number("tip_reaches_x_cm", closed(-kBig, kBig));
-  s.stop_tip_y_cm = stop.optional_number("tip_reaches_y_cm", closed(-kBig, kBig));
-  s.stop_delay_ms = stop.number("delay_ms", s.stop_delay_ms, closed(0, kBig));
-  stop.finish();
-
-  TableReader crack = top.table("crack");
-  s.crack_direction = crack.optional_pair("direction", closed(-1, 1));
-  if (s.crack_direction && std::hypot((*s.crack_direction)[0], (*s.crack_direction)[1]) < 1e-6)
-    crack.fail("direction", show(*s.crack_direction), "a non-zero direction");
-  s.crack_mouth_cm = crack.optional_pair("mouth_cm", closed(-kBig, kBig));
-  s.crack_bridge_neighbours = crack.string("join", "shared_particle", {"shared_particle", "neighbours"}) == "neighbours";
-  s.speed_window_ms = crack.number("speed_window_ms", s.speed_window_ms, open_closed(0, kBig));
-  crack.finish();
-
-  TableReader output = top.table("output");
-  s.sample_interval_ms = output.number("sample_interval_ms", s.sample_interval_ms, open_closed(0, kBig));
-  if (s.sample_interval_ms > s.end_ms)
-    output.fail("sample_interval_ms", show(s.sample_interval_ms), "at most time.end_ms = " + show(s.end_ms));
-  // Frames are drawn at samples, so they cannot come more often than samples do.
-  s.frames.every_ms = output.optional_number("frames_every_ms", closed(s.sample_interval_ms, s.end_ms));
-  // Snapshots too are taken at samples; 0 turns them off.
-  s.snapshots_every_ms = output.number("snapshots_every_ms", std::min(s.snapshots_every_ms, s.end_ms), closed(0, s.end_ms));
-  if (s.snapshots_every_ms > 0 && s.snapshots_every_ms < s.sample_interval_ms)
-    output.fail("snapshots_every_ms", show(s.snapshots_every_ms),
-                "0 (none) or at least output.sample_interval_ms = " + show(s.sample_interval_ms));
-  s.checkpoint_every_ms = output.number("checkpoint_every_ms", s.checkpoint_every_ms, closed(0, kBig));
-  if (const auto size = output.optional_pair("frame_size", closed(150, 8192))) {
-    if ((*size)[0] != std::floor((*size)[0]) || (*size)[1] != std::floor((*size)[1]) || (*size)[0] < 200)
-      output.fail("frame_size", show(*size), "[width, height] in whole pixels, width in [200, 8192], height in [150, 8192]");
-    s.frames.size_px = std::array<int, 2>{static_cast<int>((*size)[0]), static_cast<int>((*size)[1])};
-  }
-  output.finish();
-
-  TableReader render = top.table("render");
-  s.frames.layout = render.string("layout", "auto", {"auto", "single", "band_and_closeup"});
-  s.frames.view = render.string("view", "auto", {"auto", "fit", "window", "follow_tip"});
-  s.frames.window_x_cm = render.optional_pair("window_x_cm", closed(-kBig, kBig));
-  s.frames.window_y_cm = render.optional_pair("window_y_cm", closed(-kBig, kBig));
-  if (s.frames.view == "window") {
-    for (const char* key : {"window_x_cm", "window_y_cm"}) {
-      const auto& w = std::string(key) == "window_x_cm" ? s.frames.window_x_cm : s.frames.window_y_cm;
-      if (!w) render.fail(key, "(missing)", "[min, max] in cm, needed by view = \"window\"");
-      if (!((*w)[1] > (*w)[0])) render.fail(key, show(*w), "[min, max] with min < max");
-    }
-  } else if (s.frames.window_x_cm || s.frames.window_y_cm) {
-    render.fail(s.frames.window_x_cm ? "window_x_cm" : "window_y_cm", "(with view = \"" + s.frames.view + "\")",
-                "only with view = \"window\"");
-  }
-  if (s.frames.layout == "band_and_closeup" && s.frames.view == "fit")
-    render.fail("view", "\"fit\"", "\"auto\", \"window\" or \"follow_tip\" (the close-up of band_and_closeup)");
-  s.frames.closeup_width_cm = render.number("closeup_width_cm", 0.0, closed(0, kBig));
-  s.frames.margin_cm = render.optional_number("margin_cm", closed(0, kBig));
-  s.frames.bonds = render.boolean("bonds", false);
-  s.frames.material_outlines = render.string("material_outlines", "auto", {"auto", "on", "off"});
-  s.frames.closeup_frames = render.boolean("closeup_frames", false);
-  render.finish();
-
+  const Extent extent = extent_of(s.regions);
+  for (TableReader& t : top.tables("notch")) s.notches.push_back(read_notch(t, extent, s.lattice.spacing_cm, row_pitch));
+  for (TableReader& t : top.tables("grip")) s.grips.push_back(read_grip(t));
+  for (TableReader& t : top.tables("support")) s.supports.push_back(read_support(t));
+  if (top.has("load")) s.load = read_load(top.table("load"));
+  s.contact = read_contact(top.table("contact"));
+  s.interface = read_interface(top.table("interface"));
+  s.time = read_time(top.table("time"));
+  s.damping = read_damping(top.table("damping"));
+  s.initial = read_initial(top.table("initial"));
+  s.stop = read_stop(top.table("stop"));
+  s.crack = read_crack(top.table("crack"));
+  s.output = read_output(top.table("output"), s.time.end_ms);
+  s.render = read_render(top.table("render"));
   top.finish();
   return s;
 }

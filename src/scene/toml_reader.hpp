@@ -8,6 +8,8 @@
 
 #include <toml++/toml.h>
 
+#include "scene/scene.hpp"
+
 namespace hlpm {
 
 // An interval of allowed values, with the text an error shows, e.g. "(0, 1]".
@@ -40,6 +42,15 @@ class TableReader {
   std::string string(std::string_view key, std::string fallback, const std::vector<std::string>& allowed = {});
   std::string required_string(std::string_view key, const std::vector<std::string>& allowed = {});
   bool boolean(std::string_view key, bool fallback);
+  // An option: one of the names' strings, returned as its value.
+  template <class E, std::size_t N>
+  E choice(std::string_view key, E fallback, const OptionName<E> (&names)[N]) {
+    return value_of(string(key, option_name(names, fallback), names_of(names)), names);
+  }
+  template <class E, std::size_t N>
+  E required_choice(std::string_view key, const OptionName<E> (&names)[N]) {
+    return value_of(required_string(key, names_of(names)), names);
+  }
   bool has(std::string_view key) const { return table_.contains(key); }
   // A sub-table; absent gives an empty one.
   TableReader table(std::string_view key);
@@ -53,6 +64,19 @@ class TableReader {
   std::string key_path(std::string_view key) const;
 
  private:
+  template <class E, std::size_t N>
+  static std::vector<std::string> names_of(const OptionName<E> (&names)[N]) {
+    std::vector<std::string> out;
+    for (const auto& n : names) out.emplace_back(n.name);
+    return out;
+  }
+  // The string was checked against the names.
+  template <class E, std::size_t N>
+  static E value_of(const std::string& text, const OptionName<E> (&names)[N]) {
+    for (const auto& n : names)
+      if (text == n.name) return n.value;
+    return names[0].value;
+  }
   const toml::node* find(std::string_view key);
   double as_number(std::string_view key, const toml::node& node, const Range& range) const;
 

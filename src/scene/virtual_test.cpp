@@ -32,26 +32,25 @@ Patch build_patch(const Scene& base, const MaterialSpec& spec, const VirtualTest
   Scene s;
   s.name = "virtual_test";
   s.source_path = base.source_path;
-  s.spacing_cm = base.spacing_cm;
+  s.lattice = base.lattice;
   s.materials = {spec};
-  const double a = base.spacing_cm;
+  const double a = base.lattice.spacing_cm;
   RegionSpec r;
   r.material = spec.name;
   r.x_cm = {0.0, a * (o.columns - 1)};
   r.y_cm = {0.0, a * std::sqrt(3.0) / 2.0 * (o.rows - 1)};
   s.regions = {r};
-  for (const char* edge : {"left", "right"}) {
-    PatchMotionSpec m;
-    m.role = "support";
-    m.edge = edge;
-    m.hold_x = true;
-    m.hold_y = false;
-    m.velocity_cm_s = {std::string(edge) == "left" ? -edge_speed : edge_speed, 0.0};
-    s.patch_motions.push_back(m);
+  // The left and right edges pulled apart along x, y free.
+  for (const Edge edge : {Edge::Left, Edge::Right}) {
+    GripSpec g;
+    g.edge = edge;
+    g.hold_y = false;
+    g.velocity_cm_s = {edge == Edge::Left ? -edge_speed : edge_speed, 0.0};
+    s.grips.push_back(g);
   }
-  s.damping_per_s = damping;
-  s.max_compression = 0.1;
-  s.end_ms = 1e3;
+  s.damping.coefficient_per_s = damping;
+  s.time.max_compression = 0.1;
+  s.time.end_ms = 1e3;
 
   Patch p;
   p.assembly = assemble(s);
@@ -134,25 +133,28 @@ VirtualTestResult virtual_tension_test(const Scene& scene, const std::string& ma
     throw SceneError(scene.source_path, 1, "material", "\"" + material + "\"", "one of the scene's materials: " + names);
   }
   MaterialSpec spec = *it;
-  if (calibration) spec.calibration = *calibration;
+  if (calibration)
+    for (const auto& c : kCalibrationNames)
+      if (*calibration == c.name) spec.calibration = c.value;
   MaterialSpec paper = spec;
-  paper.calibration = "paper";
+  paper.calibration = Calibration::Paper;
 
-  const double a = scene.spacing_cm;
+  const double a = scene.lattice.spacing_cm;
   const Material nominal = material_from_spec(paper, a);
   const Material used = material_from_spec(spec, a);
   VirtualTestResult out;
   out.material = spec.name;
-  out.calibration = spec.calibration;
+  out.calibration = option_name(kCalibrationNames, spec.calibration);
   out.columns = o.columns;
   out.rows = o.rows;
   out.nu_nominal = spec.poisson_ratio;
-  if (spec.law == "lennard_jones") {
-    out.E_nominal = nominal.law.get<LennardJonesLaw>().youngs_modulus();
-    out.strength_nominal = nominal.law.get<LennardJonesLaw>().tensile_strength();
+  if (const auto* lj = nominal.law.get_if<LennardJonesLaw>()) {
+    out.E_nominal = lj->youngs_modulus();
+    out.strength_nominal = lj->tensile_strength();
   } else {
-    out.E_nominal = *spec.youngs_modulus_GPa * units::dyn_per_cm2_per_GPa;
-    out.strength_nominal = spec.tensile_strength_MPa * units::dyn_per_cm2_per_MPa;
+    const auto& lb = std::get<LinearBrittleSpec>(spec.law);
+    out.E_nominal = lb.youngs_modulus_GPa * units::dyn_per_cm2_per_GPa;
+    out.strength_nominal = lb.tensile_strength_MPa * units::dyn_per_cm2_per_MPa;
   }
   const LatticeElasticity theory = lattice_elasticity(used.law.stiffness_at_rest(), used.angular_stiffness, a);
   out.E_lattice_theory = theory.youngs_modulus;

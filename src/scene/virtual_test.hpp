@@ -7,7 +7,7 @@
 namespace hlpm {
 
 // What the lattice of one material really does in uniaxial tension along x (the East bonds),
-// beside the nominal values it was calibrated from (SPEC 3.3). Stresses in dyn/cm^2.
+// beside the nominal values it was calibrated from (docs/model.md 3.3). Stresses in dyn/cm^2.
 struct VirtualTestResult {
   std::string material;
   std::string calibration;

@@ -17,9 +17,9 @@
 #include "core/materials.hpp"
 #include "core/units.hpp"
 #include "io/csv_writer.hpp"
-#include "io/load_recorder.hpp"
 #include "io/run_directory.hpp"
 #include "io/run_recorder.hpp"
+#include "run/run_service.hpp"
 #include "scene/assemble.hpp"
 
 namespace hlpm::study {
@@ -48,17 +48,18 @@ Scene refine_scene(const Scene& scene, int n, std::vector<std::string>* notes) {
   if (n < 1) throw std::invalid_argument("refinement must be a whole number >= 1");
   Scene r = scene;
   const double nd = static_cast<double>(n);
-  r.spacing_cm = scene.spacing_cm / nd;
+  r.lattice.spacing_cm = scene.lattice.spacing_cm / nd;
   for (MaterialSpec& m : r.materials) {
-    if (m.G) {
-      const double E = lennard_jones_from_G(m.p, m.q, scene.spacing_cm, *m.G).youngs_modulus();
-      m.youngs_modulus_GPa = E / units::dyn_per_cm2_per_GPa;
-      m.G.reset();
+    auto* lj = std::get_if<LennardJonesSpec>(&m.law);
+    if (lj && lj->G) {
+      const double E = lennard_jones_from_G(lj->p, lj->q, scene.lattice.spacing_cm, *lj->G).youngs_modulus();
+      lj->youngs_modulus_GPa = E / units::dyn_per_cm2_per_GPa;
+      lj->G.reset();
     }
   }
   // Stiffnesses in dyn/cm are S0-like (E r0): the same E on a finer lattice has 1/n of them.
-  r.interface_override[0] = scene.interface_override[0] / nd;
-  r.contact_stiffness = scene.contact_stiffness / nd;
+  r.interface.stiffness_dyn_per_cm = scene.interface.stiffness_dyn_per_cm / nd;
+  r.contact.stiffness_dyn_per_cm = scene.contact.stiffness_dyn_per_cm / nd;
   if (n == 1) return r;
 
   double y0 = 1e300, y1 = -1e300;
@@ -67,7 +68,7 @@ Scene refine_scene(const Scene& scene, int n, std::vector<std::string>* notes) {
     y0 = std::min(y0, g.y_cm[0]);
     y1 = std::max(y1, g.y_cm[1]);
   }
-  const double pitch = r.spacing_cm * std::sqrt(3.0) / 2.0;
+  const double pitch = r.lattice.spacing_cm * std::sqrt(3.0) / 2.0;
   const double centre = 0.5 * (y0 + y1);
   for (std::size_t i = 0; i < r.notches.size(); ++i) {
     NotchSpec& notch = r.notches[i];
@@ -115,15 +116,18 @@ std::vector<Case> plan(const Scene& scene, const StudyOptions& options, std::vec
     if (n < 1 || n > 64) throw std::invalid_argument("--refine: " + std::to_string(n) + ": whole numbers in [1, 64]");
 
   Scene base = scene;
-  if (options.end_ms) base.end_ms = *options.end_ms;
-  if (base.sample_interval_ms > base.end_ms)
-    throw std::invalid_argument("--end-ms: " + fmt(base.end_ms) + ": at least the scene's output.sample_interval_ms = " +
-                                fmt(base.sample_interval_ms));
+  if (options.end_ms) base.time.end_ms = *options.end_ms;
+  if (base.output.sample_interval_ms > base.time.end_ms)
+    throw std::invalid_argument("--end-ms: " + fmt(base.time.end_ms) +
+                                ": at least the scene's output.sample_interval_ms = " +
+                                fmt(base.output.sample_interval_ms));
   // Every run covers the same window: a [stop] would end each at its own time.
-  base.stop_tip_x_cm.reset();
-  base.stop_tip_y_cm.reset();
-  base.frames = FramesSpec{};
-  if (options.bridge_neighbours) base.crack_bridge_neighbours = *options.bridge_neighbours;
+  base.stop.tip_reaches_x_cm.reset();
+  base.stop.tip_reaches_y_cm.reset();
+  base.output.frames_every_ms.reset();
+  base.output.frame_size_px.reset();
+  base.render = RenderSpec{};
+  if (options.crack_join) base.crack.join = *options.crack_join;
 
   std::vector<Case> cases;
   for (std::size_t i = 0; i < fractions.size(); ++i) {
@@ -131,20 +135,20 @@ std::vector<Case> plan(const Scene& scene, const StudyOptions& options, std::vec
     c.axis = "dt";
     c.step_fraction = fractions[i];
     c.refinement = 1;
-    c.spacing_cm = base.spacing_cm;
+    c.spacing_cm = base.lattice.spacing_cm;
     c.reference = i + 1 == fractions.size();
     c.scene = refine_scene(base, 1, nullptr);
-    c.scene.step_fraction = c.step_fraction;
+    c.scene.time.step_fraction = c.step_fraction;
     c.id = "dt" + fraction_text(c.step_fraction) + "_r0x1";
     cases.push_back(std::move(c));
   }
   for (std::size_t i = 0; i < refinements.size(); ++i) {
     Case c;
     c.axis = "r0";
-    c.step_fraction = base.step_fraction;
+    c.step_fraction = base.time.step_fraction;
     c.refinement = refinements[i];
     c.scene = refine_scene(base, c.refinement, notes);
-    c.spacing_cm = c.scene.spacing_cm;
+    c.spacing_cm = c.scene.lattice.spacing_cm;
     c.reference = i + 1 == refinements.size();
     c.id = "dt" + fraction_text(c.step_fraction) + "_r0x" + std::to_string(c.refinement);
     // The dt axis may already hold this run (a fraction equal to the scene's at n = 1).
@@ -155,20 +159,6 @@ std::vector<Case> plan(const Scene& scene, const StudyOptions& options, std::vec
 }
 
 namespace {
-
-class Fanout final : public RunObserver {
- public:
-  explicit Fanout(std::vector<RunObserver*> to) : to_(std::move(to)) {}
-  void on_sample(const Sample& s, const Simulation& sim) override {
-    for (RunObserver* o : to_) o->on_sample(s, sim);
-  }
-  void on_breaks(const std::vector<BreakEvent>& b, const Simulation& sim) override {
-    for (RunObserver* o : to_) o->on_breaks(b, sim);
-  }
-
- private:
-  std::vector<RunObserver*> to_;
-};
 
 class TipCollector final : public RunObserver {
  public:
@@ -188,31 +178,30 @@ class TipCollector final : public RunObserver {
 
 CaseResult run_case(const Case& c, const fs::path& run_dir, RunObserver* extra, const std::atomic<bool>* stop) {
   Assembly a = assemble(c.scene);
-  Simulation& sim = *a.simulation;
   CaseResult r;
-  r.particles = sim.body().particle_count;
-  r.bonds = sim.body().bond_count;
-  r.dt_s = sim.time_step();
-  r.stable_dt_s = a.stable_time_step;
   r.has_load = a.load.has_value();
 
-  RunRecorder recorder(run_dir);
   TipCollector tips;
-  std::unique_ptr<LoadRecorder> load;
-  std::vector<RunObserver*> to{&recorder, &tips};
-  if (a.load) {
-    load = std::make_unique<LoadRecorder>(run_dir, sim, *a.load, a.material_names, a.material_brittle);
-    to.push_back(load.get());
-  }
-  if (extra) to.push_back(extra);
-  Fanout fan(to);
-  const auto t0 = std::chrono::steady_clock::now();
-  const RunSummary s = run(sim, *a.tracker, a.control, fan, stop);
-  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  recorder.close();
-  if (load) load->close();
-
-  r.status = !s.failure.empty() ? "failed" : (stop && stop->load()) ? "interrupted" : "completed";
+  RunRequest request;
+  request.dir = run_dir;
+  request.observers.push_back(&tips);
+  if (extra) request.observers.push_back(extra);
+  request.stop_requested = stop;
+  // A study's runs are compared by their spacing, and run on however many threads the study has.
+  request.amend_summary = [&](nlohmann::ordered_json& json) {
+    json.erase("threads");
+    json["spacing_cm"] = c.spacing_cm;
+  };
+  const RunOutcome run = run_scene(c.scene, a, request);
+  if (run.output_failed) throw std::runtime_error(run.facts.failure);
+  if (!run.summary_error.empty()) throw std::runtime_error(run.summary_error);
+  const RunSummary& s = run.summary;
+  r.particles = run.facts.particles;
+  r.bonds = run.facts.bonds;
+  r.dt_s = run.facts.dt;
+  r.stable_dt_s = run.facts.stable_dt;
+  r.wall_s = run.loop_seconds;
+  r.status = run.facts.status;
   r.failure = s.failure;
   r.steps = s.steps;
   r.final_dt_s = s.final_dt;
@@ -220,32 +209,12 @@ CaseResult run_case(const Case& c, const fs::path& run_dir, RunObserver* extra, 
   r.end_time_ms = s.end_time / units::s_per_ms;
   if (s.crack_initiation_time) r.initiation_ms = *s.crack_initiation_time / units::s_per_ms;
   if (s.mean_crack_speed) r.mean_speed_m_per_s = *s.mean_crack_speed / units::cm_per_m;
-  const Sample* last = recorder.has_sample() ? &recorder.last() : nullptr;
-  r.broken_bonds = last ? last->crack.broken_bonds : 0;
-  r.peak_force_N = (load ? load->peak_load() : s.peak_grip_force) / units::dyn_per_N;
-  r.balance_error = last ? last->energy.balance_error() : 0.0;
+  r.broken_bonds = run.last ? run.last->crack.broken_bonds : 0;
+  r.peak_force_N = run.peak_load.value_or(s.peak_grip_force) / units::dyn_per_N;
+  r.balance_error = run.last ? run.last->energy.balance_error() : 0.0;
   r.max_balance_error = s.max_abs_balance_error;
   r.tips = std::move(tips.tips);
   r.pre_fracture_balance_error = tips.pre_fracture_balance;
-
-  RunFacts facts;
-  facts.scene_name = c.scene.name;
-  facts.status = r.status;
-  facts.failure = r.failure;
-  facts.particles = r.particles;
-  facts.bonds = r.bonds;
-  facts.dt = r.dt_s;
-  facts.stable_dt = r.stable_dt_s;
-  facts.step_fraction = c.step_fraction;
-  facts.threads = 0;
-  facts.effects = a.effect_names;
-  facts.wall_time_s = r.wall_s;
-  facts.peak_rss_mb = peak_rss_mb();
-  nlohmann::ordered_json json = summary_json(s, facts, last);
-  json.erase("threads");
-  json["spacing_cm"] = c.spacing_cm;
-  if (load) load->add_to_summary(json);
-  write_file_atomically(run_dir / "summary.json", json.dump(2) + "\n");
   return r;
 }
 
@@ -317,7 +286,7 @@ Analysis analyse(const Scene& scene, const StudyOptions& options, const std::vec
     std::size_t ref = 0;
     for (std::size_t i = 0; i < n; ++i)
       if (cases[i].reference && cases[i].axis == "dt") ref = i;
-    const double end = cases.front().scene.end_ms;
+    const double end = cases.front().scene.time.end_ms;
     const double start = results[ref].initiation_ms.value_or(0.0);
     for (int k = 1; k <= 4; ++k) tip_times.push_back(std::floor((start + k * (end - start) / 4.0) * 1e3) / 1e3);
   }
@@ -339,7 +308,7 @@ Analysis analyse(const Scene& scene, const StudyOptions& options, const std::vec
     std::vector<Value> vals(n);
     for (std::size_t i = 0; i < n; ++i) {
       const CaseResult& r = results[i];
-      const double scale = cases[i].spacing_cm / scene.spacing_cm;
+      const double scale = cases[i].spacing_cm / scene.lattice.spacing_cm;
       if (m.key == "initiation_time") {
         if (r.initiation_ms) vals[i] = std::vector<double>{*r.initiation_ms};
       } else if (m.tip_time_ms) {
@@ -617,8 +586,8 @@ std::string write_study(const fs::path& dir, const Scene& scene, const StudyOpti
     }
     gp << "set logscale xy\nset offsets graph 0.05, graph 0.05, graph 0.1, graph 0.1\nplot ";
     std::vector<std::string> parts;
-    const std::string dt_title = "time step fractions at r0 = " + fmt(scene.spacing_cm) + " cm";
-    const std::string r0_title = "lattice refined at step fraction " + fmt(scene.step_fraction);
+    const std::string dt_title = "time step fractions at r0 = " + fmt(scene.lattice.spacing_cm) + " cm";
+    const std::string r0_title = "lattice refined at step fraction " + fmt(scene.time.step_fraction);
     if (any_dt) {
       parts.push_back(quoted("plots/" + mt.key + "_dt.dat") + " using 1:2 with points pt 7 ps 1.6 lc rgb '#1f77b4' title " +
                       quoted(dt_title));
@@ -644,8 +613,8 @@ std::string write_study(const fs::path& dir, const Scene& scene, const StudyOpti
   // study.md
   std::ostringstream md;
   md << "# Accuracy and cost: " << scene.name << "\n\n";
-  md << "Scene `" << scene.source_path << "`, r0 = " << fmt(scene.spacing_cm) << " cm, step fraction "
-     << fmt(scene.step_fraction) << ", simulated window 0 to " << fmt(cases.front().scene.end_ms) << " ms for every run"
+  md << "Scene `" << scene.source_path << "`, r0 = " << fmt(scene.lattice.spacing_cm) << " cm, step fraction "
+     << fmt(scene.time.step_fraction) << ", simulated window 0 to " << fmt(cases.front().scene.time.end_ms) << " ms for every run"
      << " (the scene's [stop] is not used, so every run covers the same window).\n\n";
   md << "- **dt axis**: step fractions";
   for (const Case& c : cases)

@@ -14,7 +14,7 @@ namespace {
 
 constexpr double r0 = 0.05;
 
-// The beam's linear material at 3 GPa, failure strain 0.02, rho 1.2 (SPEC 6.2).
+// The beam's linear material at 3 GPa, failure strain 0.02, rho 1.2 (docs/model.md 6.2).
 Material beam_material() {
   Material m = test::linear_material(3e10, 0.02, 1.2, r0);
   m.name = "beam";

@@ -17,7 +17,7 @@ const AxialBonds* find_group(const Simulation& sim, const std::string& name) {
 
 }  // namespace
 
-TEST_CASE("beam: interface bonds: two half-bonds in series, the smaller failure strain (SPEC 3.4)", "[beam][interface]") {
+TEST_CASE("beam: interface bonds: two half-bonds in series, the smaller failure strain (docs/model.md 3.4)", "[beam][interface]") {
   const Scene scene = parse_scene(beam_test::small_beam(true, false), "small.toml");
   const Assembly a = assemble(scene);
   const Material& beam = a.simulation->body().materials[0];

@@ -1,4 +1,4 @@
-// Bond breaking (SPEC 3.1) and fracture density (Eq. 22), at edges and around a notch.
+// Bond breaking (docs/model.md 3.1) and fracture density (Eq. 22), at edges and around a notch.
 #include <catch2/catch.hpp>
 #include <cmath>
 

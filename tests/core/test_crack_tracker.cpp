@@ -1,4 +1,4 @@
-// The crack tracker (SPEC 5) on synthetic cracks: bonds broken by hand along known paths.
+// The crack tracker (docs/model.md 5) on synthetic cracks: bonds broken by hand along known paths.
 #include <catch2/catch.hpp>
 #include <cmath>
 

@@ -1,4 +1,4 @@
-// Energy balance on the paper's plate up to crack initiation (SPEC 5).
+// Energy balance on the paper's plate up to crack initiation (docs/model.md 5).
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -18,7 +18,7 @@ struct Collect final : RunObserver {
 TEST_CASE("brittle plate: the grips' work equals kinetic plus bond energy within 1% until initiation",
           "[energy][plate]") {
   Scene scene = load_scene(source_dir() + "/experiments/notched_plate_brittle.toml");
-  scene.end_ms = 1.7;  // the main crack starts at about 1.6 ms
+  scene.time.end_ms = 1.7;  // the main crack starts at about 1.6 ms
   Assembly a = assemble(scene);
   Collect c;
   const RunSummary summary = run(*a.simulation, *a.tracker, a.control, c);

@@ -1,4 +1,4 @@
-// The leapfrog of SPEC 2 on one harmonic bond, against the exact solution.
+// The leapfrog of docs/model.md 2 on one harmonic bond, against the exact solution.
 #include <catch2/catch.hpp>
 #include <cmath>
 

@@ -1,4 +1,4 @@
-// Calibration of the LJ law against the paper's Table 2 (SPEC 3.1), and the law's own consistency.
+// Calibration of the LJ law against the paper's Table 2 (docs/model.md 3.1), and the law's own consistency.
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -11,7 +11,7 @@ namespace {
 struct Row {
   double p, q, G, H, E_GPa, necking, sigma_paper_MPa;
 };
-// The paper's Table 2, r0 = 0.2 cm, as restated in SPEC 3.1.
+// The paper's Table 2, r0 = 0.2 cm, as restated in docs/model.md 3.1.
 const Row kTable[] = {{3, 5, 2.473e7, 9.892e5, 15.457, 1.29, 86.205},
                       {5, 10, 1.781e6, 5.698e2, 69.557, 1.15, 263.570},
                       {7, 14, 1.102e5, 1.411, 150.706, 1.11, 441.534}};
@@ -48,7 +48,7 @@ TEST_CASE("necking length is where dF/dr vanishes, matching the table to its two
 }
 
 TEST_CASE("tensile strength: the consistent value and the paper's convention", "[materials]") {
-  const double consistent_MPa[] = {1437, 3479, 5381};  // SPEC 3.1: "about"
+  const double consistent_MPa[] = {1437, 3479, 5381};  // docs/model.md 3.1: "about"
   for (std::size_t i = 0; i < 3; ++i) {
     const Row& row = kTable[i];
     const auto lj = lennard_jones_from_modulus(row.p, row.q, 0.2, row.E_GPa * units::dyn_per_cm2_per_GPa);

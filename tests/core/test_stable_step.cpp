@@ -1,4 +1,4 @@
-// The lattice's stable step (SPEC 2): 2/sqrt(6k/m), not Eq. 21's single-spring 2/sqrt(k/m).
+// The lattice's stable step (docs/model.md 2): 2/sqrt(6k/m), not Eq. 21's single-spring 2/sqrt(k/m).
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>

@@ -255,7 +255,7 @@ TEST_CASE("hard: the beam crushed under its load far past failure, with contact"
                                    {"frames_every_ms = 1.5\n", ""},
                                    {"frame_size = [480, 270]\n", ""}});
   Scene scene = parse_scene(text, "hard_beam.toml");
-  REQUIRE(scene.contact);
+  REQUIRE(scene.contact.enabled);
   Assembly a = assemble(scene);
   const double r0 = a.simulation->body().lattice.spacing;
   // Contact keeps every pair apart: the closest pair at every tenth sample.

@@ -16,7 +16,7 @@ using namespace hlpm::render;
 
 namespace {
 
-// A small triangular lattice (SPEC 1) with a fracture density per particle that cycles
+// A small triangular lattice (docs/model.md 1) with a fracture density per particle that cycles
 // through [0, 1], and one absent grid point.
 struct TinyLattice {
   int nx = 7, ny = 5;

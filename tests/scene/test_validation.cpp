@@ -51,7 +51,7 @@ TEST_CASE("the predefined plates validate", "[scene]") {
   for (const char* name : {"ductile", "intermediate", "brittle"}) {
     const Scene s = load_scene(source_dir() + "/experiments/notched_plate_" + std::string(name) + ".toml");
     CHECK(s.name == "notched_plate_" + std::string(name));
-    CHECK(s.spacing_cm == 0.2);
+    CHECK(s.lattice.spacing_cm == 0.2);
     REQUIRE(s.notches.size() == 1);
     CHECK(s.grips.size() == 2);
   }

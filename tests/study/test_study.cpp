@@ -135,8 +135,8 @@ TEST_CASE("study: refining keeps E, (p, q) and the geometry in cm", "[study]") {
   const hlpm::Scene s = hlpm::load_scene(kScene);
   std::vector<std::string> notes;
   const hlpm::Scene r = hlpm::study::refine_scene(s, 2, &notes);
-  CHECK(r.spacing_cm == Approx(0.1));
-  CHECK(*r.materials[0].youngs_modulus_GPa == *s.materials[0].youngs_modulus_GPa);
+  CHECK(r.lattice.spacing_cm == Approx(0.1));
+  CHECK(*r.materials[0].youngs_modulus_GPa() == *s.materials[0].youngs_modulus_GPa());
   CHECK(r.regions[0].y_cm == s.regions[0].y_cm);
   // The notch between rows 5 and 6 lies on row 11 of the finer lattice: moved half a pitch.
   REQUIRE(notes.size() == 1);
@@ -146,10 +146,11 @@ TEST_CASE("study: refining keeps E, (p, q) and the geometry in cm", "[study]") {
 
   // A material given by G is given by the E it has at the scene's r0.
   hlpm::Scene g = s;
-  g.materials[0].youngs_modulus_GPa.reset();
-  g.materials[0].G = 1.102e5;
+  auto& lj = std::get<hlpm::LennardJonesSpec>(g.materials[0].law);
+  lj.youngs_modulus_GPa.reset();
+  lj.G = 1.102e5;
   const hlpm::Scene gr = hlpm::study::refine_scene(g, 4, nullptr);
-  REQUIRE(gr.materials[0].youngs_modulus_GPa);
+  REQUIRE(gr.materials[0].youngs_modulus_GPa());
   const double E = hlpm::lennard_jones_from_G(7, 14, 0.2, 1.102e5).youngs_modulus();
-  CHECK(hlpm::material_from_spec(gr.materials[0], gr.spacing_cm).law.get<hlpm::LennardJonesLaw>().youngs_modulus() == Approx(E));
+  CHECK(hlpm::material_from_spec(gr.materials[0], gr.lattice.spacing_cm).law.get<hlpm::LennardJonesLaw>().youngs_modulus() == Approx(E));
 }

@@ -1,0 +1,179 @@
+#include "run/run_service.hpp"
+
+#include <chrono>
+#include <memory>
+
+#include "io/load_recorder.hpp"
+#include "io/run_directory.hpp"
+#include "io/snapshot_writer.hpp"
+
+namespace hlpm {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// DIR/checkpoint.h5, replaced whole at each checkpoint; the state at a failure goes to
+// DIR/checkpoint_failed.h5 instead, for inspection, and leaves the last good one in place.
+class FileCheckpoints final : public CheckpointSink {
+ public:
+  FileCheckpoints(fs::path dir, CheckpointHeader header) : dir_(std::move(dir)), header_(std::move(header)) {}
+  void write(const Archive& a) override {
+    const auto start = Clock::now();
+    CheckpointHeader h = header_;
+    h.time = a.get_double("state/time");
+    h.step = a.get_int("state/step");
+    write_checkpoint(dir_ / (a.has("failed") ? "checkpoint_failed.h5" : "checkpoint.h5"), a, h);
+    ++cost_.count;
+    cost_.seconds += seconds_since(start);
+  }
+  const OutputCost& cost() const { return cost_; }
+
+ private:
+  fs::path dir_;
+  CheckpointHeader header_;
+  OutputCost cost_;
+};
+
+// Fans samples out to several observers, in order, and gathers their checkpoint state.
+class ObserverList final : public RunObserver {
+ public:
+  void add(RunObserver& o) { list_.push_back(&o); }
+  void on_sample(const Sample& s, const Simulation& sim) override {
+    for (RunObserver* o : list_) o->on_sample(s, sim);
+  }
+  void on_breaks(const std::vector<BreakEvent>& breaks, const Simulation& sim) override {
+    for (RunObserver* o : list_) o->on_breaks(breaks, sim);
+  }
+  void save(Archive& a) const override {
+    for (const RunObserver* o : list_) o->save(a);
+  }
+
+ private:
+  std::vector<RunObserver*> list_;
+};
+
+RunFacts facts_of(const Scene& scene, const Assembly& assembly, int threads) {
+  const Simulation& sim = *assembly.simulation;
+  RunFacts f;
+  f.scene_name = scene.name;
+  f.particles = sim.body().particle_count;
+  f.bonds = sim.body().bond_count;
+  f.dt = sim.time_step();
+  f.stable_dt = assembly.stable_time_step;
+  f.step_fraction = scene.time.step_fraction;
+  f.threads = threads;
+  f.effects = assembly.effect_names;
+  return f;
+}
+
+}  // namespace
+
+RunOutcome run_scene(const Scene& scene, Assembly& assembly, const RunRequest& request) {
+  Simulation& sim = *assembly.simulation;
+  const fs::path& dir = request.dir;
+  RunOutcome out;
+  out.facts = facts_of(scene, assembly, request.threads);
+  RunFacts& facts = out.facts;
+  FileCheckpoints checkpoints(dir, request.checkpoint_header);
+
+  std::unique_ptr<RunRecorder> recorder;
+  std::unique_ptr<LoadRecorder> load_recorder;
+  std::unique_ptr<SnapshotWriter> snapshots;
+  std::unique_ptr<render::FrameRecorder> frame_recorder;
+  const Archive* from = request.resume;
+  RunSummary& summary = out.summary;
+  const auto start = Clock::now();
+  try {
+    recorder = std::make_unique<RunRecorder>(dir, from);
+    ObserverList observers;
+    observers.add(*recorder);
+    for (RunObserver* o : request.observers) observers.add(*o);
+    // load_displacement.csv only for a scene with a displacement-controlled load (docs/model.md 4).
+    if (assembly.load) {
+      load_recorder = std::make_unique<LoadRecorder>(dir, sim, *assembly.load, assembly.material_names,
+                                                     assembly.material_brittle, from);
+      observers.add(*load_recorder);
+    }
+    if (request.snapshots_every_ms > 0) {
+      snapshots = std::make_unique<SnapshotWriter>(dir, sim, request.snapshots_every_ms * 1e-3, scene.name, from);
+      observers.add(*snapshots);
+    }
+    // The renderer module and its GL context exist only when frames are asked for.
+    if (request.frames) {
+      frame_recorder = std::make_unique<render::FrameRecorder>(*request.frames, sim, from);
+      observers.add(*frame_recorder);
+    }
+    RunExtras extras;
+    extras.stop_requested = request.stop_requested;
+    extras.checkpoints = request.checkpoints ? &checkpoints : nullptr;
+    extras.checkpoint_interval = request.checkpoint_every_ms * 1e-3;
+    extras.resume = from;
+    const auto loop_start = Clock::now();
+    summary = run(sim, *assembly.tracker, assembly.control, observers, extras);
+    out.loop_seconds = seconds_since(loop_start);
+    if (frame_recorder) frame_recorder->finish(sim);
+    if (!summary.failure.empty()) {
+      facts.status = "failed";
+      facts.failure = summary.failure;
+    } else if (request.stop_requested && request.stop_requested->load()) {
+      facts.status = "interrupted";
+    } else {
+      facts.status = "completed";
+    }
+    recorder->close();
+    if (load_recorder) load_recorder->close();
+    if (snapshots) snapshots->close();
+  } catch (const Archive::Mismatch& e) {
+    out.resume_mismatch = e.what();
+    return out;
+  } catch (const std::exception& e) {
+    // An output that cannot be written (a full disk, a file-size limit): the run stops there.
+    out.output_failed = true;
+    facts.status = "failed";
+    facts.failure = e.what();
+    summary.steps = sim.state().step;
+    summary.end_time = recorder && recorder->has_sample() ? recorder->last().time : 0.0;
+    summary.step_changes = sim.step_changes();
+    summary.final_dt = sim.time_step();
+    // Whatever can still be closed is closed (snapshots.xdmf for the snapshots written); an
+    // output that failed is not reported twice.
+    auto quietly = [](auto&& close) {
+      try {
+        close();
+      } catch (const std::exception&) {
+      }
+    };
+    if (recorder) quietly([&] { recorder->close(); });
+    if (load_recorder) quietly([&] { load_recorder->close(); });
+    if (snapshots) quietly([&] { snapshots->close(); });
+  }
+  facts.wall_time_s = seconds_since(start);
+  if (frame_recorder) {
+    out.frames = {frame_recorder->frames(), frame_recorder->seconds(), 0};
+    out.frames_dir = frame_recorder->directory();
+  }
+  out.checkpoints = checkpoints.cost();
+  if (snapshots) out.snapshots = {snapshots->snapshots(), snapshots->seconds(), snapshots->file_bytes()};
+  if (recorder && recorder->has_sample()) out.last = recorder->last();
+  if (load_recorder) out.peak_load = load_recorder->peak_load();
+  facts.peak_rss_mb = peak_rss_mb();
+  try {
+    const Sample* last = recorder && recorder->has_sample() ? &recorder->last() : nullptr;
+    nlohmann::ordered_json json = summary_json(summary, facts, last);
+    if (request.amend_summary) request.amend_summary(json);
+    if (load_recorder) load_recorder->add_to_summary(json);
+    write_file_atomically(dir / "summary.json", json.dump(2) + "\n");
+  } catch (const std::exception& e) {
+    out.summary_error = e.what();
+  }
+  return out;
+}
+
+}  // namespace hlpm
