@@ -15,6 +15,7 @@ packages=(
   libhdf5-dev hdf5-tools             # snapshots and checkpoints; h5dump checks them
   libxdmf-dev libxml2-dev libboost-dev  # the tests read snapshots.xdmf with the XDMF reference library
   python3-h5py                       # the tests check snapshots.h5 and the XDMF with h5py, independently of hlpm
+  python3-paraview                   # pvpython: the tests open snapshots.xdmf with ParaView's own readers; users view runs in ParaView
   ffmpeg                             # optional --video assembly
   gnuplot-nox                        # figures of make reproduce, plots of hlpm study
   libbenchmark-dev                   # make bench: Google Benchmark for the micro benchmarks

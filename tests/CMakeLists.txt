@@ -49,6 +49,8 @@ hlpm_test(test_compare SOURCES compare/test_compare.cpp LIBS hlpm_render hlpm_sc
 hlpm_test(test_study SOURCES study/test_study.cpp LIBS hlpm_study)
 hlpm_test(test_hard SOURCES hard/test_hard_cases.cpp LIBS hlpm_scene)
 hlpm_test(test_snapshots SOURCES snapshots/test_checkpoint.cpp LIBS hlpm_scene hlpm_io)
+# ParaView (pvpython, from python3-paraview) reads snapshots.xdmf as a user's ParaView does.
+hlpm_test(test_paraview SOURCES snapshots/test_paraview.cpp LIBS hlpm_scene)
 # GCC 12 warns falsely on "literal" + std::string (GCC bug 105329); this file builds its
 # command lines so throughout.
 set_source_files_properties(snapshots/test_checkpoint.cpp PROPERTIES COMPILE_OPTIONS -Wno-restrict)
