@@ -10,6 +10,7 @@ add_library(hlpm_core STATIC
   core/damping.cpp
   core/prescribed_motion.cpp
   core/stable_step.cpp
+  core/crack_join.cpp
   core/crack_tracker.cpp
   core/simulation.cpp
   core/run_loop.cpp

@@ -160,7 +160,7 @@ int main(int argc, char** argv) {
       ->type_name("MS,MS,...")
       ->check(CLI::Range(0.0, 1e6));
   study_cmd->add_option("--crack-join", study.crack_join, "Override the scene's crack.join")
-      ->check(CLI::IsMember({"shared_particle", "neighbours"}));
+      ->check(CLI::IsMember({"loose_chain", "shared_particle", "neighbours"}));
 
   try {
     app.parse(argc, argv);

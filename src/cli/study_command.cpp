@@ -26,7 +26,7 @@ int study_command(const StudyOptions& options) {
   if (!options.refinements.empty()) so.refinements = options.refinements;
   so.end_ms = options.end_ms;
   so.tip_times_ms = options.tip_times_ms;
-  if (!options.crack_join.empty()) so.bridge_neighbours = options.crack_join == "neighbours";
+  if (!options.crack_join.empty()) so.crack_join = options.crack_join;
 
   std::vector<study::Case> cases;
   std::vector<std::string> notes;

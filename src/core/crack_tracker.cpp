@@ -8,12 +8,27 @@
 namespace hlpm {
 
 CrackTracker::CrackTracker(const Body& body, double mouth_x, double mouth_y, double direction_x, double direction_y,
-                           bool bridge_neighbours)
-    : lattice_(body.lattice), mouth_x_(mouth_x), mouth_y_(mouth_y), bridge_neighbours_(bridge_neighbours) {
+                           CrackJoin join)
+    : lattice_(body.lattice),
+      mouth_x_(mouth_x),
+      mouth_y_(mouth_y),
+      join_(join),
+      loose_chain_(direction_x, direction_y) {
   const double norm = std::hypot(direction_x, direction_y);
   dir_x_ = direction_x / norm;
   dir_y_ = direction_y / norm;
   particle_node_.assign(lattice_.size(), -1);
+  lost_.assign(lattice_.size(), 0);
+  bonded_.assign(lattice_.size(), 0);
+  for (int d = 0; d < kDirections; ++d)
+    for (int j = 0; j < lattice_.ny; ++j)
+      for (int i = 0; i < lattice_.nx; ++i) {
+        const std::size_t k = lattice_.index(i, j);
+        if (!body.bond[static_cast<std::size_t>(d)][k]) continue;
+        const auto [pi, pj] = lattice_.partner(static_cast<BondDirection>(d), i, j);
+        bonded_[k] = static_cast<std::uint8_t>(bonded_[k] | (1u << d));
+        bonded_[lattice_.index(pi, pj)] = static_cast<std::uint8_t>(bonded_[lattice_.index(pi, pj)] | (1u << (d + 3)));
+      }
   for (int j = 0; j < lattice_.ny; ++j)
     for (int i = 0; i < lattice_.nx; ++i)
       if (body.present(lattice_.index(i, j)))
@@ -65,11 +80,19 @@ void CrackTracker::attach(std::uint32_t slot, bool counts) {
   const std::size_t k = slot % n;
   const int j = static_cast<int>(k / static_cast<std::size_t>(lattice_.nx));
   const std::size_t kp = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(k) + lattice_.partner_offset(d, j));
+  lost_[k] = static_cast<std::uint8_t>(lost_[k] | (1u << static_cast<int>(d)));
+  lost_[kp] = static_cast<std::uint8_t>(lost_[kp] | (1u << (static_cast<int>(d) + 3)));
   for (std::size_t p : {k, kp}) {
     if (particle_node_[p] >= 0) unite(node, particle_node_[p]);
     else particle_node_[p] = node;
   }
-  if (bridge_neighbours_) {
+  // Only the bonds at the two particles whose losses grew can have become loose chains; the
+  // rule is monotone in the losses, so the clusters do not depend on the order of the breaks.
+  if (join_ == CrackJoin::LooseChain) {
+    join_loose_chains(k);
+    join_loose_chains(kp);
+  }
+  if (join_ == CrackJoin::Neighbours) {
     for (std::size_t p : {k, kp}) {
       const int i = static_cast<int>(p % static_cast<std::size_t>(lattice_.nx));
       const int row = static_cast<int>(p / static_cast<std::size_t>(lattice_.nx));
@@ -88,6 +111,19 @@ void CrackTracker::attach(std::uint32_t slot, bool counts) {
     if (main_node_ < 0) main_node_ = node;  // no notch: the first broken bond seeds the main crack
   } else if (main_node_ < 0) {
     main_node_ = node;
+  }
+}
+
+void CrackTracker::join_loose_chains(std::size_t p) {
+  const int i = static_cast<int>(p % static_cast<std::size_t>(lattice_.nx));
+  const int j = static_cast<int>(p / static_cast<std::size_t>(lattice_.nx));
+  for (int m = 0; m < kNeighbourDirections; ++m) {
+    const unsigned bit = 1u << m;
+    if (!(bonded_[p] & bit) || (lost_[p] & bit)) continue;  // no intact bond there
+    const auto [qi, qj] = lattice_neighbour(m, i, j);
+    const std::size_t q = lattice_.index(qi, qj);
+    if (lost_[q] == 0 || !loose_chain_.loose(lost_[p], lost_[q], m)) continue;
+    unite(particle_node_[p], particle_node_[q]);
   }
 }
 
@@ -165,6 +201,7 @@ void CrackTracker::save(Archive& a) const {
   a.put("tracker/parent", parent_);
   std::vector<std::int64_t> bonds(bonds_.begin(), bonds_.end());
   a.put("tracker/bonds", bonds);
+  a.put("tracker/lost_directions", lost_);
   a.put_int("tracker/main_node", main_node_);
   a.put_int("tracker/broken", static_cast<std::int64_t>(broken_));
 }
@@ -179,6 +216,7 @@ void CrackTracker::restore(const Archive& a) {
   std::vector<std::int64_t> bonds;
   a.get("tracker/bonds", bonds, true);
   bonds_.assign(bonds.begin(), bonds.end());
+  a.get("tracker/lost_directions", lost_);
   main_node_ = static_cast<std::int32_t>(a.get_int("tracker/main_node"));
   broken_ = static_cast<std::size_t>(a.get_int("tracker/broken"));
 }

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/body.hpp"
+#include "core/crack_join.hpp"
 #include "core/effect.hpp"
 
 namespace hlpm {
@@ -22,17 +23,18 @@ struct CrackReading {
   std::size_t broken_bonds = 0;  // every bond broken so far (notch bonds never count)
 };
 
-// Clusters broken bonds (two are joined when they share a particle; any two bonds of a
-// lattice triangle do) and follows the main crack: the cluster that holds the notch, or,
-// without a notch, the first bond that broke. With bridge_neighbours, two broken bonds are
-// also joined when a particle of one is a nearest neighbour of a particle of the other: a crack
-// that steps from one row gap to the next across a still-intact bond (a loose chain that
-// carries no load) then stays one crack.
+// Clusters broken bonds and follows the main crack: the cluster that holds the notch, or,
+// without a notch, the first bond that broke. Two broken bonds are joined when they share a
+// particle (any two bonds of a lattice triangle do); with CrackJoin::LooseChain also across an
+// intact bond that is a loose chain (see LooseChainRule): a crack that steps from one row gap
+// to the next past such a bond stays one crack, while a microcrack that the main crack has not
+// reached stays apart. CrackJoin::Neighbours joins across any intact bond between two damaged
+// particles.
 class CrackTracker {
  public:
-  // direction: unit vector the crack is expected to grow along; mouth: where it starts.
+  // direction: the direction the crack is expected to grow along; mouth: where it starts.
   CrackTracker(const Body& body, double mouth_x, double mouth_y, double direction_x, double direction_y,
-               bool bridge_neighbours = false);
+               CrackJoin join = CrackJoin::LooseChain);
 
   void add(const BreakEvent& e);
   CrackReading read() const;
@@ -52,6 +54,7 @@ class CrackTracker {
   void unite(int a, int b);
   Point midpoint(std::uint32_t slot) const;
   void attach(std::uint32_t slot, bool counts);
+  void join_loose_chains(std::size_t p);
 
   TriangularLattice lattice_;
   double mouth_x_, mouth_y_, dir_x_, dir_y_;
@@ -60,7 +63,12 @@ class CrackTracker {
   std::vector<Point> points_;                // per node
   mutable std::vector<std::int32_t> parent_; // union-find forest over nodes
   std::vector<std::size_t> bonds_;           // counted bonds per cluster, valid at its root
-  bool bridge_neighbours_ = false;
+  CrackJoin join_ = CrackJoin::LooseChain;
+  LooseChainRule loose_chain_;
+  // Per grid point, bit m for neighbour direction m (see lattice_neighbour): an original bond
+  // there (fixed), and a bond there broken or cut by a notch (grows).
+  std::vector<std::uint8_t> bonded_;
+  std::vector<std::uint8_t> lost_;
   std::int32_t main_node_ = -1;
   std::size_t broken_ = 0;
 };

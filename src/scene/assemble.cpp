@@ -261,7 +261,8 @@ Assembly assemble(const Scene& scene) {
   }
   if (scene.crack_mouth_cm) std::tie(mouth_x, mouth_y) = std::pair((*scene.crack_mouth_cm)[0], (*scene.crack_mouth_cm)[1]);
   if (scene.crack_direction) std::tie(dir_x, dir_y) = std::pair((*scene.crack_direction)[0], (*scene.crack_direction)[1]);
-  out.tracker = std::make_unique<CrackTracker>(body, mouth_x, mouth_y, dir_x, dir_y, scene.crack_bridge_neighbours);
+  out.tracker =
+      std::make_unique<CrackTracker>(body, mouth_x, mouth_y, dir_x, dir_y, crack_join_from_name(scene.crack_join).value());
 
   out.simulation = std::make_unique<Simulation>(std::move(body), std::move(effects), std::move(motions),
                                                 simulation_options);

@@ -102,9 +102,11 @@ struct Scene {
   // body's lower-left corner.
   std::optional<std::array<double, 2>> crack_direction;
   std::optional<std::array<double, 2>> crack_mouth_cm;
-  // SPEC 5 joins broken bonds that share a particle; "neighbours" also joins bonds one intact
-  // bond apart, so a crack stepping between row gaps stays one crack.
-  bool crack_bridge_neighbours = false;
+  // crack.join: when two broken bonds are one crack (docs/model.md 5): "loose_chain" (also
+  // across an intact bond the crack has turned into a loose chain, so a crack stepping between
+  // row gaps stays one crack), "shared_particle", or "neighbours" (across any intact bond
+  // between two damaged particles). See core/crack_join.hpp.
+  std::string crack_join = "loose_chain";
   double sample_interval_ms = 0.01;
   double speed_window_ms = 0.1;
 

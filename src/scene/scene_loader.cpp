@@ -224,7 +224,7 @@ Scene parse_scene(const std::string& text, const std::string& path) {
   if (s.crack_direction && std::hypot((*s.crack_direction)[0], (*s.crack_direction)[1]) < 1e-6)
     crack.fail("direction", show(*s.crack_direction), "a non-zero direction");
   s.crack_mouth_cm = crack.optional_pair("mouth_cm", closed(-kBig, kBig));
-  s.crack_bridge_neighbours = crack.string("join", "shared_particle", {"shared_particle", "neighbours"}) == "neighbours";
+  s.crack_join = crack.string("join", s.crack_join, {"loose_chain", "shared_particle", "neighbours"});
   s.speed_window_ms = crack.number("speed_window_ms", s.speed_window_ms, open_closed(0, kBig));
   crack.finish();
 

@@ -123,7 +123,7 @@ std::vector<Case> plan(const Scene& scene, const StudyOptions& options, std::vec
   base.stop_tip_x_cm.reset();
   base.stop_tip_y_cm.reset();
   base.frames = FramesSpec{};
-  if (options.bridge_neighbours) base.crack_bridge_neighbours = *options.bridge_neighbours;
+  if (options.crack_join) base.crack_join = *options.crack_join;
 
   std::vector<Case> cases;
   for (std::size_t i = 0; i < fractions.size(); ++i) {

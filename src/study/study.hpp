@@ -21,7 +21,7 @@ struct StudyOptions {
   std::vector<int> refinements{1, 2, 4};
   std::optional<double> end_ms;        // the simulated window; default the scene's time.end_ms
   std::vector<double> tip_times_ms;    // where tips are compared; empty: from the dt reference
-  std::optional<bool> bridge_neighbours;  // crack.join override; empty: the scene's
+  std::optional<std::string> crack_join;  // crack.join override; empty: the scene's
 };
 
 // The scene on a lattice n times finer with the same geometry in cm: spacing r0/n; regions,

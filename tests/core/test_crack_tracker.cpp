@@ -1,6 +1,8 @@
 // The crack tracker (SPEC 5) on synthetic cracks: bonds broken by hand along known paths.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <tuple>
+#include <vector>
 
 #include "core/crack_tracker.hpp"
 #include "support.hpp"
@@ -148,18 +150,144 @@ TEST_CASE("tracker without a notch seeds the main crack at the first broken bond
 
 TEST_CASE("tracker: a crack stepping between row gaps across an intact bond", "[tracker]") {
   const Body body = notched_strip();
-  // Gap above row 10 to x = 1.45 (its last bond ends at the row-11 particle at x = 1.5), then
-  // the gap above row 11 from x = 1.75 (its first bond starts at the row-11 particle at 1.7):
-  // the two share no particle; the intact bond 1.5-1.7 of row 11 lies between them.
-  for (bool bridge : {false, true}) {
-    CrackTracker t(body, 0.0, 10.5 * kPitch, 1.0, 0.0, bridge);
+  // Gap above row 10 to x = 1.45 (its last bond ends at the row-11 particle at x = 1.5, which
+  // lost its SW bond), then the gap above row 11 from x = 1.75 (its first bond starts at the
+  // row-11 particle at 1.7, which lost its NE bond): the two share no particle; the intact bond
+  // 1.5-1.7 of row 11 lies between them, with the crack below its one end and above the other.
+  for (CrackJoin join : {CrackJoin::SharedParticle, CrackJoin::Neighbours, CrackJoin::LooseChain}) {
+    const bool joined = join != CrackJoin::SharedParticle;
+    CrackTracker t(body, 0.0, 10.5 * kPitch, 1.0, 0.0, join);
     break_along(t, body, 10, 0.85, 1.45);
     break_along(t, body, 11, 1.75, 3.05);
     const CrackReading r = t.read();
-    INFO("bridge_neighbours = " << bridge);
+    INFO("crack.join = " << crack_join_name(join));
     CHECK(r.broken_bonds == 7 + 14);
-    CHECK(r.clusters == (bridge ? 1 : 2));
-    CHECK(r.tip_x == Approx(bridge ? 3.05 : 1.45));
-    CHECK(r.microcracks_ahead == (bridge ? 0 : 1));
+    CHECK(r.clusters == (joined ? 1 : 2));
+    CHECK(r.tip_x == Approx(joined ? 3.05 : 1.45));
+    CHECK(r.microcracks_ahead == (joined ? 0 : 1));
   }
+}
+
+namespace {
+
+// A fast crack as the brittle plate makes it: from the notch on the gap above row 10, up a
+// row gap, down again, and on, each step past one intact bond of row 11 along the crack
+// (1.5-1.7 and 3.1-3.3), which the opening turns but does not stretch: a loose chain.
+void break_stepping_crack(CrackTracker& t, const Body& body) {
+  break_along(t, body, 10, 0.85, 1.45);
+  break_along(t, body, 11, 1.75, 3.05);  // ends at the row-11 particle at 3.1, which lost its NW bond
+  break_along(t, body, 10, 3.35, 5.05);  // starts at the row-11 particle at 3.3, which lost its SE bond
+}
+
+}  // namespace
+
+TEST_CASE("tracker: the loose-chain rule follows a stepping crack, the old rule stops at the first step",
+          "[tracker]") {
+  const Body body = notched_strip();
+  CrackTracker loose(body, 0.0, 10.5 * kPitch, 1.0, 0.0, CrackJoin::LooseChain);
+  CrackTracker shared(body, 0.0, 10.5 * kPitch, 1.0, 0.0, CrackJoin::SharedParticle);
+  break_stepping_crack(loose, body);
+  break_stepping_crack(shared, body);
+  const CrackReading r = loose.read();
+  CHECK(r.broken_bonds == 7 + 14 + 18);
+  CHECK(r.clusters == 1);
+  CHECK(r.tip_x == Approx(5.05));
+  CHECK(r.tip_y == Approx(10.5 * kPitch));
+  CHECK(r.microcracks_ahead == 0);
+  CHECK(loose.main_crack_bonds() == 39);
+  // shared_particle (SPEC 5's first rule) keeps the notch's segment alone: the record stops at
+  // the first step, and the rest of the crack is counted as two microcracks ahead of it.
+  const CrackReading old = shared.read();
+  CHECK(old.tip_x == Approx(1.45));
+  CHECK(old.clusters == 3);
+  CHECK(old.microcracks_ahead == 2);
+  CHECK(shared.main_crack_bonds() == 7);
+}
+
+TEST_CASE("tracker: a microcrack ahead stays apart until the bonds between are loose", "[tracker]") {
+  const Body body = notched_strip();
+  for (CrackJoin join : {CrackJoin::LooseChain, CrackJoin::Neighbours}) {
+    INFO("crack.join = " << crack_join_name(join));
+    CrackTracker t(body, 0.0, 10.5 * kPitch, 1.0, 0.0, join);
+    break_stepping_crack(t, body);
+    // A microcrack on the tip's own gap, two bonds ahead (5.45 to 5.85; the tip's last bond
+    // ends at the row-11 particle at 5.1, the microcrack's first starts at the one at 5.5).
+    break_along(t, body, 10, 5.45, 5.85);
+    // One on the gap above row 12 beyond it, and one on the gap above row 6 far behind.
+    break_along(t, body, 12, 7.05, 7.45);
+    break_along(t, body, 6, 2.05, 2.45);
+    CrackReading r = t.read();
+    CHECK(r.tip_x == Approx(5.05));
+    CHECK(r.clusters == 4);
+    CHECK(r.microcracks_ahead == 2);
+    CHECK(t.main_crack_bonds() == 39);
+
+    // One bond on the same gap closer in (5.25: from the row-11 particle at 5.3): between it
+    // and the tip one intact diagonal, 5.1-5.2, still holds the gap closed and carries the
+    // load. The loose-chain rule keeps it a microcrack; "neighbours" joins it to the crack.
+    t.add({crossing_slot(body, 10, 5.25), 0.0, 0.0});
+    r = t.read();
+    const bool loose = join == CrackJoin::LooseChain;
+    CHECK(r.tip_x == Approx(loose ? 5.05 : 5.85));  // neighbours also reaches the next microcrack
+    CHECK(r.microcracks_ahead == (loose ? 3 : 1));
+
+    // The ligament breaks: now every rule joins the bonds on the gap up to 5.85.
+    t.add({crossing_slot(body, 10, 5.15), 0.0, 0.0});
+    t.add({crossing_slot(body, 10, 5.35), 0.0, 0.0});
+    r = t.read();
+    CHECK(r.tip_x == Approx(5.85));
+    CHECK(r.microcracks_ahead == 1);  // the one above row 12 still lies ahead, apart
+    CHECK(r.clusters == 3);
+  }
+}
+
+TEST_CASE("tracker: overlapping crack segments are joined across the strip between them", "[tracker]") {
+  const Body body = notched_strip();
+  // From the notch on the gap above row 10 to x = 2.05, and a crack on the gap above row 12
+  // from x = 1.65 on: over 1.65-2.05 the two rows between (11 and 12) hang from the upper
+  // face below and from the lower face above, so the opening presses the diagonal bonds
+  // between them together: they hold nothing, and the segments are one crack.
+  for (CrackJoin join : {CrackJoin::LooseChain, CrackJoin::SharedParticle}) {
+    INFO("crack.join = " << crack_join_name(join));
+    CrackTracker t(body, 0.0, 10.5 * kPitch, 1.0, 0.0, join);
+    break_along(t, body, 10, 0.85, 2.05);
+    break_along(t, body, 12, 1.65, 4.05);
+    const CrackReading r = t.read();
+    const bool loose = join == CrackJoin::LooseChain;
+    CHECK(r.clusters == (loose ? 1 : 2));
+    CHECK(r.tip_x == Approx(loose ? 4.05 : 2.05));
+    CHECK(r.tip_y == Approx((loose ? 12.5 : 10.5) * kPitch));
+  }
+  // Two parallel cracks two gaps apart that do not overlap in x stay apart: no bond of the
+  // strip between has the crack above its upper end and below its lower end.
+  CrackTracker t(body, 0.0, 10.5 * kPitch, 1.0, 0.0, CrackJoin::LooseChain);
+  break_along(t, body, 10, 0.85, 2.05);
+  break_along(t, body, 12, 2.45, 4.05);
+  CHECK(t.read().clusters == 2);
+  CHECK(t.read().tip_x == Approx(2.05));
+}
+
+TEST_CASE("tracker: the clusters do not depend on the order of the breaks", "[tracker]") {
+  const Body body = notched_strip();
+  std::vector<std::uint32_t> slots;
+  for (const auto& [row, x0, x1] : std::vector<std::tuple<int, double, double>>{
+           {10, 0.85, 1.45}, {11, 1.75, 3.05}, {10, 3.35, 5.05}, {10, 5.45, 5.85}, {12, 1.65, 2.45}, {6, 2.05, 2.45}})
+    for (double x = x0; x <= x1 + 1e-9; x += kR0 / 2) slots.push_back(crossing_slot(body, row, x));
+  CrackTracker forward(body, 0.0, 10.5 * kPitch, 1.0, 0.0);
+  CrackTracker backward(body, 0.0, 10.5 * kPitch, 1.0, 0.0);
+  for (std::uint32_t s : slots) forward.add({s, 0.0, 0.0});
+  for (auto it = slots.rbegin(); it != slots.rend(); ++it) backward.add({*it, 0.0, 0.0});
+  const CrackReading a = forward.read(), b = backward.read();
+  CHECK(a.tip_x == b.tip_x);
+  CHECK(a.tip_y == b.tip_y);
+  CHECK(a.clusters == b.clusters);
+  CHECK(a.microcracks_ahead == b.microcracks_ahead);
+  CHECK(forward.main_crack_bonds() == backward.main_crack_bonds());
+  CHECK(a.tip_x == Approx(5.05));
+}
+
+TEST_CASE("crack.join names", "[tracker]") {
+  for (CrackJoin join : {CrackJoin::SharedParticle, CrackJoin::Neighbours, CrackJoin::LooseChain})
+    CHECK(crack_join_from_name(crack_join_name(join)) == join);
+  CHECK_FALSE(crack_join_from_name("bridge").has_value());
 }

@@ -57,6 +57,16 @@ TEST_CASE("the predefined plates validate", "[scene]") {
   }
 }
 
+TEST_CASE("crack.join accepts its three rules, the loose chain by default", "[scene]") {
+  CHECK(parse_scene(kPlate, "plate.toml").crack_join == "loose_chain");
+  for (const char* rule : {"loose_chain", "shared_particle", "neighbours"}) {
+    const std::string text = kPlate + "\n[crack]\njoin = \"" + rule + "\"\n";
+    CHECK(parse_scene(text, "plate.toml").crack_join == rule);
+  }
+  const std::string bad = kPlate + "\n[crack]\njoin = \"bridges\"\n";
+  expect(bad, "crack.join", "\"bridges\"", "loose_chain", "join = \"bridges\"");
+}
+
 TEST_CASE("an unknown key names the nearest valid one", "[scene]") {
   const std::string t = with("step_fraction = 0.9", "step_fractoin = 0.9");
   expect(t, "time.step_fractoin", "0.9", "unknown key (did you mean \"step_fraction\"?)", "step_fractoin");
