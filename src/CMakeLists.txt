@@ -12,6 +12,7 @@ add_library(hlpm_core STATIC
   core/stable_step.cpp
   core/crack_join.cpp
   core/crack_tracker.cpp
+  core/wave_speeds.cpp
   core/simulation.cpp
   core/run_loop.cpp
 )

@@ -192,6 +192,8 @@ int run_command(const RunOptions& given) {
   facts.step_fraction = scene.step_fraction;
   facts.threads = threads;
   facts.effects = assembly.effect_names;
+  facts.crack_join = scene.crack_join;
+  facts.wave_speeds = body_wave_speeds(sim.body());
 
   if (!options.quiet) {
     std::cerr << "hlpm: " << scene.name << ": " << facts.particles << " particles, " << facts.bonds

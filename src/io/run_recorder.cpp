@@ -76,6 +76,14 @@ nlohmann::ordered_json summary_json(const RunSummary& r, const RunFacts& f, cons
   j["broken_bonds"] = last ? last->crack.broken_bonds : 0;
   j["final_tip_x_cm"] = last && last->crack.main_crack ? nlohmann::ordered_json(last->crack.tip_x) : nullptr;
   j["final_length_projected_cm"] = last ? last->crack.length_projected : 0.0;
+  if (!f.crack_join.empty()) j["crack_join"] = f.crack_join;
+  // The lattice's long-wave speeds, to read crack speeds against (null for several materials).
+  const auto speed = [&f](double LatticeWaveSpeeds::*c) {
+    return f.wave_speeds ? nlohmann::ordered_json((*f.wave_speeds).*c / units::cm_per_m) : nlohmann::ordered_json(nullptr);
+  };
+  j["longitudinal_wave_speed_m_per_s"] = speed(&LatticeWaveSpeeds::longitudinal);
+  j["shear_wave_speed_m_per_s"] = speed(&LatticeWaveSpeeds::shear);
+  j["rayleigh_speed_m_per_s"] = speed(&LatticeWaveSpeeds::rayleigh);
   j["peak_grip_force_N"] = r.peak_grip_force / units::dyn_per_N;
   j["energy_balance_error"] = last ? last->energy.balance_error() : 0.0;
   j["max_energy_balance_error"] = r.max_abs_balance_error;

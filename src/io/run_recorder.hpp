@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/run_loop.hpp"
+#include "core/wave_speeds.hpp"
 #include "io/csv_writer.hpp"
 
 namespace hlpm {
@@ -44,6 +45,8 @@ struct RunFacts {
   std::vector<std::string> effects;
   double wall_time_s = 0;
   double peak_rss_mb = 0;
+  std::string crack_join;  // the scene's crack.join: the rule the crack numbers were measured with
+  std::optional<LatticeWaveSpeeds> wave_speeds;  // of a body of one material (body_wave_speeds)
 };
 
 nlohmann::ordered_json summary_json(const RunSummary& summary, const RunFacts& facts, const Sample* last);

@@ -239,6 +239,8 @@ CaseResult run_case(const Case& c, const fs::path& run_dir, RunObserver* extra, 
   facts.step_fraction = c.step_fraction;
   facts.threads = 0;
   facts.effects = a.effect_names;
+  facts.crack_join = c.scene.crack_join;
+  facts.wave_speeds = body_wave_speeds(a.simulation->body());
   facts.wall_time_s = r.wall_s;
   facts.peak_rss_mb = peak_rss_mb();
   nlohmann::ordered_json json = summary_json(s, facts, last);
