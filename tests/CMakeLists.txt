@@ -32,10 +32,11 @@ hlpm_test(test_core SOURCES
   core/test_stable_step.cpp
   core/test_bonds.cpp
   core/test_crack_tracker.cpp
+  core/test_wave_speeds.cpp
   core/test_energy.cpp
   LIBS hlpm_scene)
 hlpm_test(test_scene SOURCES scene/test_validation.cpp LIBS hlpm_scene)
-hlpm_test(test_cli SOURCES cli/test_run.cpp cli/test_bad_input.cpp cli/test_faults.cpp LIBS hlpm_scene nlohmann_json::nlohmann_json)
+hlpm_test(test_cli SOURCES cli/test_run.cpp cli/test_bad_input.cpp cli/test_faults.cpp cli/test_crack_record.cpp LIBS hlpm_scene nlohmann_json::nlohmann_json)
 hlpm_test(test_render SOURCES render/test_render.cpp render/test_render_cli.cpp LIBS hlpm_render)
 hlpm_test(test_beam SOURCES
   beam/test_angular_springs.cpp
@@ -53,7 +54,7 @@ hlpm_test(test_snapshots SOURCES snapshots/test_checkpoint.cpp LIBS hlpm_scene h
 hlpm_test(test_paraview SOURCES snapshots/test_paraview.cpp LIBS hlpm_scene)
 # GCC 12 warns falsely on "literal" + std::string (GCC bug 105329); this file builds its
 # command lines so throughout.
-set_source_files_properties(snapshots/test_checkpoint.cpp PROPERTIES COMPILE_OPTIONS -Wno-restrict)
+set_source_files_properties(snapshots/test_checkpoint.cpp snapshots/test_paraview.cpp PROPERTIES COMPILE_OPTIONS -Wno-restrict)
 
 # The XDMF reference library (libxdmf-dev) reads snapshots.xdmf in the snapshot tests.
 find_path(XDMF_INCLUDE_DIR XdmfReader.hpp REQUIRED)

@@ -159,8 +159,10 @@ int main(int argc, char** argv) {
       ->delimiter(',')
       ->type_name("MS,MS,...")
       ->check(CLI::Range(0.0, 1e6));
+  std::vector<std::string> joins;
+  for (const auto& j : kCrackJoinNames) joins.emplace_back(j.name);
   study_cmd->add_option("--crack-join", study.crack_join, "Override the scene's crack.join")
-      ->check(CLI::IsMember({"shared_particle", "neighbours"}));
+      ->check(CLI::IsMember(joins));
 
   try {
     app.parse(argc, argv);

@@ -70,6 +70,8 @@ RunFacts facts_of(const Scene& scene, const Assembly& assembly, int threads) {
   f.step_fraction = scene.time.step_fraction;
   f.threads = threads;
   f.effects = assembly.effect_names;
+  f.crack_join = crack_join_name(scene.crack.join);
+  f.wave_speeds = body_wave_speeds(sim.body());
   return f;
 }
 

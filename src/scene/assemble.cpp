@@ -267,8 +267,7 @@ Assembly assemble(const Scene& scene) {
   if (scene.crack.mouth_cm) std::tie(mouth_x, mouth_y) = std::pair((*scene.crack.mouth_cm)[0], (*scene.crack.mouth_cm)[1]);
   if (scene.crack.direction)
     std::tie(dir_x, dir_y) = std::pair((*scene.crack.direction)[0], (*scene.crack.direction)[1]);
-  out.tracker = std::make_unique<CrackTracker>(body, mouth_x, mouth_y, dir_x, dir_y,
-                                               scene.crack.join == CrackJoin::Neighbours);
+  out.tracker = std::make_unique<CrackTracker>(body, mouth_x, mouth_y, dir_x, dir_y, scene.crack.join);
 
   out.simulation = std::make_unique<Simulation>(std::move(body), std::move(effects), std::move(motions),
                                                 simulation_options);

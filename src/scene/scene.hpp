@@ -8,30 +8,25 @@
 #include <variant>
 #include <vector>
 
+#include "core/crack_join.hpp"
+#include "core/option_names.hpp"
+
 namespace hlpm {
 
 enum class Edge { Top, Bottom, Left, Right };
 // docs/model.md 3.3: "paper" maps E, nu to S0 = E r0 and Eq. 17's S_phi; "lattice-exact" picks
 // the bond stiffness so the lattice's measured E and nu are the targets.
 enum class Calibration { Paper, LatticeExact };
-// docs/model.md 5: which broken bonds belong to one crack.
-enum class CrackJoin { SharedParticle, Neighbours };
 enum class FrameLayout { Auto, Single, BandAndCloseup };
 enum class FrameView { Auto, Fit, Window, FollowTip };
 enum class MaterialOutlines { Auto, On, Off };
 
-// The names a scene file uses for each option, in the order error messages list them.
-template <class E>
-struct OptionName {
-  const char* name;
-  E value;
-};
+// The names a scene file uses for each option (core/option_names.hpp), in the order error
+// messages list them; crack.join's are core/crack_join.hpp's.
 inline constexpr OptionName<Edge> kEdgeNames[] = {
     {"top", Edge::Top}, {"bottom", Edge::Bottom}, {"left", Edge::Left}, {"right", Edge::Right}};
 inline constexpr OptionName<Calibration> kCalibrationNames[] = {{"paper", Calibration::Paper},
                                                                 {"lattice-exact", Calibration::LatticeExact}};
-inline constexpr OptionName<CrackJoin> kCrackJoinNames[] = {{"shared_particle", CrackJoin::SharedParticle},
-                                                            {"neighbours", CrackJoin::Neighbours}};
 inline constexpr OptionName<FrameLayout> kFrameLayoutNames[] = {
     {"auto", FrameLayout::Auto}, {"single", FrameLayout::Single}, {"band_and_closeup", FrameLayout::BandAndCloseup}};
 inline constexpr OptionName<FrameView> kFrameViewNames[] = {
@@ -39,12 +34,6 @@ inline constexpr OptionName<FrameView> kFrameViewNames[] = {
 inline constexpr OptionName<MaterialOutlines> kMaterialOutlinesNames[] = {
     {"auto", MaterialOutlines::Auto}, {"on", MaterialOutlines::On}, {"off", MaterialOutlines::Off}};
 
-template <class E, std::size_t N>
-constexpr const char* option_name(const OptionName<E> (&names)[N], E value) {
-  for (const auto& n : names)
-    if (n.value == value) return n.name;
-  return "?";
-}
 inline const char* edge_name(Edge e) { return option_name(kEdgeNames, e); }
 
 struct LatticeSpec {
@@ -157,7 +146,7 @@ struct StopSpec {
 struct CrackSpec {
   std::optional<std::array<double, 2>> direction;
   std::optional<std::array<double, 2>> mouth_cm;
-  CrackJoin join = CrackJoin::SharedParticle;
+  CrackJoin join = CrackJoin::LooseChain;
   double speed_window_ms = 0.1;
 };
 
