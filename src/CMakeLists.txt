@@ -16,9 +16,11 @@ add_library(hlpm_core STATIC
   core/wave_speeds.cpp
   core/simulation.cpp
   core/run_loop.cpp
+  core/version.cpp
 )
 target_include_directories(hlpm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hlpm_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE hlpm_warnings hlpm_fp)
+set_source_files_properties(core/version.cpp PROPERTIES COMPILE_DEFINITIONS HLPM_VERSION="${PROJECT_VERSION}")
 # GCC 12 reports false "may be used uninitialized" inside its own avx512fintrin.h for Eigen's
 # AVX-512 paths; the tracker's small least-squares fit is the only user.
 set_source_files_properties(core/crack_tracker.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
@@ -50,7 +52,6 @@ add_library(hlpm_io STATIC
 )
 target_include_directories(hlpm_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hlpm_io PUBLIC hlpm_core nlohmann_json::nlohmann_json HDF5::HDF5 PRIVATE tomlplusplus::tomlplusplus hlpm_warnings)
-target_compile_definitions(hlpm_io PRIVATE HLPM_VERSION="${PROJECT_VERSION}")
 
 # The run service: an assembled scene into a run directory (recorders, frames, checkpoints,
 # summary.json), for every command that runs scenes.

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "core/version.hpp"
 #include "scene/scene_loader.hpp"
 
 namespace hlpm::cli {
@@ -61,40 +62,53 @@ std::array<int, 2> parse_frame_size(const std::string& text) {
 int main(int argc, char** argv) {
   CLI::App app{"hlpm: dynamic fracture with the hybrid lattice particle model"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("hlpm ") + hlpm_version());
+  app.footer("Exit codes: 0 done; 1 a simulation failed or an output could not be written (compare: out of\n"
+             "tolerance); 2 bad input; 130/143 stopped by SIGINT/SIGTERM. `hlpm COMMAND --help` for each command.\n"
+             "Documentation: README.md and docs/ in the source tree.");
 
   RunOptions run;
   CLI::App* run_cmd = app.add_subcommand("run", "Run a scene (a file, or a predefined experiment's name)");
   run_cmd->add_option("scene", run.scene, "Scene file or experiment name (with --resume: optional, checked)");
-  run_cmd->add_option("--out", run.out, "Run directory (default: out/<scene name>)");
-  run_cmd->add_option("--threads", run.threads, "Worker threads (outputs are identical for any count)")
+  run_cmd->add_option("--out", run.out, "Run directory (default: out/<scene name>; never replaced without --force)");
+  run_cmd->add_option("--threads", run.threads,
+                      "Worker threads (default: OpenMP's, OMP_NUM_THREADS or every core; lattices under 32,768 "
+                      "grid points run on one); outputs are identical for any count")
       ->check(CLI::Range(1, 1024));
   run_cmd->add_flag("--force", run.force, "Replace an existing run directory");
   run_cmd->add_flag("--quiet", run.quiet, "No progress output");
   run_cmd->add_option("--frames-every", run.frames_every_ms,
-                      "Write DIR/frames/frame_NNNNNN.png every MS of simulated time, and the last state")
+                      "Write DIR/frames/frame_NNNNNN.png every MS of simulated time, and the last state "
+                      "(default: the scene's output.frames_every_ms, else 0.05 once any frame option is given)")
       ->type_name("MS")
       ->check(CLI::Range(1e-9, 1e6));
   run_cmd
       ->add_option_function<std::string>(
           "--frame-size",
           [&run](const std::string& text) { run.frame_size = parse_frame_size(text); },
-          "Frame size in pixels (default 1920x1080)")
+          "Frame size in pixels (default: the scene's output.frame_size, else 1920x1080)")
       ->type_name("WxH");
   run_cmd->add_flag("--video", run.video,
                     "Also assemble DIR/animation.mp4 and DIR/animation.gif with ffmpeg (implies frames)");
   run_cmd->add_flag("--closeup-frames", run.closeup_frames,
                     "Also write DIR/frames/closeup_NNNNNN.png, the crack-tip close-up alone (implies frames)");
   run_cmd->add_option("--snapshots-every", run.snapshots_every_ms,
-                      "Write DIR/snapshots.h5 (H5MD) and snapshots.xdmf every MS of simulated time; 0: none")
+                      "Write DIR/snapshots.h5 (H5MD) and snapshots.xdmf every MS of simulated time; 0: none "
+                      "(default: the scene's output.snapshots_every_ms, 0.5)")
       ->type_name("MS")
       ->check(CLI::Range(0.0, 1e6));
   run_cmd->add_option("--checkpoint-every", run.checkpoint_every_ms,
-                      "Write DIR/checkpoint.h5 every MS of simulated time; 0: only when stopped by a signal")
+                      "Write DIR/checkpoint.h5 every MS of simulated time; 0: only when stopped by a signal "
+                      "(default: the scene's output.checkpoint_every_ms, 1.0)")
       ->type_name("MS")
       ->check(CLI::Range(0.0, 1e6));
   run_cmd->add_option("--resume", run.resume,
                       "Continue the run in DIR from DIR/checkpoint.h5 (refused if the scene changed)")
       ->type_name("DIR");
+  run_cmd->footer("Exit codes: 0 completed; 1 the simulation failed or an output could not be written (the outputs so\n"
+                  "far are kept, summary.json says why); 2 bad input (scene, options, run directory, a resume the\n"
+                  "checkpoint does not fit); 130/143 stopped by SIGINT/SIGTERM after a checkpoint: continue with\n"
+                  "`hlpm run --resume DIR`.");
 
   RenderOptions ren;
   CLI::App* ren_cmd = app.add_subcommand("render", "Render a frame of a finished run from its snapshots.h5");
@@ -109,6 +123,8 @@ int main(int argc, char** argv) {
           "Frame size in pixels (default: the run's, or 1920x1080)")
       ->type_name("WxH");
   ren_cmd->add_flag("--force", ren.force, "Replace an existing PNG");
+  ren_cmd->footer("Exit codes: 0 written; 2 the frame could not be made (no snapshots, an existing PNG without\n"
+                  "--force, a scene or renderer error).");
 
   CalibrateOptions cal;
   CLI::App* cal_cmd = app.add_subcommand("calibrate", "Print the calibrated material constants and stable steps");
@@ -117,10 +133,12 @@ int main(int argc, char** argv) {
   cal_cmd->add_option("--test", cal.test, "Virtual tension test of a material of SCENE: measured E, nu, strength")
       ->type_name("SCENE");
   cal_cmd->add_option("--material", cal.material, "The material to test (with --test)")->type_name("NAME");
-  cal_cmd->add_option("--calibration", cal.calibration, "Override the material's calibration (with --test)")
+  cal_cmd->add_option("--calibration", cal.calibration,
+                      "Override the material's calibration (with --test; default: the scene's material.calibration)")
       ->check(CLI::IsMember({"paper", "lattice-exact"}));
 
-  app.add_subcommand("list", "List the predefined experiments");
+  cal_cmd->footer("Exit codes: 0 done; 1 the virtual test's simulation failed; 2 bad input (scene, material).");
+  app.add_subcommand("list", "List the predefined experiments")->footer("Exit codes: 0 done; 2 no experiments directory.");
 
   CompareOptions cmp;
   CLI::App* cmp_cmd = app.add_subcommand("compare", "Compare a run directory with a reference run within tolerances");
@@ -129,13 +147,16 @@ int main(int argc, char** argv) {
   cmp_cmd->add_option("--tolerances", cmp.tolerances, "TOML file overriding the default tolerances")->type_name("FILE");
   cmp_cmd->add_option("--report", cmp.report, "Where report.md, report.json and diff images go (default RUN/compare)")
       ->type_name("DIR");
+  cmp_cmd->footer("Exit codes: 0 within tolerance; 1 out of tolerance (each failure on an `out of tolerance:` line);\n"
+                  "2 bad input (a missing or unreadable file, a bad tolerance file, mismatched runs).");
 
   StudyOptions study;
   CLI::App* study_cmd = app.add_subcommand(
       "study", "Accuracy against cost: the scene over time-step fractions and lattice spacings");
   study_cmd->add_option("scene", study.scene, "Scene file or experiment name")->required();
   study_cmd->add_option("--out", study.out, "Study directory (default: out/study/<scene name>)");
-  study_cmd->add_option("--threads", study.threads, "Worker threads of each run")->check(CLI::Range(1, 1024));
+  study_cmd->add_option("--threads", study.threads, "Worker threads of each run (default: OpenMP's)")
+      ->check(CLI::Range(1, 1024));
   study_cmd->add_flag("--force", study.force, "Replace an existing study directory");
   study_cmd->add_flag("--quiet", study.quiet, "No progress output");
   study_cmd->add_option("--dt-fractions", study.dt_fractions,
@@ -161,8 +182,10 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 1e6));
   std::vector<std::string> joins;
   for (const auto& j : kCrackJoinNames) joins.emplace_back(j.name);
-  study_cmd->add_option("--crack-join", study.crack_join, "Override the scene's crack.join")
+  study_cmd->add_option("--crack-join", study.crack_join, "Override the scene's crack.join (default: the scene's)")
       ->check(CLI::IsMember(joins));
+  study_cmd->footer("Exit codes: 0 every run completed; 1 a run failed or an output could not be written; 2 bad\n"
+                    "input; 130/143 stopped by SIGINT/SIGTERM (the runs so far are kept).");
 
   try {
     app.parse(argc, argv);

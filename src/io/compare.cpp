@@ -102,15 +102,22 @@ std::vector<std::string> split(const std::string& line) {
   return out;
 }
 
+// A line without its end: LF, or CRLF as spreadsheets and Python's csv module write (RFC 4180).
+bool read_line(std::istream& in, std::string& line) {
+  if (!std::getline(in, line)) return false;
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  return true;
+}
+
 Csv read_csv(const fs::path& p) {
   require_file(p);
   std::ifstream in(p);
   Csv csv;
   std::string line;
-  if (!std::getline(in, line)) throw CompareInputError(p.string() + ": empty");
+  if (!read_line(in, line)) throw CompareInputError(p.string() + ": empty");
   csv.header = split(line);
   int n = 1;
-  while (std::getline(in, line)) {
+  while (read_line(in, line)) {
     ++n;
     if (line.empty()) continue;
     const auto cells = split(line);
@@ -433,7 +440,8 @@ std::string markdown(const CompareResult& r, const fs::path& run, const fs::path
 }  // namespace
 
 bool metric_is_ignored(const std::string& key) {
-  return key == "wall_time_s" || key == "particle_steps_per_s" || key == "peak_rss_mb" || key == "threads";
+  return key == "wall_time_s" || key == "particle_steps_per_s" || key == "peak_rss_mb" || key == "threads" ||
+         key == "hlpm_version";
 }
 
 CompareTolerances load_tolerances(const fs::path& file) {

@@ -91,7 +91,8 @@ void CsvWriter::row(const std::vector<double>& values) {
   std::string line;
   for (std::size_t i = 0; i < values.size(); ++i) {
     if (i) line += ',';
-    line += format_number(values[i]);
+    // A value that does not exist (no crack tip yet) is an empty cell, as CSV readers expect.
+    if (!std::isnan(values[i])) line += format_number(values[i]);
   }
   line += '\n';
   write(line);

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/units.hpp"
+#include "core/version.hpp"
 
 namespace hlpm {
 
@@ -62,6 +63,7 @@ nlohmann::ordered_json ms_or_null(const std::optional<double>& t) {
 nlohmann::ordered_json summary_json(const RunSummary& r, const RunFacts& f, const Sample* last) {
   nlohmann::ordered_json j;
   j["scene"] = f.scene_name;
+  j["hlpm_version"] = hlpm_version();
   j["status"] = f.status;
   if (!f.failure.empty()) j["failure"] = f.failure;
   j["crack_initiation_time_ms"] = ms_or_null(r.crack_initiation_time);

@@ -8,6 +8,7 @@
 #include <sys/resource.h>
 #include <sys/statvfs.h>
 
+#include "core/version.hpp"
 #include "io/run_directory.hpp"
 
 namespace hlpm {
@@ -155,7 +156,7 @@ void SnapshotWriter::create(const fs::path& path, const Simulation& sim, const s
   f.attribute("/h5md/author", "name", std::string("hlpm"));
   f.group("/h5md/creator");
   f.attribute("/h5md/creator", "name", std::string("hlpm"));
-  f.attribute("/h5md/creator", "version", std::string(HLPM_VERSION));
+  f.attribute("/h5md/creator", "version", std::string(hlpm_version()));
   f.group(L::kParticles);
   f.group("/particles/body/box");
   f.attribute("/particles/body/box", "dimension", std::int64_t{2});

@@ -121,7 +121,7 @@ Assembly assemble(const Scene& scene) {
   if (bytes > kMaxBytes) {
     std::ostringstream s;
     s << "about " << static_cast<double>(bytes) / (1 << 30) << " GiB";
-    throw SceneError(scene.source_path, 1, "lattice.spacing_cm", s.str(),
+    throw SceneError(scene.source_path, scene.lattice.line, "lattice.spacing_cm", s.str(),
                      "a lattice that fits in 16 GiB (coarser spacing or a smaller body)");
   }
   Body body = build_body(def);

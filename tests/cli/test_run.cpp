@@ -1,7 +1,9 @@
 // The hlpm command end to end: run directories, outputs, determinism across thread counts.
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
+#include "core/version.hpp"
 #include "support.hpp"
 
 using namespace hlpm::test;
@@ -32,6 +34,7 @@ TEST_CASE("run writes the scene, summary and CSVs with their documented columns"
                           "wall_time_s", "particle_steps_per_s", "peak_rss_mb"})
     CHECK(s.contains(key));
   CHECK(s["status"] == "completed");
+  CHECK(s["hlpm_version"] == hlpm::hlpm_version());
   CHECK(s["particles"] == 61 * 21);
   // The crack starts and runs through the 12 cm strip within the 2.5 ms.
   REQUIRE(s["crack_initiation_time_ms"].is_number());
@@ -123,4 +126,23 @@ TEST_CASE("list, calibrate and predefined names", "[cli]") {
   CHECK(hlpm_cmd("calibrate " + kScene) == 0);
   CHECK(hlpm_cmd("calibrate no_such_scene") == 2);
   CHECK(hlpm_cmd("frobnicate") == 2);
+
+  // --version names the version summary.json and the snapshots carry.
+  const fs::path version = tmp.path / "version.txt";
+  REQUIRE(run_shell(hlpm_binary() + " --version > " + version.string()) == 0);
+  CHECK(read_file(version) == std::string("hlpm ") + hlpm::hlpm_version() + "\n");
+}
+
+TEST_CASE("crack_tip.csv leaves the tip cells empty before a main crack exists", "[cli]") {
+  // The beam has no notch: its main crack starts with its first broken bond.
+  TempDir tmp("empty-tip");
+  const fs::path dir = tmp.path / "beam";
+  REQUIRE(hlpm_cmd("run " + source_dir() + "/experiments/ci/ci_beam_bare.toml --out " + dir.string() +
+                   " --quiet --snapshots-every 0") == 0);
+  std::istringstream csv(read_file(dir / "crack_tip.csv"));
+  std::string header, first;
+  std::getline(csv, header);
+  std::getline(csv, first);
+  CHECK(first.rfind("0,,,", 0) == 0);
+  CHECK(read_file(dir / "crack_tip.csv").find("nan") == std::string::npos);
 }

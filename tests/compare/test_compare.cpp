@@ -131,3 +131,18 @@ TEST_CASE("bad input: exit 2 and a message", "[compare]") {
   CHECK(compare(run, reference("ci_beam_bare"), tmp.path) == 2);
   CHECK(read_file(tmp.path / "stderr").find("summary.json: missing") != std::string::npos);
 }
+
+TEST_CASE("CSVs with CRLF line endings compare as the same CSVs", "[compare]") {
+  // RFC 4180's line ending, which spreadsheets and Python's csv module write.
+  TempDir tmp("cmp-crlf");
+  const fs::path run = copy_reference(tmp, "ci_beam_bare");
+  for (const char* name : {"crack_tip.csv", "load_displacement.csv"}) {
+    std::string text = read_file(run / name), crlf;
+    for (char c : text) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+    REQUIRE(crlf.size() > text.size());
+    write_file(run / name, crlf);
+  }
+  CHECK(compare(run, reference("ci_beam_bare"), tmp.path) == 0);
+  INFO(read_file(tmp.path / "stdout") + read_file(tmp.path / "stderr"));
+  CHECK(read_file(tmp.path / "stderr").find("not a number") == std::string::npos);
+}

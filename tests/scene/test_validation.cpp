@@ -124,14 +124,16 @@ TEST_CASE("missing and malformed input", "[scene]") {
 }
 
 TEST_CASE("a lattice too large for memory is refused with its estimate", "[scene]") {
-  const Scene s = parse_scene(with("rows = [0, 20]", "rows = [0, 2000000]"), "big.toml");
+  const std::string text = with("rows = [0, 20]", "rows = [0, 2000000]");
+  const Scene s = parse_scene(text, "big.toml");
   try {
     assemble(s);
     FAIL("a 6.4e8-particle lattice was accepted");
   } catch (const SceneError& e) {
     const std::string msg = e.what();
     INFO(msg);
-    CHECK(msg.find("lattice.spacing_cm") != std::string::npos);
+    // Named at the spacing key's line, the value a user changes.
+    CHECK(msg.rfind("big.toml:" + std::to_string(line_of(text, "spacing_cm")) + ": lattice.spacing_cm: ", 0) == 0);
     CHECK(msg.find("GiB") != std::string::npos);
   }
 }
