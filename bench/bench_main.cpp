@@ -6,6 +6,7 @@
 #include <omp.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <cmath>
 #include <filesystem>
@@ -123,6 +124,53 @@ Result bond_kernel(const std::string& name, const Scene& scene, int threads, int
   return {name, sim.body().particle_count, threads, steps, wall};
 }
 
+
+// The bare streamed kernel of the same bonds: the plate's LJ (7,14) force of every bond, each
+// row's three directions at their fixed partner offsets, added to both ends' forces; no
+// intact mask, no break or compression test, no fixed summation order, no integrator. What
+// the machine gives for the arithmetic and the memory traffic of the bond forces alone: the
+// yardstick the plate's kernel, step and run are quoted against.
+Result bare_kernel(const std::string& name, const Scene& scene, int steps) {
+  Assembly a = assemble(scene);
+  const Simulation& sim = *a.simulation;
+  const TriangularLattice& lat = sim.body().lattice;
+  const auto& lj = sim.body().materials.front().law.get<LennardJonesLaw>();
+  const double G = lj.G, H = lj.H;
+  std::vector<double> x = sim.state().x, y = sim.state().y, fx(x.size()), fy(x.size());
+  auto sweep = [&] {
+    std::fill(fx.begin(), fx.end(), 0.0);
+    std::fill(fy.begin(), fy.end(), 0.0);
+    for (int j = 0; j < lat.ny; ++j)
+      for (int d = 0; d < kDirections; ++d) {
+        const auto dir = static_cast<BondDirection>(d);
+        const auto [first, last] = lat.valid_columns(dir, j);
+        const std::size_t k0 = lat.index(first, j);
+        const std::ptrdiff_t off = lat.partner_offset(dir, j);
+        const double* __restrict px = x.data() + k0;
+        const double* __restrict py = y.data() + k0;
+        double* __restrict gx = fx.data() + k0;
+        double* __restrict gy = fy.data() + k0;
+        for (int i = 0; i < last - first; ++i) {
+          const double dx = px[i + off] - px[i], dy = py[i + off] - py[i];
+          const double inv = 1.0 / std::sqrt(dx * dx + dy * dy);
+          const double i2 = inv * inv, i7 = i2 * i2 * i2 * inv;
+          const double f = (-G * i7 + H * i7 * i7) * inv;
+          gx[i] -= f * dx;
+          gy[i] -= f * dy;
+          gx[i + off] += f * dx;
+          gy[i + off] += f * dy;
+        }
+      }
+  };
+  sweep();
+  const auto t0 = Clock::now();
+  for (int k = 0; k < steps; ++k) {
+    sweep();
+    benchmark::DoNotOptimize(fx.data());
+  }
+  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  return {name, sim.body().particle_count, 1, steps, wall};
+}
 
 // ---- Micro benchmarks (Google Benchmark): one iteration is one evaluation of what is named.
 
@@ -354,14 +402,30 @@ int main(int argc, char** argv) {
                 static_cast<double>(r.particles) * static_cast<double>(r.steps) / r.wall_s / 1e6);
     std::fflush(stdout);
   };
+  // HLPM_BENCH_RUNS=prefix,prefix,... runs only the whole-run cases whose names start so.
+  const std::string only = std::getenv("HLPM_BENCH_RUNS") ? std::getenv("HLPM_BENCH_RUNS") : "";
+  auto wanted = [&](const std::string& name) {
+    if (only.empty()) return true;
+    std::istringstream list(only);
+    std::string prefix;
+    while (std::getline(list, prefix, ','))
+      if (name.rfind(prefix, 0) == 0) return true;
+    return false;
+  };
+  auto maybe = [&](const std::string& name, auto measure) {
+    if (wanted(name)) report(best_of_3(measure));
+  };
+  maybe("plate_brittle_bare_kernel", [&] { return bare_kernel("plate_brittle_bare_kernel", plate, 20000); });
   for (int threads : {1, 2}) {
     // The plate through initiation and propagation (3 ms), tracking and CSVs on.
-    report(best_of_3([&] { return whole_run("plate_brittle_run", plate, threads, 3.0); }));
+    maybe("plate_brittle_run", [&] { return whole_run("plate_brittle_run", plate, threads, 3.0); });
     // The same with snapshots at the scenes' default interval: their share of a run.
-    report(best_of_3([&] { return whole_run("plate_brittle_run_snapshots", plate, threads, 3.0, plate.output.snapshots_every_ms); }));
-    report(best_of_3([&] { return bond_kernel("plate_brittle_bond_kernel", plate, threads, 20000); }));
-    report(best_of_3([&] { return whole_run("lattice_1e5_run", lattice_scene(1e5), threads, 0.05); }));
-    report(best_of_3([&] { return whole_run("lattice_1e6_run", lattice_scene(1e6), threads, 0.01); }));
+    maybe("plate_brittle_run_snapshots", [&] {
+      return whole_run("plate_brittle_run_snapshots", plate, threads, 3.0, plate.output.snapshots_every_ms);
+    });
+    maybe("plate_brittle_bond_kernel", [&] { return bond_kernel("plate_brittle_bond_kernel", plate, threads, 20000); });
+    maybe("lattice_1e5_run", [&] { return whole_run("lattice_1e5_run", lattice_scene(1e5), threads, 0.05); });
+    maybe("lattice_1e6_run", [&] { return whole_run("lattice_1e6_run", lattice_scene(1e6), threads, 0.01); });
   }
   std::FILE* f = std::fopen(out.c_str(), "w");
   if (!f) {

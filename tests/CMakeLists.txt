@@ -33,6 +33,7 @@ hlpm_test(test_core SOURCES
   core/test_bonds.cpp
   core/test_crack_tracker.cpp
   core/test_wave_speeds.cpp
+  core/test_step_alone.cpp
   core/test_energy.cpp
   LIBS hlpm_scene)
 hlpm_test(test_scene SOURCES scene/test_validation.cpp LIBS hlpm_scene)

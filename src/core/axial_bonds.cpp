@@ -25,8 +25,6 @@ void bond_row(const Law& law, const double* __restrict x, const double* __restri
     const double dx = x[i + off] - x[i];
     const double dy = y[i + off] - y[i];
     const double r2 = dx * dx + dy * dy;
-    // floor2 is far below r2's last bit for any real bond; it only keeps 1/r finite for two
-    // unbonded points that coincide, so that the product with keep = 0 stays 0.
     const double inv = 1.0 / std::sqrt(r2 + floor2);
     const int was = alive[i];
     const int keep = was & static_cast<int>(law.intact(r2));
@@ -67,8 +65,6 @@ AxialBonds::AxialBonds(std::string name, const TriangularLattice& lattice, const
     alive_[d].assign(members[d].begin() + static_cast<std::ptrdiff_t>(base_),
                      members[d].begin() + static_cast<std::ptrdiff_t>(base_ + n));
     status_[d] = alive_[d];
-    fbx_[d].assign(n, 0.0);
-    fby_[d].assign(n, 0.0);
     bond_count_ += static_cast<std::size_t>(std::count(alive_[d].begin(), alive_[d].end(), 1));
   }
   row_breaks_.assign(static_cast<std::size_t>(row_end_ - row_begin_), 0);
@@ -86,90 +82,163 @@ std::size_t AxialBonds::intact_count() const {
   return c;
 }
 
-void AxialBonds::add_forces(ForceContext& ctx) {
-  State& s = ctx.state;
-  const int rows = row_end_ - row_begin_;
-  const double* x = s.x.data();
-  const double* y = s.y.data();
+template <class Kernel, class Rows>
+void AxialBonds::sweep_row(const Kernel& kernel, const State& s, int j, Rows&& rows) {
   const double guard = law_.rest_length() * (1.0 - max_compression_);
   const double guard2 = guard * guard;
+  // floor2 is far below r2's last bit for any real bond; it only keeps 1/r finite for two
+  // unbonded points that coincide, so that the product with keep = 0 stays 0.
   const double floor2 = 1e-20 * law_.rest_length() * law_.rest_length();
+  int broke = 0;
+  int compressed = 0;
+  for (int d = 0; d < kDirections; ++d) {
+    const auto dir = static_cast<BondDirection>(d);
+    const auto [first, last] = lattice_.valid_columns(dir, j);
+    if (last <= first) continue;
+    const std::size_t k = lattice_.index(first, j);
+    const std::ptrdiff_t off = lattice_.partner_offset(dir, j);
+    const auto [bx, by] = rows(d, j);
+    bond_row(kernel, s.x.data() + k, s.y.data() + k, off, alive_[d].data() + local(k), bx + first, by + first,
+             last - first, guard2, floor2, broke, compressed);
+  }
+  row_breaks_[static_cast<std::size_t>(j - row_begin_)] = broke;
+  row_compressed_[static_cast<std::size_t>(j - row_begin_)] = compressed;
+}
 
-  // The kernel is chosen once per evaluation; the loops below are compiled for each kernel.
-  law_.visit([&](const auto& law) { law.with_kernel([&](const auto& kernel) {
-#pragma omp parallel if (parallel_worthwhile(lattice_.size()))
-  {
-#pragma omp for schedule(static)
-    for (int r = 0; r < rows; ++r) {
-      const int j = row_begin_ + r;
-      int broke = 0;
-      int compressed = 0;
-      for (int d = 0; d < kDirections; ++d) {
-        const auto dir = static_cast<BondDirection>(d);
-        const auto [first, last] = lattice_.valid_columns(dir, j);
-        if (last <= first) continue;
-        const std::size_t k = lattice_.index(first, j);
-        const std::size_t l = local(k);
-        const std::ptrdiff_t off = lattice_.partner_offset(dir, j);
-        const int count = last - first;  // clang 14 cannot capture structured bindings
-        bond_row(kernel, x + k, y + k, off, alive_[d].data() + l, fbx_[d].data() + l, fby_[d].data() + l, count,
-                 guard2, floor2, broke, compressed);
-      }
-      row_breaks_[static_cast<std::size_t>(r)] = broke;
-      row_compressed_[static_cast<std::size_t>(r)] = compressed;
-    }
-
-    // Gather: each particle's force is summed in one fixed order (outgoing bonds of E, NE,
-    // NW, then incoming E, NE, NW), whatever the thread count.
-    double* fx = s.fx.data();
-    double* fy = s.fy.data();
-    const int target_begin = row_begin_;
-    const int target_end = std::min(row_end_ + 1, lattice_.ny);
-#pragma omp for schedule(static)
-    for (int t = target_begin; t < target_end; ++t) {
-      const bool owner = t < row_end_;
-      const bool below_owner = t - 1 >= row_begin_;
-      if (owner) {
-        for (int d = 0; d < kDirections; ++d) {
-          const auto [first, last] = lattice_.valid_columns(static_cast<BondDirection>(d), t);
-          const std::size_t k0 = lattice_.index(first, t);
-          const double* bx = fbx_[d].data() + local(k0);
-          const double* by = fby_[d].data() + local(k0);
-          double* gx = fx + k0;
-          double* gy = fy + k0;
-          for (int i = 0; i < last - first; ++i) {
-            gx[i] -= bx[i];
-            gy[i] -= by[i];
-          }
-        }
-      }
-      for (int d = 0; d < kDirections; ++d) {
-        const auto dir = static_cast<BondDirection>(d);
-        const int src = dir == BondDirection::East ? t : t - 1;
-        if (dir == BondDirection::East ? !owner : !below_owner) continue;
-        const auto [first, last] = lattice_.valid_columns(dir, src);
-        const std::size_t k0 = lattice_.index(first, src);
-        const std::ptrdiff_t off = lattice_.partner_offset(dir, src);
-        const double* bx = fbx_[d].data() + local(k0);
-        const double* by = fby_[d].data() + local(k0);
-        double* gx = fx + static_cast<std::ptrdiff_t>(k0) + off;
-        double* gy = fy + static_cast<std::ptrdiff_t>(k0) + off;
-        for (int i = 0; i < last - first; ++i) {
-          gx[i] += bx[i];
-          gy[i] += by[i];
-        }
+// Each particle's force is summed in one fixed order (outgoing bonds of E, NE, NW, then
+// incoming E, NE, NW), whatever the thread count or the path.
+template <class Rows>
+void AxialBonds::gather_row(int t, double* fx, double* fy, Rows&& rows) const {
+  const bool owner = t >= row_begin_ && t < row_end_;
+  const bool below_owner = t - 1 >= row_begin_ && t - 1 < row_end_;
+  if (owner) {
+    for (int d = 0; d < kDirections; ++d) {
+      const auto [first, last] = lattice_.valid_columns(static_cast<BondDirection>(d), t);
+      const std::size_t k0 = lattice_.index(first, t);
+      const auto [bx, by] = rows(d, t);
+      double* gx = fx + k0;
+      double* gy = fy + k0;
+      for (int i = 0; i < last - first; ++i) {
+        gx[i] -= bx[first + i];
+        gy[i] -= by[first + i];
       }
     }
   }
-  }); });
+  for (int d = 0; d < kDirections; ++d) {
+    const auto dir = static_cast<BondDirection>(d);
+    const int src = dir == BondDirection::East ? t : t - 1;
+    if (dir == BondDirection::East ? !owner : !below_owner) continue;
+    const auto [first, last] = lattice_.valid_columns(dir, src);
+    const std::size_t k0 = lattice_.index(first, src);
+    const std::ptrdiff_t off = lattice_.partner_offset(dir, src);
+    const auto [bx, by] = rows(d, src);
+    double* gx = fx + static_cast<std::ptrdiff_t>(k0) + off;
+    double* gy = fy + static_cast<std::ptrdiff_t>(k0) + off;
+    for (int i = 0; i < last - first; ++i) {
+      gx[i] += bx[first + i];
+      gy[i] += by[first + i];
+    }
+  }
+}
 
+void AxialBonds::add_forces(ForceContext& ctx) {
+  State& s = ctx.state;
+  const int rows = row_end_ - row_begin_;
+  // The bond forces of every row at once, so that rows can be swept and gathered by any thread.
+  if (fbx_[0].empty())
+    for (int d = 0; d < kDirections; ++d) {
+      fbx_[d].assign(alive_[d].size(), 0.0);
+      fby_[d].assign(alive_[d].size(), 0.0);
+    }
+  auto full = [this](int d, int j) {
+    const std::size_t l = local(lattice_.index(0, j));
+    return std::pair<double*, double*>{fbx_[d].data() + l, fby_[d].data() + l};
+  };
+  // The kernel is chosen once per evaluation; the loops below are compiled for each kernel.
+  law_.visit([&](const auto& law) {
+    law.with_kernel([&](const auto& kernel) {
+#pragma omp parallel if (parallel_worthwhile(lattice_.size()))
+      {
+#pragma omp for schedule(static)
+        for (int r = 0; r < rows; ++r) sweep_row(kernel, s, row_begin_ + r, full);
+        const int target_end = std::min(row_end_ + 1, lattice_.ny);
+#pragma omp for schedule(static)
+        for (int t = row_begin_; t < target_end; ++t) gather_row(t, s.fx.data(), s.fy.data(), full);
+      }
+    });
+  });
+  finish_evaluation(ctx);
+}
+
+void AxialBonds::step_alone(ForceContext& ctx, Advance* advance) {
+  State& s = ctx.state;
+  const int nx = lattice_.nx;
+  for (auto* ring : {&ring_x_, &ring_y_})
+    for (auto& row : *ring)
+      for (auto& d : row)
+        if (d.size() != static_cast<std::size_t>(nx)) d.assign(static_cast<std::size_t>(nx), 0.0);
+  // Row t's bond forces and row t-1's, the only ones row t's total needs.
+  auto ring = [this](int d, int j) {
+    const std::size_t r = static_cast<std::size_t>(j & 1);
+    return std::pair<double*, double*>{ring_x_[r][static_cast<std::size_t>(d)].data(),
+                                       ring_y_[r][static_cast<std::size_t>(d)].data()};
+  };
+  law_.visit([&](const auto& law) {
+    law.with_kernel([&](const auto& kernel) {
+      for (int t = 0; t < lattice_.ny; ++t) {
+        const std::size_t k0 = lattice_.index(0, t);
+        double* fx = s.fx.data();
+        double* fy = s.fy.data();
+        std::fill(fx + k0, fx + k0 + nx, 0.0);
+        std::fill(fy + k0, fy + k0 + nx, 0.0);
+        if (t >= row_begin_ && t < row_end_) sweep_row(kernel, s, t, ring);
+        gather_row(t, fx, fy, ring);
+        // Row t's force is final: no later row's bonds add to it. Its kick and drift go to the
+        // next state's arrays, so the bonds of row t+1 still see the positions of this step.
+        if (advance) advance_row(s, *advance, k0, static_cast<std::size_t>(nx));
+      }
+    });
+  });
+  finish_evaluation(ctx);
+}
+
+void AxialBonds::advance_row(const State& s, Advance& a, std::size_t k0, std::size_t n) {
+  const double* __restrict x = s.x.data() + k0;
+  const double* __restrict y = s.y.data() + k0;
+  const double* __restrict vx = s.vx.data() + k0;
+  const double* __restrict vy = s.vy.data() + k0;
+  const double* __restrict fx = s.fx.data() + k0;
+  const double* __restrict fy = s.fy.data() + k0;
+  const double* __restrict imx = s.inv_mass_x.data() + k0;
+  const double* __restrict imy = s.inv_mass_y.data() + k0;
+  double* __restrict xn = a.x_next + k0;
+  double* __restrict yn = a.y_next + k0;
+  double* __restrict vxn = a.vx_next + k0;
+  double* __restrict vyn = a.vy_next + k0;
+  const double h = a.kick, dt = a.drift, vmax = a.vmax;
+  std::int64_t runaway = 0;
+  // The leapfrog's kick and drift exactly as Simulation::step writes them, so both paths give
+  // the same bits.
+  for (std::size_t i = 0; i < n; ++i) {
+    const double u = vx[i] + h * fx[i] * imx[i];
+    const double w = vy[i] + h * fy[i] * imy[i];
+    vxn[i] = u;
+    vyn[i] = w;
+    xn[i] = x[i] + dt * u;
+    yn[i] = y[i] + dt * w;
+    runaway += static_cast<std::int64_t>(!(std::abs(u) <= vmax) | !(std::abs(w) <= vmax));
+  }
+  a.runaway += runaway;
+}
+
+void AxialBonds::finish_evaluation(ForceContext& ctx) {
   bool any_break = false;
   over_compressed_ = false;
   for (std::size_t r = 0; r < row_breaks_.size(); ++r) {
     any_break = any_break || row_breaks_[r] > 0;
     over_compressed_ = over_compressed_ || row_compressed_[r] > 0;
   }
-  if (any_break) record_breaks(s, ctx.breaks, s.time);
+  if (any_break) record_breaks(ctx.state, ctx.breaks, ctx.state.time);
 }
 
 template <class Visit>

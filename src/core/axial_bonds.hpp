@@ -25,6 +25,9 @@ class AxialBonds final : public Effect {
   std::string name() const override { return name_; }
   EffectPhase phase() const override { return EffectPhase::Bonds; }
   void add_forces(ForceContext& ctx) override;
+  // Row by row, serially: the forces of row t are final once rows t-1 and t are swept.
+  bool can_step_alone() const override { return true; }
+  void step_alone(ForceContext& ctx, Advance* advance) override;
   double potential_energy(const State& s) const override;
   double max_frequency_squared() const override;
   bool over_compressed() const override { return over_compressed_; }
@@ -46,6 +49,15 @@ class AxialBonds final : public Effect {
  private:
   std::size_t local(std::size_t k) const { return k - base_; }
   void record_breaks(const State& s, std::vector<BreakEvent>& out, double time);
+  // The bonds of owner row j through the law's kernel; rows(d, j) gives the row's force arrays.
+  template <class Kernel, class Rows>
+  void sweep_row(const Kernel& kernel, const State& s, int j, Rows&& rows);
+  // The total force on the particles of row t from the swept rows t and t-1.
+  template <class Rows>
+  void gather_row(int t, double* fx, double* fy, Rows&& rows) const;
+  static void advance_row(const State& s, Advance& a, std::size_t k0, std::size_t n);
+  // Break events and the compression flag of the evaluation just swept.
+  void finish_evaluation(ForceContext& ctx);
   // Calls visit(k, partner, length) for every intact bond, in slot order.
   template <class Visit>
   void for_each_intact(const State& s, Visit&& visit) const;
@@ -60,7 +72,10 @@ class AxialBonds final : public Effect {
   std::size_t bond_count_ = 0;
   std::array<std::vector<std::uint8_t>, kDirections> alive_;   // the hot loop's mask
   std::array<std::vector<std::uint8_t>, kDirections> status_;  // 0 no bond, 1 intact, 2 broken
-  std::array<std::vector<double>, kDirections> fbx_, fby_;     // force on the partner, dyn
+  // Force on the partner, dyn: every row's (add_forces, which may split rows between threads;
+  // allocated on its first use), or the last two rows' (step_alone, serial).
+  std::array<std::vector<double>, kDirections> fbx_, fby_;
+  std::array<std::array<std::vector<double>, kDirections>, 2> ring_x_, ring_y_;
   std::vector<int> row_breaks_;
   std::vector<int> row_compressed_;
   bool over_compressed_ = false;

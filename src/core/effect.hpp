@@ -16,6 +16,15 @@ struct BreakEvent {
   double energy = 0;       // phi(r) - phi(r0) the bond took with it, erg
 };
 
+// The kick and drift of a step, for an effect that advances the state itself (step_alone):
+// v(k+1/2) = v(k-1/2) + kick a(k), r(k+1) = r(k) + drift v(k+1/2), written to the next arrays.
+struct Advance {
+  double kick = 0, drift = 0;  // s
+  double vmax = 0;             // cm/s: faster than this counts as a runaway
+  double *x_next = nullptr, *y_next = nullptr, *vx_next = nullptr, *vy_next = nullptr;
+  std::int64_t runaway = 0;    // particles past vmax or not finite
+};
+
 struct ForceContext {
   State& state;
   std::vector<BreakEvent>& breaks;  // effects append the bonds they broke
@@ -57,6 +66,12 @@ class Effect {
   // compression allowance), under names that begin with prefix. An effect whose forces depend
   // only on the state needs neither.
   virtual void save(Archive&, const std::string& /*prefix*/) const {}
+  // True when, as a simulation's only effect, it can compute all the forces itself (zeroing
+  // them) and advance each particle as soon as its force is final: one pass over memory
+  // instead of four (docs/model.md 2). The bits are those of add_forces and the leapfrog.
+  virtual bool can_step_alone() const { return false; }
+  // The forces of every particle, alone; with advance, also the kick and drift into its arrays.
+  virtual void step_alone(ForceContext& /*ctx*/, Advance* /*advance*/) {}
   // Appends the two particle indices of each intact bond this effect holds (for drawing them).
   virtual void append_intact_bonds(std::vector<std::uint32_t>& /*ends*/) const {}
   // This effect's bonds at particle k, for a failure report ("" when it has none there).

@@ -1,4 +1,6 @@
 #pragma once
+#include <omp.h>
+
 #include <cstddef>
 
 namespace hlpm {
@@ -11,5 +13,8 @@ namespace hlpm {
 inline constexpr std::size_t kMinParallelPoints = 32768;
 
 inline bool parallel_worthwhile(std::size_t points) { return points >= kMinParallelPoints; }
+
+// The loops over a lattice of this size will run on more than one thread.
+inline bool runs_in_parallel(std::size_t points) { return parallel_worthwhile(points) && omp_get_max_threads() > 1; }
 
 }  // namespace hlpm

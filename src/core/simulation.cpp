@@ -23,8 +23,14 @@ Simulation::Simulation(Body body, std::vector<std::unique_ptr<Effect>> effects, 
       dt_(options.time_step),
       compression_(options.max_compression) {
   order_effects_by_phase();
+  allow_step_alone(options_.step_alone);
   initialise_state();
   broken_per_particle_.assign(body_.lattice.size(), 0);
+}
+
+void Simulation::allow_step_alone(bool on) {
+  options_.step_alone = on;
+  stepping_alone_ = on && effects_.size() == 1 && effects_.front()->can_step_alone();
 }
 
 void Simulation::order_effects_by_phase() {
@@ -92,19 +98,39 @@ void Simulation::apply_breaks() {
 void Simulation::step(bool measure) {
   State& s = state_;
   const std::size_t n = s.size();
-  std::fill(s.fx.begin(), s.fx.end(), 0.0);
-  std::fill(s.fy.begin(), s.fy.end(), 0.0);
   breaks_.clear();
   ForceContext ctx{s, breaks_, dt_};
   double dissipated = 0;
-  for (const auto& e : effects_) {
-    e->add_forces(ctx);
-    dissipated += e->dissipated_last_step();
+  // One effect that steps alone (a plate's bonds), serially: forces, kick and drift in one pass
+  // into the next arrays; a sample's step, or a step the guard shortens, takes the usual
+  // kick and drift below instead, from the state the pass left untouched.
+  const bool alone = stepping_alone_ && !runs_in_parallel(n);
+  Advance advance;
+  if (alone) {
+    for (auto* a : {&next_x_, &next_y_, &next_vx_, &next_vy_})
+      if (a->size() != n) a->assign(n, 0.0);
+    advance.kick = 0.5 * (previous_dt_ + dt_);
+    advance.drift = dt_;
+    advance.vmax = 0.5 * body_.lattice.spacing / dt_;
+    advance.x_next = next_x_.data();
+    advance.y_next = next_y_.data();
+    advance.vx_next = next_vx_.data();
+    advance.vy_next = next_vy_.data();
+    effects_.front()->step_alone(ctx, measure ? nullptr : &advance);
+    dissipated += effects_.front()->dissipated_last_step();
+  } else {
+    std::fill(s.fx.begin(), s.fx.end(), 0.0);
+    std::fill(s.fy.begin(), s.fy.end(), 0.0);
+    for (const auto& e : effects_) {
+      e->add_forces(ctx);
+      dissipated += e->dissipated_last_step();
+    }
   }
   std::sort(breaks_.begin(), breaks_.end(), [](const BreakEvent& a, const BreakEvent& b) { return a.slot < b.slot; });
   apply_breaks();
 
-  guard_compression();
+  const bool step_changed = guard_compression();
+  const bool advanced = alone && !measure && !step_changed;
 
   // Work of the prescribed motions by the trapezoid rule over the steps.
   double power = 0;
@@ -138,7 +164,13 @@ void Simulation::step(bool measure) {
   // long before) is counted in the same pass, which streams the arrays anyway.
   const double vmax = 0.5 * body_.lattice.spacing / dt;
   std::int64_t runaway = 0;
-  if (measure) {
+  if (advanced) {
+    std::swap(s.x, next_x_);
+    std::swap(s.y, next_y_);
+    std::swap(s.vx, next_vx_);
+    std::swap(s.vy, next_vy_);
+    runaway = advance.runaway;
+  } else if (measure) {
     // Kinetic energy at the integer time as 1/2 m v(k-1/2) . v(k+1/2): with the leapfrog this
     // makes the energy of a linear lattice an exact invariant, where the mean of the two
     // half-step energies errs by O((omega dt)^2) on the fastest modes. At the first step v(0)
@@ -179,11 +211,11 @@ void Simulation::step(bool measure) {
   ++s.step;
 }
 
-void Simulation::guard_compression() {
+bool Simulation::guard_compression() {
   const Effect* worst = nullptr;
   for (const auto& e : effects_)
     if (e->over_compressed()) worst = e.get();
-  if (!worst) return;
+  if (!worst) return false;
   // docs/model.md 2: the step was computed for bonds no shorter than (1 - c) r0. Past that, an adaptive
   // run widens c and shortens the step for the rest of the run (never back, which keeps the
   // run deterministic and the leapfrog symmetric between changes); otherwise it stops.
@@ -201,7 +233,7 @@ void Simulation::guard_compression() {
     for (const auto& e : effects_) e->set_compression_allowance(compression_);
     dt_ = options_.step_fraction * stable_time_step(effects_, options_.particle_sets);
     ++step_changes_;
-    return;
+    return true;
   }
   std::ostringstream msg;
   msg << "step " << state_.step << " (t = " << state_.time * 1e3 << " ms): a bond of '" << worst->name()

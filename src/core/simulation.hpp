@@ -43,6 +43,10 @@ struct SimulationOptions {
   double step_fraction = 1.0;
   double compression_limit = 0.5;
   std::vector<int> particle_sets;  // per effect, for stable_time_step(effects, sets)
+  // A simulation of one effect that can step alone (Effect::can_step_alone) does, when its
+  // loops run serially; off, every step takes the separate force, kick and drift passes. Both
+  // give the same bits (tested).
+  bool step_alone = true;
 };
 
 // A body, the effects acting on it, and the leapfrog that advances them (docs/model.md 2):
@@ -63,6 +67,10 @@ class Simulation {
   int step_changes() const { return step_changes_; }
   double compression_allowance() const { return compression_; }
 
+  // Whether a one-effect simulation may step alone (SimulationOptions::step_alone): the same
+  // bits either way, so this only chooses the passes (tests compare the two).
+  void allow_step_alone(bool on);
+  bool steps_alone() const { return stepping_alone_; }
   // Advances one step. With measure, energies at the step's start time are recorded.
   void step(bool measure);
   // Bonds broken in the last step, at the step's start time.
@@ -85,7 +93,8 @@ class Simulation {
   // Each step evaluates the effects phase by phase (EffectPhase), whatever order they came in.
   void order_effects_by_phase();
   void initialise_state();
-  void guard_compression();
+  // True when it shortened the step.
+  bool guard_compression();
   [[noreturn]] void report_runaway(double vmax) const;
   void apply_breaks();
   double kinetic_energy() const;
@@ -101,6 +110,8 @@ class Simulation {
   int step_changes_ = 0;
   State state_;
   std::vector<BreakEvent> breaks_;
+  bool stepping_alone_ = false;
+  std::vector<double> next_x_, next_y_, next_vx_, next_vy_;  // the step_alone pass writes here
   std::vector<std::uint8_t> broken_per_particle_;
   std::size_t broken_bonds_ = 0;
   double max_fracture_density_ = 0;
