@@ -26,6 +26,19 @@ std::string resolve_scene(const std::string& arg) {
   return arg;  // the loader reports it as unreadable
 }
 
+int load_scenes(const std::string& scene_arg, const std::function<void()>& load) {
+  try {
+    load();
+  } catch (const SceneError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "hlpm: " << scene_arg << ": " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  return kExitOk;
+}
+
 int list_command() {
   std::vector<fs::path> files;
   std::error_code ec;

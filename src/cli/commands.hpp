@@ -1,5 +1,6 @@
 #pragma once
 #include <array>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -73,6 +74,10 @@ int compare_command(const CompareOptions& options);  // 0 within tolerance, 1 ou
 int calibrate_command(const CalibrateOptions& options);
 int virtual_test_command(const CalibrateOptions& options);
 int list_command();
+
+// Calls load, which reads and builds scenes; a scene that does not load or build is bad input:
+// its message on stderr and kExitBadInput. kExitOk when load returned.
+int load_scenes(const std::string& scene_arg, const std::function<void()>& load);
 
 // A scene argument: a path, or the name of a predefined experiment.
 std::string resolve_scene(const std::string& arg);

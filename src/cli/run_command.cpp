@@ -95,16 +95,11 @@ int run_command(const RunOptions& given) {
 
   Scene scene;
   Assembly assembly;
-  try {
-    scene = load_scene(resolve_scene(options.scene));
-    assembly = assemble(scene);
-  } catch (const SceneError& e) {
-    std::cerr << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "hlpm: " << options.scene << ": " << e.what() << "\n";
-    return kExitBadInput;
-  }
+  if (const int rc = load_scenes(options.scene, [&] {
+        scene = load_scene(resolve_scene(options.scene));
+        assembly = assemble(scene);
+      }))
+    return rc;
   const std::string hash = scene_hash(scene.source_text);
   if (resume && hash != resumed.scene_hash) {
     std::cerr << "hlpm: " << options.scene << ": the scene changed since the run in " << options.resume

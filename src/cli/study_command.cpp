@@ -33,24 +33,19 @@ int study_command(const StudyOptions& options) {
   std::vector<std::string> notes;
   std::vector<double> predicted;  // particle-steps of each run, from its first step
   std::vector<std::size_t> particles;
-  try {
-    scene = load_scene(resolve_scene(options.scene));
-    cases = study::plan(scene, so, &notes);
-    // Every run of the grid is assembled once before anything is written, so a scene that
-    // cannot be refined stops here.
-    for (const study::Case& c : cases) {
-      const Assembly a = assemble(c.scene);
-      particles.push_back(a.simulation->body().particle_count);
-      predicted.push_back(static_cast<double>(particles.back()) * c.scene.time.end_ms * units::s_per_ms /
-                          a.simulation->time_step());
-    }
-  } catch (const SceneError& e) {
-    std::cerr << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "hlpm: " << options.scene << ": " << e.what() << "\n";
-    return kExitBadInput;
-  }
+  if (const int rc = load_scenes(options.scene, [&] {
+        scene = load_scene(resolve_scene(options.scene));
+        cases = study::plan(scene, so, &notes);
+        // Every run of the grid is assembled once before anything is written, so a scene that
+        // cannot be refined stops here.
+        for (const study::Case& c : cases) {
+          const Assembly a = assemble(c.scene);
+          particles.push_back(a.simulation->body().particle_count);
+          predicted.push_back(static_cast<double>(particles.back()) * c.scene.time.end_ms * units::s_per_ms /
+                              a.simulation->time_step());
+        }
+      }))
+    return rc;
   if (options.threads > 0) omp_set_num_threads(options.threads);
 
   const fs::path dir = options.out.empty() ? fs::path("out") / "study" / scene.name : fs::path(options.out);

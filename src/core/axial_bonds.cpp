@@ -242,19 +242,25 @@ void AxialBonds::finish_evaluation(ForceContext& ctx) {
 }
 
 template <class Visit>
+void AxialBonds::for_each_bond_of_row(int j, Visit&& visit) const {
+  for (int d = 0; d < kDirections; ++d) {
+    const auto dir = static_cast<BondDirection>(d);
+    const auto [first, last] = lattice_.valid_columns(dir, j);
+    const std::ptrdiff_t off = lattice_.partner_offset(dir, j);
+    for (int i = first; i < last; ++i) {
+      const std::size_t k = lattice_.index(i, j);
+      visit(d, k, static_cast<std::size_t>(static_cast<std::ptrdiff_t>(k) + off), local(k));
+    }
+  }
+}
+
+template <class Visit>
 void AxialBonds::for_each_intact(const State& s, Visit&& visit) const {
   for (int j = row_begin_; j < row_end_; ++j)
-    for (int d = 0; d < kDirections; ++d) {
-      const auto dir = static_cast<BondDirection>(d);
-      const auto [first, last] = lattice_.valid_columns(dir, j);
-      const std::ptrdiff_t off = lattice_.partner_offset(dir, j);
-      for (int i = first; i < last; ++i) {
-        const std::size_t k = lattice_.index(i, j);
-        if (status_[d][local(k)] != 1) continue;
-        const std::size_t kp = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(k) + off);
-        visit(k, kp, std::sqrt((s.x[kp] - s.x[k]) * (s.x[kp] - s.x[k]) + (s.y[kp] - s.y[k]) * (s.y[kp] - s.y[k])));
-      }
-    }
+    for_each_bond_of_row(j, [&](int d, std::size_t k, std::size_t kp, std::size_t l) {
+      if (status_[d][l] != 1) return;
+      visit(k, kp, std::sqrt((s.x[kp] - s.x[k]) * (s.x[kp] - s.x[k]) + (s.y[kp] - s.y[k]) * (s.y[kp] - s.y[k])));
+    });
 }
 
 double AxialBonds::min_length_ratio(const State& s) const {
@@ -266,21 +272,12 @@ double AxialBonds::min_length_ratio(const State& s) const {
 void AxialBonds::record_breaks(const State& s, std::vector<BreakEvent>& out, double time) {
   for (std::size_t r = 0; r < row_breaks_.size(); ++r) {
     if (row_breaks_[r] == 0) continue;
-    const int j = row_begin_ + static_cast<int>(r);
-    for (int d = 0; d < kDirections; ++d) {
-      const auto dir = static_cast<BondDirection>(d);
-      const auto [first, last] = lattice_.valid_columns(dir, j);
-      const std::ptrdiff_t off = lattice_.partner_offset(dir, j);
-      for (int i = first; i < last; ++i) {
-        const std::size_t k = lattice_.index(i, j);
-        const std::size_t l = local(k);
-        if (status_[d][l] != 1 || alive_[d][l] != 0) continue;
-        status_[d][l] = 2;
-        const std::size_t kp = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(k) + off);
-        const double length = std::sqrt((s.x[kp] - s.x[k]) * (s.x[kp] - s.x[k]) + (s.y[kp] - s.y[k]) * (s.y[kp] - s.y[k]));
-        out.push_back({lattice_.pack({dir, k}), time, law_.energy(length)});
-      }
-    }
+    for_each_bond_of_row(row_begin_ + static_cast<int>(r), [&](int d, std::size_t k, std::size_t kp, std::size_t l) {
+      if (status_[d][l] != 1 || alive_[d][l] != 0) return;
+      status_[d][l] = 2;
+      const double length = std::sqrt((s.x[kp] - s.x[k]) * (s.x[kp] - s.x[k]) + (s.y[kp] - s.y[k]) * (s.y[kp] - s.y[k]));
+      out.push_back({lattice_.pack({static_cast<BondDirection>(d), k}), time, law_.energy(length)});
+    });
   }
 }
 

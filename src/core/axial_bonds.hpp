@@ -58,6 +58,9 @@ class AxialBonds final : public Effect {
   static void advance_row(const State& s, Advance& a, std::size_t k0, std::size_t n);
   // Break events and the compression flag of the evaluation just swept.
   void finish_evaluation(ForceContext& ctx);
+  // Calls visit(direction, owner, partner, local slot) for every bond slot of owner row j.
+  template <class Visit>
+  void for_each_bond_of_row(int j, Visit&& visit) const;
   // Calls visit(k, partner, length) for every intact bond, in slot order.
   template <class Visit>
   void for_each_intact(const State& s, Visit&& visit) const;
