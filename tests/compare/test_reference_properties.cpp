@@ -1,0 +1,128 @@
+// What tests/reference/ records, checked against the geometry of the scenes it was run from and
+// not against another run of hlpm: `hlpm compare` only asks whether a run matches its reference,
+// so a reference that locked in a wrong answer (a tip stuck at the notch, a beam's main crack at
+// a support) would pass every comparison. These checks read the references' own files.
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+#include "support.hpp"
+
+using namespace hlpm::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path reference(const std::string& variant) { return fs::path(source_dir()) / "tests/reference" / variant; }
+
+// The named columns of a CSV with a header line; an empty cell reads as NaN.
+std::vector<std::vector<double>> read_columns(const fs::path& csv, const std::vector<std::string>& names) {
+  std::istringstream in(read_file(csv));
+  std::string line;
+  REQUIRE(std::getline(in, line));
+  std::vector<std::string> header;
+  {
+    std::istringstream h(line);
+    for (std::string cell; std::getline(h, cell, ',');) header.push_back(cell);
+  }
+  std::vector<int> index;
+  for (const auto& n : names) {
+    const auto it = std::find(header.begin(), header.end(), n);
+    INFO(csv.string() << " has no column " << n);
+    REQUIRE(it != header.end());
+    index.push_back(static_cast<int>(it - header.begin()));
+  }
+  std::vector<std::vector<double>> cols(names.size());
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::istringstream r(line);
+    for (std::string cell; std::getline(r, cell, ',');) cells.push_back(cell);
+    cells.resize(header.size());
+    for (std::size_t k = 0; k < index.size(); ++k) {
+      const std::string& c = cells[index[k]];
+      cols[k].push_back(c.empty() ? std::nan("") : std::stod(c));
+    }
+  }
+  return cols;
+}
+
+double span_end(const toml::table& scene, const char* table, std::size_t which) {
+  const auto* regions = scene[table].as_array();
+  REQUIRE(regions);
+  double x = 0;
+  for (const auto& r : *regions) x = std::max(x, (*r.as_table())["x_cm"][which].value_or(0.0));
+  return x;
+}
+
+}  // namespace
+
+TEST_CASE("each plate reference's crack tip crosses its plate when the strip lets go", "[compare][reference]") {
+  for (const std::string variant : {"ci_plate_brittle", "ci_plate_ductile"}) {
+    INFO(variant);
+    const toml::table scene = toml::parse_file((reference(variant) / "scene.toml").string());
+    const double r0 = scene["lattice"]["spacing_cm"].value_or(0.0);
+    const double width = span_end(scene, "region", 1);
+    const double notch_end = span_end(scene, "notch", 1);
+    REQUIRE(r0 > 0);
+    REQUIRE(width > 0);
+    const auto cols = read_columns(reference(variant) / "crack_tip.csv", {"time_ms", "tip_x_cm"});
+    // The tip only moves forward.
+    double farthest = 0;
+    for (std::size_t i = 0; i < cols[1].size(); ++i) {
+      if (std::isnan(cols[1][i])) continue;
+      CHECK(cols[1][i] >= farthest - 1e-12);
+      farthest = std::max(farthest, cols[1][i]);
+    }
+    const auto summary = nlohmann::json::parse(read_file(reference(variant) / "summary.json"));
+    REQUIRE(summary["broken_bonds"].get<int>() > 0);
+    // Every reference cracks: its tip has left the notch.
+    CHECK(farthest > notch_end + 2 * r0);
+    if (summary["grip_force_drop_time_ms"].is_number()) {
+      // The strip no longer carries the grips' load, so a crack runs through it: the tip is
+      // within two spacings of the far edge (odd rows reach half a spacing past the region).
+      CHECK(farthest > width - 2 * r0);
+      CHECK(farthest < width + 2 * r0);
+      CHECK(summary["cut_through_time_ms"].is_number());
+      // ...at a speed between zero and the lattice's Rayleigh speed.
+      const double mean = summary["mean_crack_speed_m_per_s"].get<double>();
+      CHECK(mean > 0);
+      CHECK(mean < summary["rayleigh_speed_m_per_s"].get<double>());
+    } else {
+      // The strip still carries its load: the crack has not cut it.
+      CHECK(farthest < width - 2 * r0);
+      CHECK(summary["cut_through_time_ms"].is_null());
+    }
+  }
+}
+
+TEST_CASE("the beam reference's main crack is under the load", "[compare][reference]") {
+  const std::string variant = "ci_beam_bare";
+  const toml::table scene = toml::parse_file((reference(variant) / "scene.toml").string());
+  const double load_x = 0.5 * (scene["load"]["x_cm"][0].value_or(0.0) + scene["load"]["x_cm"][1].value_or(0.0));
+  const auto* regions = scene["region"].as_array();
+  REQUIRE(regions);
+  const double r0 = scene["lattice"]["spacing_cm"].value_or(0.0);
+  const auto& rows = (*(*regions)[0].as_table())["rows"];
+  const double depth = (rows[1].value_or(0) - rows[0].value_or(0)) * r0 * std::sqrt(3.0) / 2;
+  REQUIRE(depth > 0);
+  const auto cols = read_columns(reference(variant) / "crack_tip.csv", {"tip_x_cm", "tip_y_cm", "broken_bonds"});
+  // Once the main crack has broken bonds, its tip stays within one beam depth of the load line
+  // (a flexural crack under a mid-span load runs up towards the load, zigzagging by a few
+  // spacings), and it grows from the bottom face towards the top.
+  bool cracked = false;
+  double highest = 0;
+  for (std::size_t i = 0; i < cols[0].size(); ++i) {
+    if (!(cols[2][i] > 0) || std::isnan(cols[0][i])) continue;
+    cracked = true;
+    INFO("sample " << i << ": tip at x = " << cols[0][i] << " cm, load at " << load_x << " cm");
+    CHECK(std::abs(cols[0][i] - load_x) < depth);
+    highest = std::max(highest, cols[1][i]);
+  }
+  CHECK(cracked);
+  CHECK(highest > 2 * r0);
+}
