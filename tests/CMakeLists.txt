@@ -47,7 +47,8 @@ hlpm_test(test_beam SOURCES
   beam/test_virtual_test.cpp
   beam/test_beam_run.cpp
   LIBS hlpm_scene hlpm_io nlohmann_json::nlohmann_json)
-hlpm_test(test_compare SOURCES compare/test_compare.cpp LIBS hlpm_render hlpm_scene)
+hlpm_test(test_compare SOURCES compare/test_compare.cpp compare/test_tolerances.cpp LIBS hlpm_render hlpm_scene
+  nlohmann_json::nlohmann_json)
 hlpm_test(test_study SOURCES study/test_study.cpp LIBS hlpm_study)
 hlpm_test(test_hard SOURCES hard/test_hard_cases.cpp LIBS hlpm_scene)
 hlpm_test(test_snapshots SOURCES snapshots/test_checkpoint.cpp LIBS hlpm_scene hlpm_io)

@@ -42,6 +42,13 @@ struct TempDir {
   ~TempDir() { std::filesystem::remove_all(path); }
 };
 
+// A prefix for an hlpm command line that makes every lattice, however small, split its loops
+// between the threads (HLPM_MIN_PARALLEL_POINTS, docs/verification.md): without it the
+// thousand-point test scenes run on one thread whatever --threads says, and a test of thread
+// independence compares one thread with one thread. Waiting threads sleep: on a loaded machine
+// a thread spinning at a barrier for a descheduled partner makes a small run 10x slower.
+inline std::string split_threads() { return "HLPM_MIN_PARALLEL_POINTS=1 OMP_WAIT_POLICY=passive "; }
+
 // Runs a shell command and returns its exit status (not the raw wait status).
 inline int run_shell(const std::string& cmd) {
   const int rc = std::system(cmd.c_str());

@@ -13,6 +13,7 @@
 #include "cli/frame_options.hpp"
 #include "cli/progress.hpp"
 #include "cli/stop_signal.hpp"
+#include "core/parallel.hpp"
 #include "io/checkpoint_file.hpp"
 #include "io/run_directory.hpp"
 #include "render/video.hpp"
@@ -109,6 +110,7 @@ int run_command(const RunOptions& given) {
   }
   if (options.threads > 0) omp_set_num_threads(options.threads);
   const int threads = omp_get_max_threads();
+  const int threads_run = threads_used(assembly.simulation->state().size());
 
   const fs::path dir = options.out.empty() ? fs::path("out") / scene.name : fs::path(options.out);
   std::optional<render::FrameOptions> frames;
@@ -136,7 +138,7 @@ int run_command(const RunOptions& given) {
   const Simulation& sim = *assembly.simulation;
   if (!options.quiet) {
     std::cerr << "hlpm: " << scene.name << ": " << sim.body().particle_count << " particles, " << sim.body().bond_count
-              << " bonds, dt = " << sim.time_step() << " s, " << threads << " thread(s) -> " << dir.string() << "\n";
+              << " bonds, dt = " << sim.time_step() << " s, " << threads_run << " thread(s) -> " << dir.string() << "\n";
     if (resume)
       std::cerr << "hlpm: resuming at step " << resumed.step << " (t = " << resumed.time * 1e3 << " ms)\n";
   }

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <memory>
 
+#include "core/parallel.hpp"
 #include "io/load_recorder.hpp"
 #include "io/run_directory.hpp"
 #include "io/snapshot_writer.hpp"
@@ -68,7 +69,8 @@ RunFacts facts_of(const Scene& scene, const Assembly& assembly, int threads) {
   f.dt = sim.time_step();
   f.stable_dt = assembly.stable_time_step;
   f.step_fraction = scene.time.step_fraction;
-  f.threads = threads;
+  // What the loops ran on, not what was asked for: a small lattice runs on one thread.
+  f.threads = runs_in_parallel(sim.state().size()) ? threads : 1;
   f.effects = assembly.effect_names;
   f.crack_join = crack_join_name(scene.crack.join);
   f.wave_speeds = body_wave_speeds(sim.body());

@@ -34,7 +34,7 @@ struct RunRequest {
   const Archive* resume = nullptr;      // continue the run that wrote this checkpoint
   std::vector<RunObserver*> observers;  // the caller's own (progress, a study's tips)
   const std::atomic<bool>* stop_requested = nullptr;
-  int threads = 1;  // reported in summary.json
+  int threads = 1;  // the most the loops may use; summary.json reports what they did use
   // Sees summary.json before the load record's keys are added to it.
   std::function<void(nlohmann::ordered_json&)> amend_summary;
 };

@@ -83,27 +83,46 @@ TEST_CASE("an existing run directory is never overwritten without --force", "[cl
 }
 
 TEST_CASE("1 and 2 threads write byte-identical CSVs", "[cli][determinism]") {
-  // The small plate runs its loops on one thread whatever --threads says; the wide plate is
-  // above that size, so its second run really splits the rows between two threads.
-  for (const std::string& scene : {kScene, source_dir() + "/tests/data/wide_plate.toml"}) {
-    TempDir tmp("threads");
-    const fs::path one = tmp.path / "one", two = tmp.path / "two";
-    REQUIRE(hlpm_cmd("run " + scene + " --out " + one.string() + " --threads 1 --quiet") == 0);
-    REQUIRE(hlpm_cmd("run " + scene + " --out " + two.string() + " --threads 2 --quiet") == 0);
-    for (const char* f : {"crack_tip.csv", "energy.csv"}) {
-      INFO(scene << ": " << f);
-      const std::string a = read_file(one / f), b = read_file(two / f);
-      CHECK(a.size() > 1000);
-      CHECK(a == b);
-    }
-    const auto s1 = nlohmann::json::parse(read_file(one / "summary.json"));
-    const auto s2 = nlohmann::json::parse(read_file(two / "summary.json"));
-    CHECK(s1["threads"] == 1);
-    CHECK(s2["threads"] == 2);
-    CHECK(s1["broken_bonds"].get<int>() > 20);
-    CHECK(s1["broken_bonds"] == s2["broken_bonds"]);
-    CHECK(s1["crack_initiation_time_ms"] == s2["crack_initiation_time_ms"]);
+  // The small plate is far below the size at which loops split between threads: the forced
+  // split makes its second run really share the rows between two threads.
+  TempDir tmp("threads");
+  const fs::path one = tmp.path / "one", two = tmp.path / "two";
+  REQUIRE(hlpm_cmd("run " + kScene + " --out " + one.string() + " --threads 1 --quiet") == 0);
+  REQUIRE(run_shell(split_threads() + hlpm_binary() + " run " + kScene + " --out " + two.string() +
+                    " --threads 2 --quiet >/dev/null 2>&1") == 0);
+  for (const char* f : {"crack_tip.csv", "energy.csv"}) {
+    INFO(f);
+    const std::string a = read_file(one / f), b = read_file(two / f);
+    CHECK(a.size() > 1000);
+    CHECK(a == b);
   }
+  const auto s1 = nlohmann::json::parse(read_file(one / "summary.json"));
+  const auto s2 = nlohmann::json::parse(read_file(two / "summary.json"));
+  CHECK(s1["threads"] == 1);
+  CHECK(s2["threads"] == 2);
+  CHECK(s1["broken_bonds"].get<int>() > 20);
+  CHECK(s1["broken_bonds"] == s2["broken_bonds"]);
+  CHECK(s1["crack_initiation_time_ms"] == s2["crack_initiation_time_ms"]);
+}
+
+TEST_CASE("summary.json reports the threads the loops ran on, not the threads asked for", "[cli]") {
+  TempDir tmp("threads-used");
+  const fs::path scene = tmp.path / "tiny.toml";
+  std::string text = read_file(source_dir() + "/tests/data/tiny_plate.toml");
+  const std::string end = "end_ms = 1.5";
+  text.replace(text.find(end), end.size(), "end_ms = 0.05");
+  write_file(scene, text);
+  auto threads = [&](const std::string& env, int asked) {
+    const fs::path dir = tmp.path / ("run" + std::to_string(asked) + (env.empty() ? "" : "split"));
+    REQUIRE(run_shell(env + hlpm_binary() + " run " + scene.string() + " --out " + dir.string() + " --threads " +
+                      std::to_string(asked) + " --quiet >/dev/null 2>&1") == 0);
+    return nlohmann::json::parse(read_file(dir / "summary.json"))["threads"].get<int>();
+  };
+  // 231 grid points: one thread whatever --threads asks, unless the split is forced.
+  CHECK(threads("", 2) == 1);
+  CHECK(threads("", 1) == 1);
+  CHECK(threads(split_threads(), 2) == 2);
+  CHECK(threads(split_threads(), 1) == 1);
 }
 
 TEST_CASE("list, calibrate and predefined names", "[cli]") {

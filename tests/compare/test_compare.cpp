@@ -34,25 +34,24 @@ TEST_CASE("each CI variant reproduces its reference for 1 and 2 threads", "[comp
     INFO(variant);
     TempDir tmp("cmp-" + variant);
     const std::string scene = source_dir() + "/experiments/ci/" + variant + ".toml";
+    // The variants have 1,281 to 1,920 points: two threads split them only when forced to.
     const int threads = variant == "ci_plate_brittle" ? 1 : 2;
-    REQUIRE(run_shell(hlpm_binary() + " run " + scene + " --quiet --threads " + std::to_string(threads) +
+    REQUIRE(run_shell((threads > 1 ? split_threads() : std::string()) + hlpm_binary() + " run " + scene + " --quiet --threads " + std::to_string(threads) +
                       " --out " + (tmp.path / "run").string()) == 0);
     CHECK(compare(tmp.path / "run", reference(variant), tmp.path) == 0);
     INFO(read_file(tmp.path / "stdout") + read_file(tmp.path / "stderr"));
     CHECK(fs::exists(tmp.path / "report/report.md"));
     CHECK(fs::exists(tmp.path / "report/report.json"));
     if (variant == "ci_plate_brittle") {
-      REQUIRE(run_shell(hlpm_binary() + " run " + scene + " --quiet --threads 2 --out " +
+      REQUIRE(run_shell(split_threads() + hlpm_binary() + " run " + scene + " --quiet --threads 2 --out " +
                         (tmp.path / "run2").string()) == 0);
       CHECK(compare(tmp.path / "run", tmp.path / "run2", tmp.path) == 0);
+      // Not merely within tolerance: the same bytes.
+      for (const char* f : {"crack_tip.csv", "energy.csv", "frames/frame_000001.png"})
+        CHECK(read_file(tmp.path / "run" / f) == read_file(tmp.path / "run2" / f));
+      CHECK(read_file(tmp.path / "run2/summary.json").find("\"threads\": 2,") != std::string::npos);
     }
   }
-}
-
-TEST_CASE("a reference compared with itself is within tolerance", "[compare]") {
-  TempDir tmp("cmp-self");
-  CHECK(compare(reference("ci_beam_bare"), reference("ci_beam_bare"), tmp.path) == 0);
-  CHECK(read_file(tmp.path / "stdout").find("within tolerance") != std::string::npos);
 }
 
 TEST_CASE("a perturbed patch of pixels fails with a diff image", "[compare]") {

@@ -110,9 +110,18 @@ TEST_CASE("render: --frames-every writes frames at the interval and the last sta
     CHECK(fs::exists(frames / file));
     times.push_back(std::stod(time));
   }
-  REQUIRE(times.size() >= 6);
-  CHECK(times.front() < 0.011);
-  for (std::size_t i = 1; i + 1 < times.size(); ++i) CHECK(times[i] - times[i - 1] == Approx(0.02).margin(0.0105));
+  // Samples come every 0.01 ms: frame i is the first sample at or after 0.02 i ms, so it lies
+  // less than one sample past it; the 0.1 ms frame is also the last state. A frame at every
+  // sample would give 11 frames 0.01 ms apart.
+  CHECK(times.size() == 6);
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    INFO("frame " << i << " at " << times[i] << " ms");
+    CHECK(times[i] >= 0.02 * static_cast<double>(i) - 1e-9);
+    CHECK(times[i] < 0.02 * static_cast<double>(i) + 0.01);
+  }
+  std::size_t pngs = 0;
+  for (const auto& e : fs::directory_iterator(frames)) pngs += e.path().extension() == ".png" ? 1 : 0;
+  CHECK(pngs == times.size());
   CHECK(times.back() > 0.099);
 }
 
@@ -182,4 +191,18 @@ TEST_CASE("render: --video assembles a browser-playable H.264 MP4 and a GIF", "[
   std::getline(in, line);
   CHECK(mentions(line, "h264"));
   CHECK(mentions(line, "yuv420p"));
+  // One video frame per PNG: frames every 0.01 ms of a 0.1 ms run are 11 frames.
+  std::size_t pngs = 0;
+  for (const auto& e : fs::directory_iterator(d / "run" / "frames")) pngs += e.path().extension() == ".png" ? 1 : 0;
+  CHECK(pngs == 11);
+  CHECK(line.substr(line.rfind(',') + 1) == std::to_string(pngs));
+  // The GIF counts no frames in its header: ffprobe decodes them.
+  const std::string gif_probe = "ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames "
+                                "-of csv=p=0 '" + (d / "run" / "animation.gif").string() + "' > '" +
+                                (d / "gif.txt").string() + "'";
+  REQUIRE(std::system(gif_probe.c_str()) == 0);
+  std::ifstream gif(d / "gif.txt");
+  std::string gif_frames;
+  std::getline(gif, gif_frames);
+  CHECK(gif_frames == std::to_string(pngs));
 }

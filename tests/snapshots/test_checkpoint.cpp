@@ -36,6 +36,10 @@ std::string beam_with_springs() {
 
 bool same_bytes(const fs::path& a, const fs::path& b) { return read_file(a) == read_file(b); }
 
+bool same_doubles(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
 std::string hlpm_cmd() { return "'" + hlpm_binary() + "'"; }
 
 const std::string kPython = "/usr/bin/python3";
@@ -133,7 +137,10 @@ TEST_CASE("A run stopped by SIGINT and resumed writes what an uninterrupted run 
       REQUIRE(run_and_signal(scene, part, rows, "INT", opts) == 130);
       REQUIRE(fs::exists(part / "checkpoint.h5"));
       CHECK(read_file(part / "summary.json").find("\"interrupted\"") != std::string::npos);
-      REQUIRE(run_shell(hlpm_cmd() + " run --resume " + part.string() + " --quiet --threads 2") == 0);
+      // The plate's 1,281 points split between the two threads only when forced to.
+      REQUIRE(run_shell(split_threads() + hlpm_cmd() + " run --resume " + part.string() + " --quiet --threads 2") ==
+              0);
+      CHECK(read_file(part / "summary.json").find("\"threads\": 2,") != std::string::npos);
       require_same_run(tmp.path / "full", part,
                        {"crack_tip.csv", "energy.csv", "frames/frames.csv", "frames/frame_000001.png",
                         "frames/frame_000002.png", "frames/frame_000003.png"});
@@ -159,7 +166,9 @@ TEST_CASE("A run killed by SIGKILL resumes from its last periodic checkpoint, bi
     REQUIRE(reader.complete() > 0);
     CHECK(reader.read(reader.complete() - 1).position.size() == 2 * reader.read(0).grid_index.size());
   }
-  REQUIRE(run_shell(hlpm_cmd() + " run --resume " + part.string() + " --quiet") == 0);
+  // Resumed on another thread count than the run it continues, really split.
+  REQUIRE(run_shell(split_threads() + hlpm_cmd() + " run --resume " + part.string() + " --quiet --threads 2") == 0);
+  CHECK(read_file(part / "summary.json").find("\"threads\": 2,") != std::string::npos);
   require_same_run(tmp.path / "full", part, {"crack_tip.csv", "energy.csv", "load_displacement.csv"});
 }
 
@@ -168,16 +177,32 @@ TEST_CASE("A run killed while it writes snapshots leaves every snapshot it count
   const fs::path scene = tmp.path / "beam.toml";
   write_file(scene, beam_with_springs());
   // A snapshot at every sample: the kill, sent as a row appears, lands in or near a write.
+  const std::string opts = "--snapshots-every 0.01 --checkpoint-every 0";
+  const fs::path full_dir = tmp.path / "full";
+  REQUIRE(run_shell(hlpm_cmd() + " run " + scene.string() + " --out " + full_dir.string() + " --quiet --threads 1 " +
+                    opts) == 0);
+  const SnapshotReader full(full_dir / "snapshots.h5");
   for (int rows : {15, 40, 65, 90, 115, 140, 165, 190, 215, 240}) {
     INFO("killed after " << rows << " samples");
     const fs::path part = tmp.path / ("killed" + std::to_string(rows));
-    REQUIRE(run_and_signal(scene, part, rows, "KILL", "--snapshots-every 0.01 --checkpoint-every 0") == 137);
+    REQUIRE(run_and_signal(scene, part, rows, "KILL", opts) == 137);
     CHECK(run_shell("h5dump -H '" + (part / "snapshots.h5").string() + "' > /dev/null") == 0);
     const SnapshotReader reader(part / "snapshots.h5");
     CHECK(reader.complete() >= 1);
+    REQUIRE(reader.complete() <= full.complete());
+    // Readable is not enough: a counted snapshot holds the bits the uninterrupted run wrote.
     for (std::size_t i = 0; i < reader.complete(); ++i) {
       INFO("snapshot " << i << " of " << reader.complete());
-      CHECK_NOTHROW(reader.read(i));
+      Snapshot a, b = full.read(i);
+      REQUIRE_NOTHROW(a = reader.read(i));
+      CHECK(a.step == b.step);
+      CHECK(std::memcmp(&a.time, &b.time, sizeof a.time) == 0);
+      CHECK(a.grid_index == b.grid_index);
+      CHECK(same_doubles(a.position, b.position));
+      CHECK(same_doubles(a.velocity, b.velocity));
+      CHECK(same_doubles(a.fracture_density, b.fracture_density));
+      CHECK(a.material == b.material);
+      CHECK(a.intact_pairs == b.intact_pairs);
     }
   }
 }
