@@ -69,5 +69,14 @@ target_include_directories(xdmf_read SYSTEM PRIVATE ${LIBXML2_INCLUDE_DIRS})
 target_link_libraries(xdmf_read PRIVATE ${XDMF_LIBRARY} ${XDMF_CORE_LIBRARY} HDF5::HDF5)
 get_filename_component(XDMF_LIBRARY_DIR ${XDMF_LIBRARY} DIRECTORY)
 set_target_properties(xdmf_read PROPERTIES BUILD_RPATH ${XDMF_LIBRARY_DIR})
-target_compile_definitions(test_snapshots PRIVATE HLPM_XDMF_READ="$<TARGET_FILE:xdmf_read>")
-add_dependencies(test_snapshots xdmf_read)
+foreach(t test_snapshots test_cli)
+  target_compile_definitions(${t} PRIVATE HLPM_XDMF_READ="$<TARGET_FILE:xdmf_read>")
+  add_dependencies(${t} xdmf_read)
+endforeach()
+
+# Every input in tests/fuzz/corpus/ (what make fuzz found, and inputs written to reach the
+# loader's edges) through the fuzz target, built without libFuzzer.
+add_executable(fuzz_replay fuzz/replay.cpp fuzz/fuzz_scene.cpp)
+target_link_libraries(fuzz_replay PRIVATE hlpm_scene hlpm_warnings)
+add_test(NAME "fuzz corpus replays through the scene loader" COMMAND fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
+set_tests_properties("fuzz corpus replays through the scene loader" PROPERTIES TIMEOUT ${HLPM_TEST_TIMEOUT})

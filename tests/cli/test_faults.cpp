@@ -157,7 +157,21 @@ TEST_CASE("a run whose snapshots.h5 hits a file-size limit names it, exits 1 and
   CHECK(run_shell("h5dump -H '" + (cut / "snapshots.h5").string() + "' > /dev/null") == 0);
   CHECK(run_shell("h5dump -a /parameters/complete_snapshots '" + (cut / "snapshots.h5").string() +
                   "' | grep -q '(0): [1-9]'") == 0);
-  CHECK(fs::exists(cut / "snapshots.xdmf"));
+  // The XDMF names exactly the snapshots the file counts, each with its own time and values:
+  // an XML parser and h5py check every reference, the XDMF library reads every grid.
+  REQUIRE(fs::exists(cut / "snapshots.xdmf"));
+  const std::string xdmf = read_file(cut / "snapshots.xdmf");
+  std::size_t grids = 0;
+  for (auto at = xdmf.find("<Grid Name=\"particles_"); at != std::string::npos;
+       at = xdmf.find("<Grid Name=\"particles_", at + 1))
+    ++grids;
+  CHECK(grids >= 1);
+  CHECK(run_shell("h5dump -a /parameters/complete_snapshots '" + (cut / "snapshots.h5").string() +
+                  "' | grep -q '(0): " + std::to_string(grids) + "$'") == 0);
+  CHECK(run_shell("/usr/bin/python3 '" + source_dir() + "/tests/snapshots/check_snapshots.py' '" + cut.string() +
+                  "'") == 0);
+  CHECK(run_shell(std::string("'") + HLPM_XDMF_READ + "' '" + (cut / "snapshots.xdmf").string() + "' > /dev/null") ==
+        0);
   CHECK(check_complete_rows(cut / "energy.csv") > 10);
   CHECK(check_complete_rows(cut / "crack_tip.csv") > 10);
   const auto s = nlohmann::json::parse(read_file(cut / "summary.json"));
