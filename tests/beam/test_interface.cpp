@@ -1,5 +1,8 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
+
 #include "beam_scenes.hpp"
 #include "core/axial_bonds.hpp"
 #include "scene/assemble.hpp"
@@ -49,9 +52,59 @@ TEST_CASE("beam: interface bonds: a scene can set stiffness and failure strain e
   CHECK(law.rt == Approx(0.1 * 1.005));
 }
 
+namespace {
+
+// The largest omega^2 of the assembled lattice at rest, measured rather than bounded: power
+// iteration on M^-1 K, each product K u a finite difference of the effects' own forces, free
+// and prescribed components alike (constraints only lower the largest eigenvalue).
+double largest_omega_squared(Simulation& sim) {
+  const State rest = sim.state();
+  const std::size_t n = rest.size();
+  const double eps = 1e-7 * sim.body().lattice.spacing;
+  std::vector<double> ux(n), uy(n);
+  // Neighbours in antiphase: the start is close to the fastest, zigzag modes.
+  for (std::size_t k = 0; k < n; ++k) {
+    ux[k] = rest.mass[k] > 0 ? ((k % 2) ? 1.0 : -1.0) * (1.0 + 0.1 * std::sin(0.7 * double(k))) : 0.0;
+    uy[k] = rest.mass[k] > 0 ? ((k % 3) ? 0.5 : -0.5) : 0.0;
+  }
+  std::vector<BreakEvent> breaks;
+  double lambda = 0;
+  for (int it = 0; it < 3000; ++it) {
+    State t = rest;
+    for (std::size_t k = 0; k < n; ++k) {
+      t.x[k] += eps * ux[k];
+      t.y[k] += eps * uy[k];
+    }
+    std::fill(t.fx.begin(), t.fx.end(), 0.0);
+    std::fill(t.fy.begin(), t.fy.end(), 0.0);
+    ForceContext ctx{t, breaks, sim.time_step()};
+    for (const auto& e : sim.effects()) e->add_forces(ctx);
+    REQUIRE(breaks.empty());
+    // w = M^-1 K u; the Rayleigh quotient in the mass inner product.
+    double uMw = 0, uMu = 0, norm = 0;
+    std::vector<double> wx(n, 0.0), wy(n, 0.0);
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!(rest.mass[k] > 0)) continue;
+      wx[k] = -t.fx[k] / (eps * rest.mass[k]);
+      wy[k] = -t.fy[k] / (eps * rest.mass[k]);
+      uMw += rest.mass[k] * (ux[k] * wx[k] + uy[k] * wy[k]);
+      uMu += rest.mass[k] * (ux[k] * ux[k] + uy[k] * uy[k]);
+      norm = std::max({norm, std::abs(wx[k]), std::abs(wy[k])});
+    }
+    lambda = uMw / uMu;
+    for (std::size_t k = 0; k < n; ++k) {
+      ux[k] = wx[k] / norm;
+      uy[k] = wy[k] / norm;
+    }
+  }
+  return lambda;
+}
+
+}  // namespace
+
 TEST_CASE("beam: stable step: groups on disjoint particles take the max, the interface adds", "[beam][interface]") {
-  const Scene scene = parse_scene(beam_test::small_beam(true, true), "small.toml");
-  const Assembly a = assemble(scene);
+  Scene scene = parse_scene(beam_test::small_beam(true, false), "small.toml");
+  Assembly a = assemble(scene);
   double beam = 0, layer = 0, spanning = 0;
   for (const auto& e : a.simulation->effects()) {
     if (e->name() == "linear_bonds(beam)") beam = e->max_frequency_squared();
@@ -60,6 +113,15 @@ TEST_CASE("beam: stable step: groups on disjoint particles take the max, the int
   }
   REQUIRE(beam > 0);
   REQUIRE(layer > 0);
-  CHECK(a.stable_time_step == Approx(2.0 / std::sqrt(std::max(beam, layer) + spanning)));
+  REQUIRE(spanning > 0);
+  // The assembled step against the fastest mode the springs really have: safe, and tighter
+  // than summing every group's bound would make it.
+  const double omega2 = largest_omega_squared(*a.simulation);
+  const double limit = 2.0 / std::sqrt(omega2);
+  INFO("stable step " << a.stable_time_step << " s, measured limit " << limit << " s, summed bound "
+                      << 2.0 / std::sqrt(beam + layer + spanning) << " s");
+  CHECK(a.stable_time_step <= limit);
   CHECK(a.stable_time_step > 2.0 / std::sqrt(beam + layer + spanning));
+  // Not the rest limit itself: the bounds take each law's stiffness at the compression the
+  // scene allows (max_compression = 0.1 makes the (3,5) layer 2.4 times stiffer), 1.9x here.
 }

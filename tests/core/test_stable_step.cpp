@@ -82,9 +82,19 @@ TEST_CASE("the LJ step accounts for compression", "[stable_step]") {
   const auto lj = lennard_jones_from_modulus(7, 14, kR0, kE);
   const BondLaw law = lj;
   CHECK(law.max_stiffness(kR0) == Approx(kE * kR0));
-  // At 0.9 r0 the (7,14) bond is 7.4 times stiffer than at rest: the step must shrink.
-  CHECK(law.max_stiffness(0.9 * kR0) / (kE * kR0) == Approx(std::abs(lj.stiffness(0.9 * kR0)) / (kE * kR0)));
-  CHECK(law.max_stiffness(0.9 * kR0) > 7.0 * kE * kR0);
+  // At 0.9 r0 the (7,14) bond is 7.4 times stiffer than at rest: the step must shrink. From
+  // F = -G/r^p + H/r^q with F(r0) = 0, |dF/dr| / S0 at r = x r0 is
+  // (q x^-(q+1) - p x^-(p+1)) / (q - p); and the slope of the law's own force, by a central
+  // difference, must agree.
+  const double x = 0.9, p = 7, q = 14;
+  const double closed = (q * std::pow(x, -(q + 1)) - p * std::pow(x, -(p + 1))) / (q - p);
+  const double h = 1e-6 * kR0;
+  const double slope = std::abs(law.force(x * kR0 + h) - law.force(x * kR0 - h)) / (2 * h);
+  CHECK(closed == Approx(7.391).epsilon(1e-3));
+  CHECK(slope / (kE * kR0) == Approx(closed).epsilon(1e-6));
+  CHECK(law.max_stiffness(0.9 * kR0) / (kE * kR0) == Approx(closed).epsilon(1e-9));
+  // Stretched, the bond softens: the rest stiffness stays the bound.
+  CHECK(law.max_stiffness(1.05 * kR0) == Approx(kE * kR0));
 }
 
 namespace {
