@@ -1,7 +1,9 @@
 // The hlpm command end to end: run directories, outputs, determinism across thread counts.
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
+#include <algorithm>
 #include <sstream>
+#include <vector>
 
 #include "core/version.hpp"
 #include "support.hpp"
@@ -43,6 +45,30 @@ TEST_CASE("run writes the scene, summary and CSVs with their documented columns"
   // Each break removes the bond's force within a step, an O(dt) energy error per event: a
   // few percent here after fracture (0.1% on the full plate), falling as the step falls.
   CHECK(std::abs(s["energy_balance_error"].get<double>()) < 0.05);
+  // The crack speeds as docs/outputs.md defines them, from crack_tip.csv: the largest windowed
+  // speed, and the projected length gained from the first sample at or after initiation to the
+  // cut-through sample over the time between them.
+  {
+    std::istringstream rows(crack);
+    std::string line;
+    std::getline(rows, line);
+    const double t_init = s["crack_initiation_time_ms"].get<double>();
+    REQUIRE(s["cut_through_time_ms"].is_number());
+    const double t_cut = s["cut_through_time_ms"].get<double>();
+    double max_speed = 0, ti = -1, li = 0, tc = -1, lc = 0;
+    while (std::getline(rows, line)) {
+      std::vector<double> v;
+      std::istringstream cells(line);
+      for (std::string c; std::getline(cells, c, ',');) v.push_back(c.empty() ? 0.0 : std::stod(c));
+      max_speed = std::max(max_speed, v[5]);
+      if (ti < 0 && v[0] >= t_init) ti = v[0], li = v[3];
+      if (tc < 0 && v[0] >= t_cut) tc = v[0], lc = v[3];
+    }
+    REQUIRE(tc > ti);
+    CHECK(s["max_crack_speed_m_per_s"].get<double>() == Approx(max_speed).epsilon(1e-8));
+    // length cm over time ms: x 10 to m/s
+    CHECK(s["mean_crack_speed_m_per_s"].get<double>() == Approx((lc - li) / (tc - ti) * 10).epsilon(1e-8));
+  }
   // Only the effects the plate needs.
   CHECK(s["effects"] == nlohmann::json({"lennard_jones_bonds(brittle)", "prescribed_motion(grip_top)",
                                         "prescribed_motion(grip_bottom)"}));
