@@ -41,19 +41,22 @@ WorldRect run_view_bounds(const Simulation& sim, double end_time) {
   return b;
 }
 
+// What one frame shows, copied from the run so the solver can go on while it is drawn.
+struct FrameRecorder::Job {
+  std::size_t number = 0;
+  std::vector<double> x, y, density;
+  std::vector<std::int16_t> material;
+  std::vector<std::uint32_t> bonds;
+  double particle_radius = 0, time = 0, max_fracture_density = 0;
+  CrackReading crack;
+};
+
 FrameRecorder::FrameRecorder(const FrameOptions& options, const Simulation& sim, const Archive* resume)
     : options_(options), dir_(options.run_dir / "frames") {
   if (!(options.interval > 0)) throw RenderError("the frame interval must be positive");
   std::error_code ec;
   fs::create_directories(dir_, ec);
   if (ec) throw RenderError(dir_.string() + ": " + ec.message());
-  renderer_ = load_frame_renderer(options.settings);
-  if (options.closeup_frames) {
-    RenderSettings close = options.settings;
-    close.layout = Layout::Single;
-    if (close.view != ViewMode::Window) close.view = ViewMode::FollowTip;
-    closeup_ = load_frame_renderer(close);
-  }
 
   // One view for the whole run.
   bounds_ = run_view_bounds(sim, options.end_time);
@@ -62,7 +65,7 @@ FrameRecorder::FrameRecorder(const FrameOptions& options, const Simulation& sim,
   if (resume) {
     const Archive& a = *resume;
     index_bytes_ = static_cast<std::uintmax_t>(a.get_int("frames/index_bytes"));
-    frames_ = static_cast<std::size_t>(a.get_int("frames/count"));
+    written_ = taken_ = static_cast<std::size_t>(a.get_int("frames/count"));
     next_frame_ = a.get_int("frames/next");
     last_step_ = a.get_int("frames/last_step");
     std::vector<double> c(9);
@@ -72,25 +75,151 @@ FrameRecorder::FrameRecorder(const FrameOptions& options, const Simulation& sim,
     fs::resize_file(index, index_bytes_, ec);
     if (ec) throw RenderError(index.string() + ": cannot resume: " + ec.message());
     // Frames the stopped run wrote after its checkpoint are written again; none may outlive it.
-    for (std::size_t f = frames_;; ++f) {
+    for (std::size_t f = taken_;; ++f) {
       const bool a_frame = fs::remove(dir_ / frame_name("frame", f), ec);
       const bool a_closeup = fs::remove(dir_ / frame_name("closeup", f), ec);
       if (!a_frame && !a_closeup) break;
     }
     index_.open(index, std::ios::app);
     if (!index_) throw RenderError(index.string() + ": cannot write");
+  } else {
+    index_.open(index, std::ios::trunc);
+    if (!index_) throw RenderError(index.string() + ": cannot write");
+    const std::string header =
+        "frame,file,time_ms,tip_x_cm,tip_y_cm,length_projected_cm,broken_bonds,max_fracture_density\n";
+    index_ << header << std::flush;
+    index_bytes_ = header.size();
+  }
+
+  // The GL contexts are created, used and destroyed on the frame thread alone; a failure to
+  // load the module or create them is thrown here.
+  thread_ = std::thread([this] { work(); });
+  std::unique_lock lock(mutex_);
+  changed_.wait(lock, [this] { return started_; });
+  if (failure_) {
+    lock.unlock();
+    thread_.join();
+    std::rethrow_exception(failure_);
+  }
+}
+
+FrameRecorder::~FrameRecorder() {
+  if (!thread_.joinable()) return;
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+    queue_.clear();
+  }
+  changed_.notify_all();
+  thread_.join();
+}
+
+void FrameRecorder::work() {
+  std::unique_ptr<FrameRenderer> renderer, closeup;
+  try {
+    renderer = load_frame_renderer(options_.settings);
+    if (options_.closeup_frames) {
+      RenderSettings close = options_.settings;
+      close.layout = Layout::Single;
+      if (close.view != ViewMode::Window) close.view = ViewMode::FollowTip;
+      closeup = load_frame_renderer(close);
+    }
+  } catch (...) {
+    std::lock_guard lock(mutex_);
+    failure_ = std::current_exception();
+    started_ = true;
+    changed_.notify_all();
     return;
   }
-  index_.open(index, std::ios::trunc);
-  if (!index_) throw RenderError(index.string() + ": cannot write");
-  const std::string header = "frame,file,time_ms,tip_x_cm,tip_y_cm,length_projected_cm,broken_bonds,max_fracture_density\n";
-  index_ << header << std::flush;
-  index_bytes_ = header.size();
+  {
+    std::lock_guard lock(mutex_);
+    started_ = true;
+  }
+  changed_.notify_all();
+  for (;;) {
+    std::unique_ptr<Job> job;
+    {
+      std::unique_lock lock(mutex_);
+      changed_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
+      if (queue_.empty()) return;  // stopping, every frame taken written
+      job = std::move(queue_.front());
+      queue_.pop_front();
+      busy_ = true;
+    }
+    const auto start = std::chrono::steady_clock::now();
+    std::size_t row_bytes = 0;
+    std::exception_ptr failed;
+    try {
+      row_bytes = draw(*job, *renderer, closeup.get());
+    } catch (...) {
+      failed = std::current_exception();
+    }
+    {
+      std::lock_guard lock(mutex_);
+      busy_ = false;
+      thread_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (failed) {
+        // No frame after a failed one: the run stops at its next sample.
+        failure_ = failed;
+        queue_.clear();
+      } else {
+        ++written_;
+        index_bytes_ += row_bytes;
+        spare_.push_back(std::move(job));
+      }
+    }
+    changed_.notify_all();
+    if (failed) return;
+  }
+}
+
+std::size_t FrameRecorder::draw(const Job& job, FrameRenderer& renderer, FrameRenderer* closeup) {
+  FrameInput in;
+  in.count = job.x.size();
+  in.x = job.x.data();
+  in.y = job.y.data();
+  in.fracture_density = job.density.data();
+  in.material = job.material.data();
+  in.particle_radius = job.particle_radius;
+  in.time = job.time;
+  in.title = options_.title;
+  const CrackReading& crack = job.crack;
+  char caption[160];
+  std::snprintf(caption, sizeof caption, "tip x = %.2f cm   %zu broken bonds", crack.tip_x, crack.broken_bonds);
+  in.caption = caption;
+  if (crack.main_crack) in.tip = std::array<double, 2>{crack.tip_x, crack.tip_y};
+  in.fit_bounds = bounds_;
+  if (options_.settings.bonds) {
+    in.bond_ends = job.bonds.data();
+    in.bond_count = job.bonds.size() / 2;
+  }
+
+  const std::string file = frame_name("frame", job.number);
+  renderer.write_frame(in, dir_ / file);
+  if (closeup) closeup->write_frame(in, dir_ / frame_name("closeup", job.number));
+  char row[512];
+  std::snprintf(row, sizeof row, "%zu,%s,%.9g,%.9g,%.9g,%.9g,%zu,%.9g\n", job.number, file.c_str(), job.time * 1e3,
+                crack.tip_x, crack.tip_y, crack.length_projected, crack.broken_bonds, job.max_fracture_density);
+  index_ << row << std::flush;
+  if (!index_) throw RenderError((dir_ / "frames.csv").string() + ": write failed");
+  return std::char_traits<char>::length(row);
+}
+
+void FrameRecorder::drain() const {
+  std::unique_lock lock(mutex_);
+  changed_.wait(lock, [this] { return failure_ || (queue_.empty() && !busy_); });
+  if (failure_) std::rethrow_exception(failure_);
 }
 
 void FrameRecorder::save(Archive& a) const {
-  a.put_int("frames/index_bytes", static_cast<std::int64_t>(index_bytes_));
-  a.put_int("frames/count", static_cast<std::int64_t>(frames_));
+  drain();
+  std::uintmax_t index_bytes = 0;
+  {
+    std::lock_guard lock(mutex_);
+    index_bytes = index_bytes_;
+  }
+  a.put_int("frames/index_bytes", static_cast<std::int64_t>(index_bytes));
+  a.put_int("frames/count", static_cast<std::int64_t>(taken_));
   a.put_int("frames/next", next_frame_);
   a.put_int("frames/last_step", last_step_);
   const CrackReading& c = last_crack_;
@@ -103,53 +232,68 @@ void FrameRecorder::on_sample(const Sample& sample, const Simulation& sim) {
   last_crack_ = sample.crack;
   const double due = static_cast<double>(next_frame_) * options_.interval;
   if (sample.time < due - 1e-9 * options_.interval) return;
-  write(sample.crack, sim);
+  take(sample.crack, sim);
   next_frame_ = static_cast<std::int64_t>(std::floor(sample.time / options_.interval + 1e-9)) + 1;
 }
 
 void FrameRecorder::finish(const Simulation& sim) {
-  if (sim.state().step != last_step_) write(last_crack_, sim);
+  if (sim.state().step != last_step_) take(last_crack_, sim);
+  const auto start = std::chrono::steady_clock::now();
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+  }
+  changed_.notify_all();
+  thread_.join();
+  seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   index_.close();
+  if (failure_) std::rethrow_exception(failure_);
 }
 
-void FrameRecorder::write(const CrackReading& crack, const Simulation& sim) {
+std::size_t FrameRecorder::frames() const {
+  std::lock_guard lock(mutex_);
+  return written_;
+}
+
+double FrameRecorder::thread_seconds() const {
+  std::lock_guard lock(mutex_);
+  return thread_seconds_;
+}
+
+void FrameRecorder::take(const CrackReading& crack, const Simulation& sim) {
   const auto start = std::chrono::steady_clock::now();
+  std::unique_ptr<Job> job;
+  {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [this] { return failure_ || queue_.size() < kQueueDepth; });
+    if (failure_) std::rethrow_exception(failure_);
+    if (!spare_.empty()) {
+      job = std::move(spare_.back());
+      spare_.pop_back();
+    }
+  }
+  if (!job) job = std::make_unique<Job>();
   const State& s = sim.state();
   const Body& body = sim.body();
-  density_.resize(s.size());
-  for (std::size_t k = 0; k < s.size(); ++k) density_[k] = body.present(k) ? sim.fracture_density(k) : 0.0;
-
-  FrameInput in;
-  in.count = s.size();
-  in.x = s.x.data();
-  in.y = s.y.data();
-  in.fracture_density = density_.data();
-  in.material = body.material.data();
-  in.particle_radius = 0.5 * body.lattice.spacing;
-  in.time = s.time;
-  in.title = options_.title;
-  char caption[160];
-  std::snprintf(caption, sizeof caption, "tip x = %.2f cm   %zu broken bonds", crack.tip_x, crack.broken_bonds);
-  in.caption = caption;
-  if (crack.main_crack) in.tip = std::array<double, 2>{crack.tip_x, crack.tip_y};
-  in.fit_bounds = bounds_;
-  if (options_.settings.bonds) {
-    bonds_.clear();
-    for (const auto& effect : sim.effects()) effect->append_intact_bonds(bonds_);
-    in.bond_ends = bonds_.data();
-    in.bond_count = bonds_.size() / 2;
+  job->number = taken_;
+  job->x.assign(s.x.begin(), s.x.end());
+  job->y.assign(s.y.begin(), s.y.end());
+  job->density.resize(s.size());
+  for (std::size_t k = 0; k < s.size(); ++k) job->density[k] = body.present(k) ? sim.fracture_density(k) : 0.0;
+  job->material.assign(body.material.begin(), body.material.end());
+  job->bonds.clear();
+  if (options_.settings.bonds)
+    for (const auto& effect : sim.effects()) effect->append_intact_bonds(job->bonds);
+  job->particle_radius = 0.5 * body.lattice.spacing;
+  job->time = s.time;
+  job->max_fracture_density = sim.max_fracture_density();
+  job->crack = crack;
+  {
+    std::lock_guard lock(mutex_);
+    queue_.push_back(std::move(job));
   }
-
-  const std::string file = frame_name("frame", frames_);
-  renderer_->write_frame(in, dir_ / file);
-  if (closeup_) closeup_->write_frame(in, dir_ / frame_name("closeup", frames_));
-  char row[512];
-  std::snprintf(row, sizeof row, "%zu,%s,%.9g,%.9g,%.9g,%.9g,%zu,%.9g\n", frames_, file.c_str(), s.time * 1e3,
-                crack.tip_x, crack.tip_y, crack.length_projected, crack.broken_bonds, sim.max_fracture_density());
-  index_ << row << std::flush;
-  index_bytes_ += std::char_traits<char>::length(row);
-  if (!index_) throw RenderError((dir_ / "frames.csv").string() + ": write failed");
-  ++frames_;
+  changed_.notify_all();
+  ++taken_;
   last_step_ = s.step;
   seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }

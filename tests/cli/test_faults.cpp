@@ -138,6 +138,27 @@ TEST_CASE("a run that hits a file-size limit names the file, exits 1 and keeps c
   CHECK(entries(cut) == std::vector<std::string>{"crack_tip.csv", "energy.csv", "scene.toml", "summary.json"});
 }
 
+TEST_CASE("a frame that cannot be written stops the run: the file named, exit 1, nothing half-written", "[cli][faults]") {
+  TempDir tmp("framefull");
+  const fs::path cut = tmp.path / "cut", log = tmp.path / "log.txt";
+  // 200 KiB a file: the CSVs and checkpoint.h5 of the whole run fit, a 1080p frame of the plate
+  // (over 300 kB) does not. The frame is encoded on the frame thread; its failure must still
+  // reach the run.
+  const int rc = run_shell("bash -c 'ulimit -f 200; exec " + hlpm_binary() + " run " + kScene + " --out " +
+                           cut.string() + " --quiet --snapshots-every 0 --frames-every 0.5 --frame-size 1920x1080' >" +
+                           log.string() + " 2>&1");
+  const std::string message = read_file(log);
+  INFO("hlpm said: " << message);
+  CHECK(rc == 1);
+  CHECK(message.find((cut / "frames" / "frame_000000.png").string() + ": writing PNG failed") != std::string::npos);
+  const auto s = nlohmann::json::parse(read_file(cut / "summary.json"));
+  CHECK(s["status"] == "failed");
+  CHECK(s["failure"].get<std::string>().find("frame_000000.png") != std::string::npos);
+  // No frame, whole or partial, and no row for one.
+  CHECK(entries(cut / "frames") == std::vector<std::string>{"frames.csv"});
+  CHECK(lines(read_file(cut / "frames" / "frames.csv")).size() == 1);
+}
+
 TEST_CASE("a run whose snapshots.h5 hits a file-size limit names it, exits 1 and keeps its CSVs", "[cli][faults]") {
   TempDir tmp("h5full");
   const fs::path cut = tmp.path / "cut", log = tmp.path / "log.txt";
