@@ -2,7 +2,10 @@
 
 #include <png.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdint>
+#include <iterator>
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
@@ -25,9 +28,51 @@ extern "C" void on_png_error(png_structp png, png_const_charp msg) {
 
 extern "C" void on_png_warning(png_structp, png_const_charp) {}
 
+// The image's colours in the order they first appear and each pixel's index into them, when
+// there are at most 256; false as soon as a 257th turns up. A frame is mostly runs of one
+// colour, so the previous pixel's colour is tried before the table.
+bool index_colours(const Image& image, std::vector<png_color>& palette, std::vector<std::uint8_t>& indices) {
+  constexpr std::uint32_t kSlots = 1024, kEmpty = 0xffffffffu;  // a quarter full at most
+  std::uint32_t keys[kSlots];
+  std::uint8_t values[kSlots];
+  std::fill(std::begin(keys), std::end(keys), kEmpty);
+  palette.clear();
+  const std::size_t n = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
+  indices.resize(n);
+  const std::uint8_t* p = image.rgb.data();
+  std::uint32_t last = kEmpty;
+  std::uint8_t last_index = 0;
+  for (std::size_t i = 0; i < n; ++i, p += 3) {
+    const std::uint32_t c = static_cast<std::uint32_t>(p[0]) | static_cast<std::uint32_t>(p[1]) << 8 |
+                            static_cast<std::uint32_t>(p[2]) << 16;
+    if (c != last) {
+      std::uint32_t slot = (c * 2654435761u) >> 22;
+      while (keys[slot] != c && keys[slot] != kEmpty) slot = (slot + 1) & (kSlots - 1);
+      if (keys[slot] == kEmpty) {
+        if (palette.size() == 256) return false;
+        keys[slot] = c;
+        values[slot] = static_cast<std::uint8_t>(palette.size());
+        palette.push_back({p[0], p[1], p[2]});
+      }
+      last = c;
+      last_index = values[slot];
+    }
+    indices[i] = last_index;
+  }
+  return true;
+}
+
+struct Rows {
+  int width = 0, height = 0;
+  png_bytep const* rows = nullptr;
+  // Palette images: one index a byte in rows, packed by libpng to the bit depth.
+  const png_color* palette = nullptr;
+  int colours = 0;
+};
+
 // libpng reports errors by longjmp, which must not cross frames that own C++ objects: this
 // function holds only plain pointers, and returns false with the message in err.
-bool write_rows(std::FILE* file, int width, int height, png_bytep const* rows, int level, ErrorText& err) {
+bool write_rows(std::FILE* file, const Rows& image, int level, ErrorText& err) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &err, on_png_error, on_png_warning);
   if (!png) {
     std::snprintf(err.message, sizeof err.message, "png_create_write_struct failed");
@@ -44,15 +89,25 @@ bool write_rows(std::FILE* file, int width, int height, png_bytep const* rows, i
     return false;
   }
   png_init_io(png, file);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8, PNG_COLOR_TYPE_RGB,
-               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  const auto w = static_cast<png_uint_32>(image.width), h = static_cast<png_uint_32>(image.height);
+  if (image.palette) {
+    const int n = image.colours;
+    const int depth = n <= 2 ? 1 : n <= 4 ? 2 : n <= 16 ? 4 : 8;
+    png_set_IHDR(png, info, w, h, depth, PNG_COLOR_TYPE_PALETTE, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+                 PNG_FILTER_TYPE_DEFAULT);
+    png_set_PLTE(png, info, image.palette, n);
+  } else {
+    png_set_IHDR(png, info, w, h, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+                 PNG_FILTER_TYPE_DEFAULT);
+  }
   png_set_compression_level(png, level);
   // Measured on plate frames at level 1: no filter is both the fastest and the smallest (flat
   // discs on a flat background repeat as whole byte strings, which deflate finds unfiltered);
   // adaptive filtering takes twice as long for a larger file.
   png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
   png_write_info(png, info);
-  png_write_image(png, const_cast<png_bytepp>(rows));
+  if (image.palette) png_set_packing(png);
+  png_write_image(png, const_cast<png_bytepp>(image.rows));
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
   return true;
@@ -64,14 +119,29 @@ void write_png(const std::filesystem::path& path, const Image& image, int compre
   if (image.width <= 0 || image.height <= 0 ||
       image.rgb.size() != static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 3)
     throw RenderError(path.string() + ": cannot write an empty or inconsistent image");
-  std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
-  for (int y = 0; y < image.height; ++y) rows[static_cast<std::size_t>(y)] = const_cast<png_bytep>(image.pixel(0, y));
+  // Kept between frames: a run's frames are all one size.
+  thread_local std::vector<png_color> palette;
+  thread_local std::vector<std::uint8_t> indices;
+  thread_local std::vector<png_bytep> rows;
+  Rows out;
+  out.width = image.width;
+  out.height = image.height;
+  rows.resize(static_cast<std::size_t>(image.height));
+  const auto w = static_cast<std::size_t>(image.width);
+  if (index_colours(image, palette, indices)) {
+    out.palette = palette.data();
+    out.colours = static_cast<int>(palette.size());
+    for (int y = 0; y < image.height; ++y) rows[static_cast<std::size_t>(y)] = indices.data() + static_cast<std::size_t>(y) * w;
+  } else {
+    for (int y = 0; y < image.height; ++y) rows[static_cast<std::size_t>(y)] = const_cast<png_bytep>(image.pixel(0, y));
+  }
+  out.rows = rows.data();
 
   const std::filesystem::path partial = path.string() + ".partial";
   std::FILE* file = std::fopen(partial.c_str(), "wb");
   if (!file) throw RenderError(partial.string() + ": " + std::strerror(errno));
   ErrorText err;
-  const bool ok = write_rows(file, image.width, image.height, rows.data(), compression_level, err);
+  const bool ok = write_rows(file, out, compression_level, err);
   const bool io_error = std::ferror(file) != 0;
   const bool close_failed = std::fclose(file) != 0;
   if (!ok || io_error || close_failed) {

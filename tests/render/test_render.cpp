@@ -302,3 +302,68 @@ TEST_CASE("render: failures are errors, not black frames", "[render]") {
                     Catch::Contains("/nonexistent-dir/frame.png"));
   CHECK_THROWS_AS(read_png("/nonexistent-dir/frame.png"), RenderError);
 }
+
+TEST_CASE("render: an image of at most 256 colours is written indexed and reads back as the same pixels", "[render]") {
+  const fs::path dir = temp_dir("palette");
+  // An odd width, so that packed rows end mid-byte; colours in stripes and a scatter, so that a
+  // colour recurs far from where it first appeared.
+  const int w = 203, h = 37;
+  auto image_of = [&](int colours) {
+    Image img;
+    img.width = w;
+    img.height = h;
+    img.rgb.resize(static_cast<std::size_t>(w) * h * 3);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const int c = ((x / 3) * 7 + y * 13 + (x * y) % 5) % colours;
+        std::uint8_t* p = img.pixel(x, y);
+        p[0] = static_cast<std::uint8_t>(c);
+        p[1] = static_cast<std::uint8_t>(255 - c / 2);
+        p[2] = static_cast<std::uint8_t>(c * 37 % 256);
+      }
+    return img;
+  };
+  // Colour type (3: palette, 2: RGB) and bit depth from the IHDR chunk.
+  auto header = [](const fs::path& p) {
+    const auto b = bytes(p);
+    REQUIRE(b.size() > 26);
+    return std::array<int, 2>{static_cast<unsigned char>(b[25]), static_cast<unsigned char>(b[24])};
+  };
+  struct Case {
+    int colours, type, depth;
+  };
+  for (const Case c : {Case{2, 3, 1}, Case{4, 3, 2}, Case{5, 3, 4}, Case{16, 3, 4}, Case{17, 3, 8}, Case{256, 3, 8},
+                       Case{257, 2, 8}, Case{1000, 2, 8}}) {
+    INFO(c.colours << " colours");
+    const Image img = image_of(c.colours);
+    const fs::path file = dir / (std::to_string(c.colours) + "_colours.png");
+    write_png(file, img);
+    CHECK(header(file) == std::array<int, 2>{c.type, c.depth});
+    const Image back = read_png(file);
+    CHECK(back.width == w);
+    CHECK(back.height == h);
+    CHECK(back.rgb == img.rgb);
+  }
+  // The same picture indexed and as RGB: one pixel of a 257th colour makes the difference.
+  Image few = image_of(256), many = few;
+  many.pixel(w - 1, h - 1)[1] = 1;  // green is never below 127 in image_of
+  write_png(dir / "few.png", few);
+  write_png(dir / "many.png", many);
+  CHECK(header(dir / "few.png")[0] == 3);
+  CHECK(header(dir / "many.png")[0] == 2);
+  const Image a = read_png(dir / "few.png"), b = read_png(dir / "many.png");
+  std::size_t differing = 0;
+  for (std::size_t i = 0; i < a.rgb.size(); ++i) differing += a.rgb[i] != b.rgb[i];
+  CHECK(differing == 1);
+  CHECK(fs::file_size(dir / "few.png") < fs::file_size(dir / "many.png"));
+}
+
+TEST_CASE("render: a rendered frame reads back as the pixels it was rendered with", "[render]") {
+  unsetenv("DISPLAY");
+  const TinyLattice lat;
+  const fs::path dir = temp_dir("readback");
+  auto renderer = create_frame_renderer(small_single());
+  const Image& img = renderer->render(lat.input());
+  write_png(dir / "frame.png", img);
+  CHECK(read_png(dir / "frame.png").rgb == img.rgb);
+}
