@@ -5,7 +5,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <sstream>
@@ -50,6 +52,17 @@ int run_program(const fs::path& program, const std::vector<std::string>& args, c
   return -1;
 }
 
+// frame_000000.png, frame_000001.png, ... up to the first missing one: what ffmpeg's %06d reads.
+std::size_t count_frames(const fs::path& dir) {
+  std::size_t n = 0;
+  char name[32];
+  for (;; ++n) {
+    std::snprintf(name, sizeof name, "frame_%06zu.png", n);
+    std::error_code ec;
+    if (!fs::is_regular_file(dir / name, ec)) return n;
+  }
+}
+
 }  // namespace
 
 fs::path find_ffmpeg() {
@@ -77,26 +90,48 @@ VideoResult assemble_video(const fs::path& run_dir, int fps) {
   const fs::path log = run_dir / "video.log";
   std::error_code ec;
   fs::remove(log, ec);
-  const std::string input = (run_dir / "frames" / "frame_%06d.png").string();
+  const fs::path frames_dir = run_dir / "frames";
+  const std::size_t frames = count_frames(frames_dir);
+  if (frames == 0) {
+    r.note = "no video: no frames in " + frames_dir.string();
+    return r;
+  }
+  const VideoPlan plan = plan_video(frames, fps);
+  const std::string input = (frames_dir / "frame_%06d.png").string();
   const std::string rate = std::to_string(fps);
   const fs::path mp4 = run_dir / "animation.mp4", gif = run_dir / "animation.gif";
   // yuv420p halves the chroma resolution, so H.264 needs even sides: pad by a pixel if odd.
+  // The rate cap holds the file under its budget whatever the frames hold; crf decides below it.
   const std::vector<std::string> mp4_args = {
       "-nostdin", "-y", "-loglevel", "error", "-framerate", rate, "-i", input, "-vf",
-      "pad=ceil(iw/2)*2:ceil(ih/2)*2:color=white", "-c:v", "libx264", "-pix_fmt", "yuv420p", "-crf", "18",
-      "-movflags", "+faststart", mp4.string()};
-  // A palette made from the frames themselves keeps viridis' steps; half size keeps the file small.
+      "scale='min(" + std::to_string(kMp4Width) + ",iw)':-2:flags=lanczos,pad=ceil(iw/2)*2:ceil(ih/2)*2:color=white",
+      "-c:v", "libx264", "-preset", "veryfast", "-crf", "23", "-maxrate", std::to_string(plan.mp4_maxrate_kbps) + "k",
+      "-bufsize", std::to_string(plan.mp4_maxrate_kbps) + "k", "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f",
+      "mp4"};
+  // Every gif_step-th frame at fps / gif_step, so it lasts as long as the MP4. A palette made
+  // from the frames themselves keeps viridis' steps.
+  const std::string step = std::to_string(plan.gif_step);
   const std::vector<std::string> gif_args = {
       "-nostdin", "-y", "-loglevel", "error", "-framerate", rate, "-i", input, "-vf",
-      "scale='min(960,iw)':-1:flags=lanczos,split[a][b];[a]palettegen=stats_mode=diff[p];[b][p]paletteuse=dither=none",
-      gif.string()};
+      "select='not(mod(n\\," + step + "))',scale='min(" + std::to_string(kGifWidth) +
+          ",iw)':-1:flags=lanczos,split[a][b];[a]palettegen=stats_mode=diff[p];[b][p]paletteuse=dither=none",
+      "-r", rate + "/" + step, "-f", "gif"};
   std::string why;
   for (const auto& [file, args] : {std::pair{mp4, mp4_args}, std::pair{gif, gif_args}}) {
-    const int rc = run_program(ffmpeg, args, log, why);
-    if (rc != 0) {
-      r.note = "no video: " + (rc < 0 ? why : "ffmpeg failed making " + file.filename().string() + " (exit " +
-                                                  std::to_string(rc) + "), see " + log.string()) +
-               "; the frames are in " + (run_dir / "frames").string();
+    // Written beside the file and renamed: a video appears whole or not at all.
+    const fs::path partial = file.string() + ".partial";
+    std::vector<std::string> full = args;
+    full.push_back(partial.string());
+    const int rc = run_program(ffmpeg, full, log, why);
+    if (rc == 0) fs::rename(partial, file, ec);
+    if (rc != 0 || ec) {
+      fs::remove(partial, ec);
+      r.note = "no video: " +
+               (rc < 0    ? why
+                : rc != 0 ? "ffmpeg failed making " + file.filename().string() + " (exit " + std::to_string(rc) +
+                                "), see " + log.string()
+                          : file.string() + ": " + ec.message()) +
+               "; the frames are in " + frames_dir.string();
       return r;
     }
     r.files.push_back(file);
@@ -105,6 +140,17 @@ VideoResult assemble_video(const fs::path& run_dir, int fps) {
   r.made = true;
   r.note = "video: " + mp4.string() + ", " + gif.string();
   return r;
+}
+
+VideoPlan plan_video(std::size_t frames, int fps) {
+  VideoPlan p;
+  const double seconds = static_cast<double>(frames) / fps;
+  // bufsize = maxrate: at most maxrate x (duration + 1 s) bits in all.
+  p.mp4_maxrate_kbps = static_cast<int>(8.0 * kMp4BudgetBytes / 1000.0 / (seconds + 1.0));
+  p.gif_step = std::max<std::size_t>(2, (frames + kGifMaxFrames - 1) / kGifMaxFrames);
+  p.gif_frames = (frames + p.gif_step - 1) / p.gif_step;
+  p.gif_fps = static_cast<double>(fps) / static_cast<double>(p.gif_step);
+  return p;
 }
 
 }  // namespace hlpm::render

@@ -182,4 +182,50 @@ TEST_CASE("render: --video assembles a browser-playable H.264 MP4 and a GIF", "[
   std::getline(in, line);
   CHECK(mentions(line, "h264"));
   CHECK(mentions(line, "yuv420p"));
+
+  // Sized for a web page: the MP4 every frame at 30 fps, the GIF every second frame at 15 fps
+  // (as long), each under its budget (render/video.hpp); a 321 px frame is not scaled up, only padded to even sides.
+  std::size_t frames = 0;
+  while (fs::exists(d / "run" / "frames" / ("frame_00000" + std::to_string(frames) + ".png")) ||
+         fs::exists(d / "run" / "frames" / ("frame_0000" + std::to_string(frames) + ".png")))
+    ++frames;
+  REQUIRE(frames == 11);
+  auto stream = [&](const char* file, const char* entries) {
+    const std::string cmd = "ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=" +
+                            std::string(entries) + " -of csv=p=0 '" +
+                            (d / "run" / file).string() + "' > '" + (d / "probe.txt").string() + "'";
+    REQUIRE(std::system(cmd.c_str()) == 0);
+    std::ifstream result(d / "probe.txt");
+    std::string text;
+    std::getline(result, text);
+    return text;
+  };
+  CHECK(stream("animation.mp4", "width,height,r_frame_rate,nb_read_frames") == "322,202,30/1,11");
+  // GIF delays are whole centiseconds: 1/15 s is 6 or 7 of them, so its rate reads only roughly.
+  CHECK(stream("animation.gif", "width,height,nb_read_frames") == "321,201,6");
+  CHECK(fs::file_size(d / "run" / "animation.mp4") <= 5'000'000u);
+  CHECK(fs::file_size(d / "run" / "animation.gif") <= 10'000'000u);
+  for (const auto& e : fs::directory_iterator(d / "run")) CHECK(e.path().extension() != ".partial");
+}
+
+TEST_CASE("render: --video scales a 1080p run down to 1280 px for the MP4 and 640 px for the GIF", "[render][cli]") {
+  if (std::system("command -v ffmpeg > /dev/null 2>&1 && command -v ffprobe > /dev/null 2>&1") != 0) {
+    WARN("ffmpeg or ffprobe not installed: skipped");
+    return;
+  }
+  const fs::path d = scene_dir("video_1080p");
+  const Result r = run_hlpm(d, "--video --frames-every 0.05 --frame-size 1920x1080");
+  INFO(r.err.substr(r.err.size() > 2000 ? r.err.size() - 2000 : 0));
+  REQUIRE(r.rc == 0);
+  // Frames at 0, 0.05 and 0.1 ms: three in the MP4, the first and third in the GIF.
+  const std::string probe = "for f in animation.mp4 animation.gif; do ffprobe -v error -count_frames -select_streams v:0 "
+                            "-show_entries stream=width,height,nb_read_frames -of csv=p=0 '" +
+                            (d / "run").string() + "'/$f; done > '" + (d / "probe.txt").string() + "'";
+  REQUIRE(std::system(probe.c_str()) == 0);
+  std::ifstream in(d / "probe.txt");
+  std::string mp4, gif;
+  std::getline(in, mp4);
+  std::getline(in, gif);
+  CHECK(mp4 == "1280,720,3");
+  CHECK(gif == "640,360,2");
 }
