@@ -35,7 +35,9 @@ sanitize: deps
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=86 \
 	  ctest --output-on-failure -j $(JOBS)
 
-reproduce: build
+# Builds only what it runs: hlpm and the two modules it loads, not the tests or benchmarks.
+reproduce: configure
+	@cmake --build $(BUILD_DIR) -j $(JOBS) --target hlpm
 	@bash scripts/reproduce.sh $(BUILD_DIR)/hlpm
 
 # Rewrites tests/reference/ from experiments/ci/: only on purpose, never from the tests.

@@ -2,6 +2,7 @@
 # Runs every paper experiment into out/ and prints where the results are.
 set -euo pipefail
 hlpm=${1:-build/hlpm}
+start=$(date +%s.%N)
 experiments=(notched_plate_ductile notched_plate_intermediate notched_plate_brittle)
 # Frames every 0.05 ms of simulated time (the renderer's default interval) and a video of
 # each run; the brittle plate also gets the crack-tip close-up alone for its figure.
@@ -24,3 +25,5 @@ python3 scripts/figures.py out "${experiments[@]}" "${beams[@]}"
 mkdir -p out/figures
 gnuplot -e "out='out'" scripts/figures.gp
 echo "figures: out/figures/crack_tip_vs_time.png out/figures/load_displacement.png"
+# What it cost: the wall time after the build, and the disk out/ takes.
+echo "reproduce: $(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }') s for the runs, videos and figures; out/ holds $(du -sh out | cut -f1)"
