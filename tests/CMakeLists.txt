@@ -32,6 +32,7 @@ hlpm_test(test_core SOURCES
   core/test_stable_step.cpp
   core/test_bonds.cpp
   core/test_crack_tracker.cpp
+  core/test_disjoint_sets.cpp
   core/test_wave_speeds.cpp
   core/test_step_alone.cpp
   core/test_energy.cpp

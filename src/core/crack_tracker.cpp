@@ -50,28 +50,15 @@ CrackTracker::Point CrackTracker::midpoint(std::uint32_t slot) const {
   return {mx * dir_x_ + my * dir_y_, -mx * dir_y_ + my * dir_x_};
 }
 
-int CrackTracker::find(int a) const {
-  while (parent_[static_cast<std::size_t>(a)] != a) {
-    parent_[static_cast<std::size_t>(a)] = parent_[static_cast<std::size_t>(parent_[static_cast<std::size_t>(a)])];
-    a = parent_[static_cast<std::size_t>(a)];
-  }
-  return a;
-}
-
 void CrackTracker::unite(int a, int b) {
-  a = find(a);
-  b = find(b);
-  if (a == b) return;
-  // The older node stays the root, which keeps the forest independent of hashing or order.
-  if (b < a) std::swap(a, b);
-  parent_[static_cast<std::size_t>(b)] = a;
-  bonds_[static_cast<std::size_t>(a)] += bonds_[static_cast<std::size_t>(b)];
+  sets_.unite(a, b, [this](int root, int absorbed) {
+    bonds_[static_cast<std::size_t>(root)] += bonds_[static_cast<std::size_t>(absorbed)];
+  });
 }
 
 void CrackTracker::attach(std::uint32_t slot, bool counts) {
-  const int node = static_cast<int>(points_.size());
+  const int node = sets_.add();
   points_.push_back(midpoint(slot));
-  parent_.push_back(node);
   bonds_.push_back(counts ? 1 : 0);
   const BondSlot bond = lattice_.unpack(slot);
   const auto [k, kp] = lattice_.bond_ends(bond);
@@ -130,7 +117,7 @@ CrackReading CrackTracker::read() const {
   out.broken_bonds = broken_;
   if (main_node_ < 0) return out;
   out.main_crack = true;
-  const int main_root = find(main_node_);
+  const int main_root = sets_.find(main_node_);
   // Bins half a spacing long along the direction give the path its points.
   const double bin = 0.5 * lattice_.spacing;
   std::map<long, std::pair<Point, int>> bins;
@@ -138,7 +125,7 @@ CrackReading CrackTracker::read() const {
   double tip_along = -1e300;
   Point tip{0, 0};
   for (std::size_t a = 0; a < points_.size(); ++a) {
-    const int root = find(static_cast<int>(a));
+    const int root = sets_.find(static_cast<int>(a));
     const Point& p = points_[a];
     if (root == main_root) {
       if (p.along > tip_along) {
@@ -194,7 +181,7 @@ void CrackTracker::save(Archive& a) const {
     points.push_back(p.across);
   }
   a.put("tracker/points", points);
-  a.put("tracker/parent", parent_);
+  a.put("tracker/parent", sets_.parents());
   std::vector<std::int64_t> bonds(bonds_.begin(), bonds_.end());
   a.put("tracker/bonds", bonds);
   a.put("tracker/lost_directions", lost_);
@@ -208,7 +195,7 @@ void CrackTracker::restore(const Archive& a) {
   a.get("tracker/points", points, true);
   points_.resize(points.size() / 2);
   for (std::size_t i = 0; i < points_.size(); ++i) points_[i] = {points[2 * i], points[2 * i + 1]};
-  a.get("tracker/parent", parent_, true);
+  a.get("tracker/parent", sets_.parents(), true);
   std::vector<std::int64_t> bonds;
   a.get("tracker/bonds", bonds, true);
   bonds_.assign(bonds.begin(), bonds.end());

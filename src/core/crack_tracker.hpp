@@ -6,6 +6,7 @@
 
 #include "core/body.hpp"
 #include "core/crack_join.hpp"
+#include "core/disjoint_sets.hpp"
 #include "core/effect.hpp"
 
 namespace hlpm {
@@ -39,7 +40,7 @@ class CrackTracker {
   void add(const BreakEvent& e);
   CrackReading read() const;
   // Broken bonds in the main crack (its notch bonds excluded).
-  std::size_t main_crack_bonds() const { return main_node_ < 0 ? 0 : bonds_[static_cast<std::size_t>(find(main_node_))]; }
+  std::size_t main_crack_bonds() const { return main_node_ < 0 ? 0 : bonds_[static_cast<std::size_t>(sets_.find(main_node_))]; }
   // Distance from the mouth to the far edge of the body along the direction, cm.
   double far_edge() const { return far_edge_; }
 
@@ -50,7 +51,6 @@ class CrackTracker {
   struct Point {
     double along, across;
   };
-  int find(int a) const;
   void unite(int a, int b);
   Point midpoint(std::uint32_t slot) const;
   void attach(std::uint32_t slot, bool counts);
@@ -61,7 +61,7 @@ class CrackTracker {
   double far_edge_ = 0;
   std::vector<std::int32_t> particle_node_;  // a node of a broken bond at each particle, -1 none
   std::vector<Point> points_;                // per node
-  mutable std::vector<std::int32_t> parent_; // union-find forest over nodes
+  DisjointSets sets_;                        // the clusters, over nodes
   std::vector<std::size_t> bonds_;           // counted bonds per cluster, valid at its root
   CrackJoin join_ = CrackJoin::LooseChain;
   LooseChainRule loose_chain_;

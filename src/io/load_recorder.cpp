@@ -34,7 +34,7 @@ LoadRecorder::LoadRecorder(const std::filesystem::path& dir, const Simulation& s
   broken_.assign(broken.begin(), broken.end());
   interface_broken_ = static_cast<std::size_t>(a.get_int("load/interface_broken"));
   a.get("load/particle_node", particle_node_);
-  a.get("load/parent", parent_, true);
+  a.get("load/parent", sets_.parents(), true);
   a.get("load/brittle_origin", brittle_origin_, true);
   a.get("load/layer_bond", layer_bond_, true);
   entered_ = a.get_int("load/entered") != 0;
@@ -54,21 +54,13 @@ void LoadRecorder::save(Archive& a) const {
   a.put("load/broken", std::vector<std::int64_t>(broken_.begin(), broken_.end()));
   a.put_int("load/interface_broken", static_cast<std::int64_t>(interface_broken_));
   a.put("load/particle_node", particle_node_);
-  a.put("load/parent", parent_);
+  a.put("load/parent", sets_.parents());
   a.put("load/brittle_origin", brittle_origin_);
   a.put("load/layer_bond", layer_bond_);
   a.put_int("load/entered", entered_ ? 1 : 0);
   a.put_int("load/has_sample", has_sample_ ? 1 : 0);
   a.put("load/values", std::vector<double>{peak_load_, peak_displacement_, work_, sampled_area_, last_load_,
                                            last_displacement_, 0.0});
-}
-
-int LoadRecorder::find(int a) {
-  while (parent_[static_cast<std::size_t>(a)] != a) {
-    parent_[static_cast<std::size_t>(a)] = parent_[static_cast<std::size_t>(parent_[static_cast<std::size_t>(a)])];
-    a = parent_[static_cast<std::size_t>(a)];
-  }
-  return a;
 }
 
 void LoadRecorder::on_breaks(const std::vector<BreakEvent>& breaks, const Simulation& sim) {
@@ -81,8 +73,7 @@ void LoadRecorder::on_breaks(const std::vector<BreakEvent>& breaks, const Simula
     if (inside) ++broken_[static_cast<std::size_t>(ma)];
     else ++interface_broken_;
 
-    const int node = static_cast<int>(parent_.size());
-    parent_.push_back(node);
+    const int node = sets_.add();
     brittle_origin_.push_back(inside && brittle_[static_cast<std::size_t>(ma)] ? 1 : 0);
     layer_bond_.push_back(inside && !brittle_[static_cast<std::size_t>(ma)] ? 1 : 0);
     for (std::size_t p : {k, kp}) {
@@ -90,14 +81,12 @@ void LoadRecorder::on_breaks(const std::vector<BreakEvent>& breaks, const Simula
         particle_node_[p] = node;
         continue;
       }
-      int a = find(node), b = find(particle_node_[p]);
-      if (a == b) continue;
       // The older node stays the root: it holds where the cluster started.
-      if (b < a) std::swap(a, b);
-      parent_[static_cast<std::size_t>(b)] = a;
-      layer_bond_[static_cast<std::size_t>(a)] |= layer_bond_[static_cast<std::size_t>(b)];
+      sets_.unite(node, particle_node_[p], [this](int root, int absorbed) {
+        layer_bond_[static_cast<std::size_t>(root)] |= layer_bond_[static_cast<std::size_t>(absorbed)];
+      });
     }
-    const auto root = static_cast<std::size_t>(find(node));
+    const auto root = static_cast<std::size_t>(sets_.find(node));
     entered_ = entered_ || (brittle_origin_[root] && layer_bond_[root]);
   }
 }

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/disjoint_sets.hpp"
 #include "core/run_loop.hpp"
 #include "io/csv_writer.hpp"
 #include "core/prescribed_motion.hpp"
@@ -42,8 +43,6 @@ class LoadRecorder final : public RunObserver {
   bool crack_entered_layer() const { return entered_; }
 
  private:
-  int find(int a);
-
   CsvWriter csv_;
   LoadSetup load_;
   std::vector<std::string> names_;
@@ -52,7 +51,7 @@ class LoadRecorder final : public RunObserver {
   std::vector<std::size_t> broken_;
   std::size_t interface_broken_ = 0;
   std::vector<std::int32_t> particle_node_;
-  std::vector<std::int32_t> parent_;
+  DisjointSets sets_;  // the cracks, over broken bonds
   std::vector<std::uint8_t> brittle_origin_, layer_bond_;  // per node, valid at its root
   bool entered_ = false;
   double peak_load_ = 0, peak_displacement_ = 0;
