@@ -44,6 +44,7 @@ add_library(hlpm_io STATIC
   io/csv_writer.cpp
   io/run_recorder.cpp
   io/load_recorder.cpp
+  io/crack_list.cpp
   io/compare.cpp
   io/h5.cpp
   io/checkpoint_file.cpp

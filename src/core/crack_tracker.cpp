@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 
 namespace hlpm {
 
@@ -18,6 +19,7 @@ CrackTracker::CrackTracker(const Body& body, double mouth_x, double mouth_y, dou
   dir_x_ = direction_x / norm;
   dir_y_ = direction_y / norm;
   particle_node_.assign(lattice_.size(), -1);
+  material_ = body.material;
   lost_.assign(lattice_.size(), 0);
   bonded_.assign(lattice_.size(), 0);
   for (int d = 0; d < kDirections; ++d)
@@ -37,7 +39,7 @@ CrackTracker::CrackTracker(const Body& body, double mouth_x, double mouth_y, dou
   const std::size_t n = lattice_.size();
   for (int d = 0; d < kDirections; ++d)
     for (std::size_t k = 0; k < n; ++k)
-      if (body.notch[d][k]) attach(lattice_.pack({static_cast<BondDirection>(d), k}), false);
+      if (body.notch[d][k]) attach(lattice_.pack({static_cast<BondDirection>(d), k}), false, 0.0);
 }
 
 CrackTracker::Point CrackTracker::midpoint(std::uint32_t slot) const {
@@ -56,12 +58,15 @@ void CrackTracker::unite(int a, int b) {
   });
 }
 
-void CrackTracker::attach(std::uint32_t slot, bool counts) {
+void CrackTracker::attach(std::uint32_t slot, bool counts, double time) {
   const int node = sets_.add();
   points_.push_back(midpoint(slot));
   bonds_.push_back(counts ? 1 : 0);
+  times_.push_back(counts ? time : -1.0);
   const BondSlot bond = lattice_.unpack(slot);
   const auto [k, kp] = lattice_.bond_ends(bond);
+  end_materials_.push_back(material_[k]);
+  end_materials_.push_back(material_[kp]);
   const int d = bond.direction_index();
   lost_[k] = static_cast<std::uint8_t>(lost_[k] | (1u << d));
   lost_[kp] = static_cast<std::uint8_t>(lost_[kp] | (1u << (d + 3)));
@@ -89,12 +94,22 @@ void CrackTracker::attach(std::uint32_t slot, bool counts) {
       }
     }
   }
-  if (counts) {
-    ++broken_;
-    if (main_node_ < 0) main_node_ = node;  // no notch: the first broken bond seeds the main crack
-  } else if (main_node_ < 0) {
-    main_node_ = node;
+  if (!counts) {
+    notched_ = true;
+    if (main_node_ < 0) main_node_ = node;  // the notch is the main crack, for the whole run
+    return;
   }
+  ++broken_;
+  if (notched_) return;
+  // No notch: the crack nearest the mouth, once one is within the body's depth of it. A crack
+  // that reaches nearer takes over, so a crack under the load outranks one that began earlier.
+  const double distance = mouth_distance(node);
+  if (distance <= far_edge_ && (main_node_ < 0 || distance < mouth_distance(main_node_))) main_node_ = node;
+}
+
+double CrackTracker::mouth_distance(int node) const {
+  const Point& p = points_[static_cast<std::size_t>(node)];
+  return std::hypot(p.along, p.across);
 }
 
 void CrackTracker::join_loose_chains(std::size_t p) {
@@ -110,7 +125,7 @@ void CrackTracker::join_loose_chains(std::size_t p) {
   }
 }
 
-void CrackTracker::add(const BreakEvent& e) { attach(e.slot, true); }
+void CrackTracker::add(const BreakEvent& e) { attach(e.slot, true, e.time); }
 
 CrackReading CrackTracker::read() const {
   CrackReading out;
@@ -172,6 +187,88 @@ CrackReading CrackTracker::read() const {
   return out;
 }
 
+namespace {
+
+struct XY {
+  double x, y;
+};
+
+double cross(const XY& o, const XY& a, const XY& b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
+
+// The largest distance between two of the points: the farthest pair lies on their convex hull
+// (monotone chain), which on a lattice holds few of a crack's midpoints.
+double diameter(std::vector<XY> p) {
+  if (p.size() < 2) return 0;
+  std::sort(p.begin(), p.end(), [](const XY& a, const XY& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  std::vector<XY> hull(2 * p.size());
+  std::size_t h = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    while (h >= 2 && cross(hull[h - 2], hull[h - 1], p[i]) <= 0) --h;
+    hull[h++] = p[i];
+  }
+  for (std::size_t i = p.size() - 1, lower = h + 1; i-- > 0;) {
+    while (h >= lower && cross(hull[h - 2], hull[h - 1], p[i]) <= 0) --h;
+    hull[h++] = p[i];
+  }
+  double best = 0;
+  for (std::size_t i = 0; i < h; ++i)
+    for (std::size_t j = i + 1; j < h; ++j) best = std::max(best, std::hypot(hull[i].x - hull[j].x, hull[i].y - hull[j].y));
+  return best;
+}
+
+}  // namespace
+
+std::vector<CrackRecord> CrackTracker::cracks() const {
+  const int main_root = main_node_ < 0 ? -1 : sets_.find(main_node_);
+  std::map<int, std::size_t> index;  // root -> crack; roots are oldest nodes, so in start order
+  for (std::size_t a = 0; a < points_.size(); ++a) index.try_emplace(sets_.find(static_cast<int>(a)), 0);
+  std::vector<CrackRecord> out(index.size());
+  std::vector<std::vector<XY>> points(index.size());
+  std::vector<double> tip_along(index.size(), -1e300);
+  std::size_t next = 0;
+  for (auto& [root, i] : index) i = next++;
+  const auto to_xy = [this](const Point& p) {
+    return XY{mouth_x_ + p.along * dir_x_ - p.across * dir_y_, mouth_y_ + p.along * dir_y_ + p.across * dir_x_};
+  };
+  std::vector<std::set<int>> materials(index.size());
+  for (std::size_t a = 0; a < points_.size(); ++a) {
+    const int root = sets_.find(static_cast<int>(a));
+    const std::size_t i = index.at(root);
+    CrackRecord& c = out[i];
+    const XY q = to_xy(points_[a]);
+    if (static_cast<int>(a) == root) {
+      c.main = root == main_root;
+      c.start_time = std::max(0.0, times_[a]);
+      c.start_x = q.x;
+      c.start_y = q.y;
+      c.x_min = c.x_max = q.x;
+      c.y_min = c.y_max = q.y;
+      c.mouth_distance = mouth_distance(root);
+      c.broken_bonds = bonds_[a];
+    }
+    c.notch = c.notch || times_[a] < 0;
+    c.x_min = std::min(c.x_min, q.x);
+    c.x_max = std::max(c.x_max, q.x);
+    c.y_min = std::min(c.y_min, q.y);
+    c.y_max = std::max(c.y_max, q.y);
+    c.mouth_distance = std::min(c.mouth_distance, mouth_distance(static_cast<int>(a)));
+    if (points_[a].along > tip_along[i]) {
+      tip_along[i] = points_[a].along;
+      c.tip_x = q.x;
+      c.tip_y = q.y;
+    }
+    const std::int32_t ma = end_materials_[2 * a], mb = end_materials_[2 * a + 1];
+    if (ma == mb) materials[i].insert(ma);
+    else if (times_[a] >= 0) ++c.interface_bonds;
+    points[i].push_back(q);
+  }
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    out[i].materials.assign(materials[i].begin(), materials[i].end());
+    out[i].length = diameter(std::move(points[i]));
+  }
+  return out;
+}
+
 void CrackTracker::save(Archive& a) const {
   a.put("tracker/particle_node", particle_node_);
   std::vector<double> points;
@@ -181,6 +278,9 @@ void CrackTracker::save(Archive& a) const {
     points.push_back(p.across);
   }
   a.put("tracker/points", points);
+  a.put("tracker/times", times_);
+  a.put("tracker/end_materials", end_materials_);
+  a.put_int("tracker/notched", notched_ ? 1 : 0);
   a.put("tracker/parent", sets_.parents());
   std::vector<std::int64_t> bonds(bonds_.begin(), bonds_.end());
   a.put("tracker/bonds", bonds);
@@ -195,6 +295,9 @@ void CrackTracker::restore(const Archive& a) {
   a.get("tracker/points", points, true);
   points_.resize(points.size() / 2);
   for (std::size_t i = 0; i < points_.size(); ++i) points_[i] = {points[2 * i], points[2 * i + 1]};
+  a.get("tracker/times", times_, true);
+  a.get("tracker/end_materials", end_materials_, true);
+  notched_ = a.get_int("tracker/notched") != 0;
   a.get("tracker/parent", sets_.parents(), true);
   std::vector<std::int64_t> bonds;
   a.get("tracker/bonds", bonds, true);

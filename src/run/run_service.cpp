@@ -3,6 +3,7 @@
 #include <chrono>
 #include <memory>
 
+#include "io/crack_list.hpp"
 #include "io/load_recorder.hpp"
 #include "io/run_directory.hpp"
 #include "io/snapshot_writer.hpp"
@@ -132,6 +133,7 @@ RunOutcome run_scene(const Scene& scene, Assembly& assembly, const RunRequest& r
     recorder->close();
     if (load_recorder) load_recorder->close();
     if (snapshots) snapshots->close();
+    write_cracks_csv(dir / "cracks.csv", assembly.tracker->cracks(), assembly.material_names);
   } catch (const Archive::Mismatch& e) {
     out.resume_mismatch = e.what();
     return out;

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -57,6 +58,39 @@ TEST_CASE("beam run: load_displacement.csv, crack_tip.csv and the beam's summary
                             j["interface_broken_bonds"].get<std::size_t>();
   CHECK(total == j["broken_bonds"].get<std::size_t>());
   CHECK(total > 0);  // 400 cm/s breaks this beam within 2 ms
+
+  // cracks.csv: every broken bond in exactly one crack, at most one main crack, and that one
+  // the crack nearest the mouth.
+  std::ifstream cracks(out / "cracks.csv");
+  std::getline(cracks, header);
+  CHECK(header ==
+        "crack_id,role,start_time_ms,start_x_cm,start_y_cm,tip_x_cm,tip_y_cm,x_min_cm,x_max_cm,y_min_cm,y_max_cm,"
+        "length_cm,mouth_distance_cm,broken_bonds,interface_broken_bonds,materials");
+  std::size_t bonds = 0, mains = 0, rows_read = 0;
+  double main_distance = 1e300, nearest = 1e300, previous_start = -1;
+  while (std::getline(cracks, line)) {
+    std::vector<std::string> cell;
+    std::stringstream in(line);
+    for (std::string c; std::getline(in, c, ',');) cell.push_back(c);
+    if (line.back() == ',') cell.emplace_back();
+    REQUIRE(cell.size() == 16);
+    CHECK(std::stoul(cell[0]) == rows_read++);
+    const double start = std::stod(cell[2]), distance = std::stod(cell[12]);
+    CHECK(start >= previous_start);
+    previous_start = start;
+    bonds += std::stoul(cell[13]);
+    nearest = std::min(nearest, distance);
+    if (cell[1] == "main") {
+      ++mains;
+      main_distance = distance;
+    } else {
+      CHECK(cell[1] == "secondary");
+    }
+  }
+  CHECK(bonds == j["broken_bonds"].get<std::size_t>());
+  CHECK(mains <= 1);
+  if (mains == 1) CHECK(main_distance == nearest);
+  if (mains == 1) CHECK(j["final_tip_x_cm"].is_number());
   const auto& effects = j["effects"];
   CHECK(std::find(effects.begin(), effects.end(), "contact") != effects.end());
   CHECK(std::find(effects.begin(), effects.end(), "prescribed_motion(load)") != effects.end());

@@ -197,7 +197,7 @@ TEST_CASE("SIGINT and SIGTERM stop a run after the step, with complete rows and 
     const std::vector<std::string> rows = lines(read_file(dir / "energy.csv"));
     CHECK(std::stod(rows.back().substr(0, rows.back().find(','))) == Approx(s["end_time_ms"].get<double>()));
     // A checkpoint to resume from, the snapshots so far, and nothing temporary.
-    CHECK(entries(dir) == std::vector<std::string>{"checkpoint.h5", "crack_tip.csv", "energy.csv", "scene.toml",
-                                                   "snapshots.h5", "snapshots.xdmf", "summary.json"});
+    CHECK(entries(dir) == std::vector<std::string>{"checkpoint.h5", "crack_tip.csv", "cracks.csv", "energy.csv",
+                                                   "scene.toml", "snapshots.h5", "snapshots.xdmf", "summary.json"});
   }
 }

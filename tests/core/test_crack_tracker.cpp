@@ -134,18 +134,76 @@ TEST_CASE("tracker: a zigzag crack and detached microcracks", "[tracker]") {
   CHECK(r.tip_x == Approx(10.45));
 }
 
-TEST_CASE("tracker without a notch seeds the main crack at the first broken bond", "[tracker]") {
+TEST_CASE("tracker without a notch: the main crack is the one nearest the mouth", "[tracker]") {
   const Body body = strip(10.0, 11, false);
   CrackTracker t(body, 5.0, 0.0, 0.0, 1.0);
   CHECK_FALSE(t.read().main_crack);
-  t.add({crossing_slot(body, 0, 5.05), 0.0, 0.0});
-  t.add({crossing_slot(body, 6, 1.05), 0.0, 0.0});
+  // A crack at a support, far from the mouth (farther than the strip is deep), breaks first:
+  // it is not the main crack, and there is none yet.
+  t.add({crossing_slot(body, 0, 9.05), 1e-3, 0.0});
+  t.add({crossing_slot(body, 0, 9.15), 1.1e-3, 0.0});
+  CHECK_FALSE(t.read().main_crack);
+  CHECK(t.read().broken_bonds == 2);
+  CHECK(t.main_crack_bonds() == 0);
+  // A crack high above the mouth, within the strip's depth of it: the main crack for now.
+  t.add({crossing_slot(body, 8, 5.05), 2e-3, 0.0});
+  CHECK(t.read().main_crack);
+  CHECK(t.read().tip_y == Approx(8.5 * kPitch));
+  // One that starts nearer the mouth takes over, although it started later.
+  t.add({crossing_slot(body, 0, 5.05), 3e-3, 0.0});
+  t.add({crossing_slot(body, 6, 1.05), 4e-3, 0.0});
   const CrackReading reading = t.read();
   CHECK(reading.main_crack);
   CHECK(reading.tip_x == Approx(5.05));
   CHECK(reading.tip_y == Approx(0.5 * kPitch));
   CHECK(reading.length_projected == Approx(0.5 * kPitch));
-  CHECK(reading.microcracks_ahead == 1);
+  CHECK(reading.microcracks_ahead == 2);  // the crack above it and the one at (1.05, row 6)
+  CHECK(t.main_crack_bonds() == 1);
+
+  const std::vector<CrackRecord> cracks = t.cracks();
+  REQUIRE(cracks.size() == 4);
+  CHECK_FALSE(cracks[0].main);
+  CHECK(cracks[0].start_time == 1e-3);
+  CHECK(cracks[0].start_x == Approx(9.05));
+  CHECK(cracks[0].broken_bonds == 2);
+  CHECK(cracks[0].length == Approx(0.1));
+  CHECK(cracks[0].x_min == Approx(9.05));
+  CHECK(cracks[0].x_max == Approx(9.15));
+  CHECK(cracks[0].mouth_distance == Approx(std::hypot(4.05, 0.5 * kPitch)));
+  CHECK(cracks[0].materials == std::vector<int>{0});
+  CHECK(cracks[0].interface_bonds == 0);
+  CHECK_FALSE(cracks[1].main);
+  CHECK(cracks[1].start_time == 2e-3);
+  CHECK(cracks[2].main);
+  CHECK(cracks[2].start_time == 3e-3);
+  CHECK(cracks[2].tip_y == Approx(0.5 * kPitch));
+  CHECK_FALSE(cracks[3].main);
+  CHECK(cracks[3].start_x == Approx(1.05));
+  CHECK_FALSE(cracks[3].notch);
+}
+
+TEST_CASE("tracker: the cracks of a notched strip, the notch's first", "[tracker]") {
+  const Body body = notched_strip();
+  CrackTracker t(body, 0.0, 10.5 * kPitch, 1.0, 0.0);
+  break_along(t, body, 10, 0.85, 2.05);
+  t.add({crossing_slot(body, 4, 6.05), 1e-3, 0.0});
+  const std::vector<CrackRecord> cracks = t.cracks();
+  REQUIRE(cracks.size() == 2);
+  CHECK(cracks[0].main);
+  CHECK(cracks[0].notch);
+  CHECK(cracks[0].start_time == 0.0);
+  CHECK(cracks[0].broken_bonds == 13);  // 0.85 to 2.05 at r0/2; the notch's bonds do not count
+  CHECK(cracks[0].tip_x == Approx(2.05));
+  CHECK(cracks[0].length == Approx(2.05 - cracks[0].x_min));
+  CHECK(cracks[0].x_min < 0.8);
+  CHECK_FALSE(cracks[1].main);
+  CHECK(cracks[1].broken_bonds == 1);
+  CHECK(cracks[1].length == 0.0);
+  // Secondary cracks of a notched body never take over, however near the mouth.
+  t.add({crossing_slot(body, 6, 0.05), 2e-3, 0.0});
+  REQUIRE(t.cracks().size() == 3);
+  CHECK(t.cracks()[0].main);
+  CHECK_FALSE(t.cracks()[2].main);
 }
 
 TEST_CASE("tracker: a crack stepping between row gaps across an intact bond", "[tracker]") {

@@ -135,7 +135,7 @@ TEST_CASE("A run stopped by SIGINT and resumed writes what an uninterrupted run 
       CHECK(read_file(part / "summary.json").find("\"interrupted\"") != std::string::npos);
       REQUIRE(run_shell(hlpm_cmd() + " run --resume " + part.string() + " --quiet --threads 2") == 0);
       require_same_run(tmp.path / "full", part,
-                       {"crack_tip.csv", "energy.csv", "frames/frames.csv", "frames/frame_000001.png",
+                       {"crack_tip.csv", "cracks.csv", "energy.csv", "frames/frames.csv", "frames/frame_000001.png",
                         "frames/frame_000002.png", "frames/frame_000003.png"});
       CHECK_FALSE(fs::exists(part / "frames" / "frame_000004.png"));
     }
@@ -160,7 +160,7 @@ TEST_CASE("A run killed by SIGKILL resumes from its last periodic checkpoint, bi
     CHECK(reader.read(reader.complete() - 1).position.size() == 2 * reader.read(0).grid_index.size());
   }
   REQUIRE(run_shell(hlpm_cmd() + " run --resume " + part.string() + " --quiet") == 0);
-  require_same_run(tmp.path / "full", part, {"crack_tip.csv", "energy.csv", "load_displacement.csv"});
+  require_same_run(tmp.path / "full", part, {"crack_tip.csv", "cracks.csv", "energy.csv", "load_displacement.csv"});
 }
 
 TEST_CASE("A run killed while it writes snapshots leaves every snapshot it counts readable", "[checkpoint]") {
