@@ -129,7 +129,11 @@ void FrameRecorder::write(const CrackReading& crack, const Simulation& sim) {
   in.time = s.time;
   in.title = options_.title;
   char caption[160];
-  std::snprintf(caption, sizeof caption, "tip x = %.2f cm   %zu broken bonds", crack.tip_x, crack.broken_bonds);
+  // A body without a notch has no main crack until one starts near the mouth (docs/model.md 5).
+  if (crack.main_crack)
+    std::snprintf(caption, sizeof caption, "tip x = %.2f cm   %zu broken bonds", crack.tip_x, crack.broken_bonds);
+  else
+    std::snprintf(caption, sizeof caption, "no main crack   %zu broken bonds", crack.broken_bonds);
   in.caption = caption;
   if (crack.main_crack) in.tip = std::array<double, 2>{crack.tip_x, crack.tip_y};
   in.fit_bounds = bounds_;
