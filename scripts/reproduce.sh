@@ -3,9 +3,10 @@
 set -euo pipefail
 hlpm=${1:-build/hlpm}
 experiments=(notched_plate_ductile notched_plate_intermediate notched_plate_brittle)
-# Frames every 0.05 ms of simulated time (the renderer's default interval) and a video of
-# each run; the brittle plate also gets the crack-tip close-up alone for its figure.
-frames=(--frames-every 0.05 --video)
+# Frames every 0.02 ms of simulated time (the paper's figure times, 7.08, 3.66, 2.58 ms and
+# 0.06 ms later, fall on them) and a video of each run; the brittle plate also gets the
+# crack-tip close-up alone for its figure.
+frames=(--frames-every 0.02 --video)
 for e in "${experiments[@]}"; do
   extra=()
   [ "$e" = notched_plate_brittle ] && extra=(--closeup-frames)
@@ -18,7 +19,8 @@ for e in "${beams[@]}"; do
   "$hlpm" run "$e" --out "out/$e" --force --frames-every 0.1 --video
 done
 python3 scripts/beam_table.py "${beams[@]/#/out/}"
-# Paper-figure frames into out/figures/ (scripts/figures.py says which frame is which).
+# Paper-figure frames into out/figures/ (scripts/figures.py says which frame is which;
+# `python3 scripts/figures.py --docs` also rewrites docs/figures/ and docs/figures.md).
 python3 scripts/figures.py out "${experiments[@]}" "${beams[@]}"
 # Plotted figures from the runs' CSVs: the plates' crack tip and speed, the beams' load curves.
 mkdir -p out/figures
