@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "core/parallel.hpp"
+#include "io/crack_list.hpp"
 #include "io/load_recorder.hpp"
 #include "io/run_directory.hpp"
 #include "io/snapshot_writer.hpp"
@@ -134,6 +135,7 @@ RunOutcome run_scene(const Scene& scene, Assembly& assembly, const RunRequest& r
     recorder->close();
     if (load_recorder) load_recorder->close();
     if (snapshots) snapshots->close();
+    write_cracks_csv(dir / "cracks.csv", assembly.tracker->cracks(), assembly.material_names);
   } catch (const Archive::Mismatch& e) {
     out.resume_mismatch = e.what();
     return out;

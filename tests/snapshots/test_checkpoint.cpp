@@ -142,7 +142,7 @@ TEST_CASE("A run stopped by SIGINT and resumed writes what an uninterrupted run 
               0);
       CHECK(read_file(part / "summary.json").find("\"threads\": 2,") != std::string::npos);
       require_same_run(tmp.path / "full", part,
-                       {"crack_tip.csv", "energy.csv", "frames/frames.csv", "frames/frame_000001.png",
+                       {"crack_tip.csv", "cracks.csv", "energy.csv", "frames/frames.csv", "frames/frame_000001.png",
                         "frames/frame_000002.png", "frames/frame_000003.png"});
       CHECK_FALSE(fs::exists(part / "frames" / "frame_000004.png"));
     }
@@ -169,7 +169,7 @@ TEST_CASE("A run killed by SIGKILL resumes from its last periodic checkpoint, bi
   // Resumed on another thread count than the run it continues, really split.
   REQUIRE(run_shell(split_threads() + hlpm_cmd() + " run --resume " + part.string() + " --quiet --threads 2") == 0);
   CHECK(read_file(part / "summary.json").find("\"threads\": 2,") != std::string::npos);
-  require_same_run(tmp.path / "full", part, {"crack_tip.csv", "energy.csv", "load_displacement.csv"});
+  require_same_run(tmp.path / "full", part, {"crack_tip.csv", "cracks.csv", "energy.csv", "load_displacement.csv"});
 }
 
 TEST_CASE("A run killed while it writes snapshots leaves every snapshot it counts readable", "[checkpoint]") {
