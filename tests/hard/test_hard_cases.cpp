@@ -213,11 +213,14 @@ TEST_CASE("hard: the brittle plate separates completely and its released faces s
   CHECK(samples[sep].time < 11e-3);  // separated with time left for the recoil
   // The recoil compresses bonds further than the loading ever did.
   CHECK(after < before - 0.01);
-  // Before any break the leapfrog's books close to rounding and the LJ anharmonicity.
-  CHECK(intact_balance < 1e-6);
+  // Before any break the leapfrog's books close to rounding and the LJ anharmonicity: 3.5e-7
+  // measured, 3.2e-7 to 3.6e-7 at step fractions 0.86, 0.88 and 0.92; the largest plus a tenth.
+  CHECK(intact_balance < 4e-7);
   // Each break drops a finite bond force within one step, an O(dt) error per break; the
-  // ~190 breaks of this plate leave 2.1% (tests/cli: the error falls with the step).
-  CHECK(worst < 0.03);
+  // ~190 breaks of this plate leave 2.1% (tests/cli: the error falls with the step). The
+  // fracture is chaotic (see the fast plate): step fractions 0.86, 0.88 and 0.92 gave 2.1%,
+  // 2.1% and 2.3%; the bound is the largest plus a tenth, rounded up.
+  CHECK(worst < 0.026);
   // Once the halves are apart, few bonds break: the books must not drift.
   CHECK(drift_after < 2e-3);
 }
@@ -239,8 +242,11 @@ TEST_CASE("hard: the plate pulled 100 times faster than the paper fragments", "[
   CHECK(broken > 3000);
   // The impact of the grips' start compresses bonds past the step's range: the adaptive step acts.
   CHECK(o.summary.step_changes >= 1);
-  // O(dt) per break over thousands of breaks: 3.1% measured.
-  CHECK(worst < 0.045);
+  // O(dt) per break over thousands of breaks: 3.1% measured. The fragmentation is chaotic:
+  // another compiler's or CPU's rounding gives another sequence of breaks. Perturbing every
+  // bit of the trajectory shows the spread: step fractions 0.86, 0.88 and 0.92 gave 3.1%,
+  // 2.6% and 2.5%. The bound is the largest of these plus a tenth.
+  CHECK(worst < 0.035);
 }
 
 // The coarse CI beam resting on a support along its whole bottom, crushed by a 2 cm platen at
@@ -282,8 +288,10 @@ TEST_CASE("hard: the beam crushed under its load far past failure, with contact"
   CHECK(broken > 200);
   // Contact is as stiff as a bond: pairs come no closer than a bond compresses (0.96 r0 measured).
   CHECK(obs.closest > 0.85 * r0);
-  // Linear bonds break at their peak force, an O(dt) error per break: 6.9% measured over ~450 breaks.
-  CHECK(worst < 0.10);
+  // Linear bonds break at their peak force, an O(dt) error per break: 6.9% measured over ~450
+  // breaks. The crushing is chaotic (see the fast plate): step fractions 0.86, 0.88 and 0.92
+  // gave 6.9%, 7.9% and 6.6%; the bound is the largest plus a tenth, rounded up.
+  CHECK(worst < 0.088);
 }
 
 // A free 30 x 30 lattice, every particle at a normal random velocity of 1e5 cm/s (about 0.1
@@ -305,7 +313,9 @@ TEST_CASE("hard: a free lattice under a large random velocity field", "[hard][la
   CHECK(p.count() > 100);
   // The kick across the step change takes the force at the compressed state for half the old
   // step (4.8% at the first step), then O(dt) per break over ~2000 breaks: 4.4% measured.
-  CHECK(worst < 0.06);
+  // Step fractions 0.86 to 0.92 gave 4.35% to 4.41%; another seed (1) gave 5.0%, the field's
+  // draw mattering more than the trajectory's bits. The bound is that plus a tenth, rounded up.
+  CHECK(worst < 0.056);
 }
 
 // Three times that velocity: the first drift compresses bonds to 0.6 r0 and the kick across
