@@ -361,6 +361,12 @@ TEST_CASE("hard: a million steps of an intact lattice without damping", "[hard][
   WARN("million steps: " << o.summary.steps << " steps, shortest bond " << o.summary.min_bond_length_ratio
        << " r0; max |balance| " << worst << ", mean first tenth " << first << ", last tenth " << last << "; wall "
        << o.wall_s << " s");
-  CHECK(worst < 0.01);
+  // The oscillation's amplitude depends on which modes the draw excites: 0.0043 measured;
+  // step fractions 0.86 and 0.92 gave 0.0044 and 0.0054, seeds 2 and 3 gave 0.0068 and 0.0053.
+  // The bound is the largest plus a tenth, rounded up.
+  CHECK(worst < 0.0075);
+  // 3.2e-4 measured; but the tenths' means move with the slow beating of the modes: the same
+  // perturbations gave -1.0e-4, 2.0e-3, -1.3e-3 and 1.6e-3, so this bound holds this build's
+  // trajectory only (docs/verification.md, hard cases).
   CHECK(std::abs(last - first) < 1e-3);
 }
