@@ -100,42 +100,40 @@ VideoResult assemble_video(const fs::path& run_dir, int fps) {
   const std::string input = (frames_dir / "frame_%06d.png").string();
   const std::string rate = std::to_string(fps);
   const fs::path mp4 = run_dir / "animation.mp4", gif = run_dir / "animation.gif";
-  // yuv420p halves the chroma resolution, so H.264 needs even sides: pad by a pixel if odd.
-  // The rate cap holds the file under its budget whatever the frames hold; crf decides below it.
-  const std::vector<std::string> mp4_args = {
-      "-nostdin", "-y", "-loglevel", "error", "-framerate", rate, "-i", input, "-vf",
-      "scale='min(" + std::to_string(kMp4Width) + ",iw)':-2:flags=lanczos,pad=ceil(iw/2)*2:ceil(ih/2)*2:color=white",
-      "-c:v", "libx264", "-preset", "veryfast", "-crf", "23", "-maxrate", std::to_string(plan.mp4_maxrate_kbps) + "k",
-      "-bufsize", std::to_string(plan.mp4_maxrate_kbps) + "k", "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f",
-      "mp4"};
-  // Every gif_step-th frame at fps / gif_step, so it lasts as long as the MP4. A palette made
-  // from the frames themselves keeps viridis' steps.
-  const std::string step = std::to_string(plan.gif_step);
-  const std::vector<std::string> gif_args = {
-      "-nostdin", "-y", "-loglevel", "error", "-framerate", rate, "-i", input, "-vf",
-      "select='not(mod(n\\," + step + "))',scale='min(" + std::to_string(kGifWidth) +
-          ",iw)':-1:flags=lanczos,split[a][b];[a]palettegen=stats_mode=diff[p];[b][p]paletteuse=dither=none",
-      "-r", rate + "/" + step, "-f", "gif"};
+  // Written beside their names and renamed: a video appears whole or not at all.
+  const fs::path mp4_partial = mp4.string() + ".partial", gif_partial = gif.string() + ".partial";
+  const std::string step = std::to_string(plan.gif_step), cap = std::to_string(plan.mp4_maxrate_kbps) + "k";
+  // One ffmpeg reads the frames once for both videos.
+  // MP4: yuv420p halves the chroma resolution, so H.264 needs even sides: pad by a pixel if
+  // odd. The rate cap holds the file under its budget whatever the frames hold; crf decides
+  // below it.
+  // GIF: every gif_step-th frame at fps / gif_step, so it lasts as long as the MP4; a palette
+  // made from the frames themselves keeps viridis' steps.
+  const std::string graph =
+      "[0:v]split[m][g];"
+      "[m]scale='min(" + std::to_string(kMp4Width) + ",iw)':-2:flags=lanczos,pad=ceil(iw/2)*2:ceil(ih/2)*2:color=white[mp4];"
+      "[g]select='not(mod(n\\," + step + "))',scale='min(" + std::to_string(kGifWidth) +
+      ",iw)':-1:flags=lanczos,split[a][b];[a]palettegen=stats_mode=diff[p];[b][p]paletteuse=dither=none[gif]";
+  const std::vector<std::string> args = {
+      "-nostdin", "-y", "-loglevel", "error", "-framerate", rate, "-i", input, "-filter_complex", graph,
+      "-map", "[mp4]", "-c:v", "libx264", "-preset", "veryfast", "-crf", "23", "-maxrate", cap, "-bufsize", cap,
+      "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4", mp4_partial.string(),
+      "-map", "[gif]", "-r", rate + "/" + step, "-f", "gif", gif_partial.string()};
   std::string why;
-  for (const auto& [file, args] : {std::pair{mp4, mp4_args}, std::pair{gif, gif_args}}) {
-    // Written beside the file and renamed: a video appears whole or not at all.
-    const fs::path partial = file.string() + ".partial";
-    std::vector<std::string> full = args;
-    full.push_back(partial.string());
-    const int rc = run_program(ffmpeg, full, log, why);
-    if (rc == 0) fs::rename(partial, file, ec);
-    if (rc != 0 || ec) {
-      fs::remove(partial, ec);
-      r.note = "no video: " +
-               (rc < 0    ? why
-                : rc != 0 ? "ffmpeg failed making " + file.filename().string() + " (exit " + std::to_string(rc) +
-                                "), see " + log.string()
-                          : file.string() + ": " + ec.message()) +
-               "; the frames are in " + frames_dir.string();
-      return r;
-    }
-    r.files.push_back(file);
+  const int rc = run_program(ffmpeg, args, log, why);
+  if (rc == 0) fs::rename(mp4_partial, mp4, ec);
+  if (rc == 0 && !ec) fs::rename(gif_partial, gif, ec);
+  if (rc != 0 || ec) {
+    const std::string failed = ec ? ec.message() : "";
+    for (const fs::path& f : {mp4_partial, gif_partial, mp4}) fs::remove(f, ec);
+    r.note = "no video: " +
+             (rc < 0    ? why
+              : rc != 0 ? "ffmpeg failed making the videos (exit " + std::to_string(rc) + "), see " + log.string()
+                        : "renaming the videos in " + run_dir.string() + ": " + failed) +
+             "; the frames are in " + frames_dir.string();
+    return r;
   }
+  r.files = {mp4, gif};
   fs::remove(log, ec);  // empty on success with -loglevel error
   r.made = true;
   r.note = "video: " + mp4.string() + ", " + gif.string();
