@@ -5,8 +5,10 @@ hlpm=${1:-build/hlpm}
 start=$(date +%s.%N)
 experiments=(notched_plate_ductile notched_plate_intermediate notched_plate_brittle)
 # Frames every 0.05 ms of simulated time (the renderer's default interval) and a video of
-# each run; the brittle plate also gets the crack-tip close-up alone for its figure.
-frames=(--frames-every 0.05 --video)
+# each run; the brittle plate also gets the crack-tip close-up alone for its figure. Frames at
+# the MP4's size (docs/performance.md: 1080p frames take 1.7 times the time and disk).
+size=(--frame-size 1280x720)
+frames=(--frames-every 0.05 --video "${size[@]}")
 for e in "${experiments[@]}"; do
   extra=()
   [ "$e" = notched_plate_brittle ] && extra=(--closeup-frames)
@@ -16,7 +18,7 @@ python3 scripts/summary_table.py "${experiments[@]/#/out/}"
 # The beams (docs/model.md 6.2-6.3): bare, retrofitted on top and at the bottom, and the nu = 0.2 variant.
 beams=(beam_bare beam_retrofit_top beam_retrofit_bottom beam_bare_nu020)
 for e in "${beams[@]}"; do
-  "$hlpm" run "$e" --out "out/$e" --force --frames-every 0.1 --video
+  "$hlpm" run "$e" --out "out/$e" --force --frames-every 0.1 --video "${size[@]}"
 done
 python3 scripts/beam_table.py "${beams[@]/#/out/}"
 # Paper-figure frames into out/figures/ (scripts/figures.py says which frame is which).
