@@ -146,6 +146,7 @@ void FrameRecorder::work() {
       queue_.pop_front();
       busy_ = true;
     }
+    changed_.notify_all();  // room in the queue
     const auto start = std::chrono::steady_clock::now();
     std::size_t row_bytes = 0;
     std::exception_ptr failed;
