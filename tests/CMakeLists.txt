@@ -32,6 +32,7 @@ hlpm_test(test_core SOURCES
   core/test_stable_step.cpp
   core/test_bonds.cpp
   core/test_crack_tracker.cpp
+  core/test_disjoint_sets.cpp
   core/test_wave_speeds.cpp
   core/test_step_alone.cpp
   core/test_energy.cpp
@@ -47,7 +48,8 @@ hlpm_test(test_beam SOURCES
   beam/test_virtual_test.cpp
   beam/test_beam_run.cpp
   LIBS hlpm_scene hlpm_io nlohmann_json::nlohmann_json)
-hlpm_test(test_compare SOURCES compare/test_compare.cpp LIBS hlpm_render hlpm_scene)
+hlpm_test(test_compare SOURCES compare/test_compare.cpp compare/test_tolerances.cpp compare/test_reference_properties.cpp
+  LIBS hlpm_render hlpm_scene nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 hlpm_test(test_study SOURCES study/test_study.cpp LIBS hlpm_study)
 hlpm_test(test_hard SOURCES hard/test_hard_cases.cpp LIBS hlpm_scene)
 hlpm_test(test_snapshots SOURCES snapshots/test_checkpoint.cpp LIBS hlpm_scene hlpm_io)
@@ -68,5 +70,14 @@ target_include_directories(xdmf_read SYSTEM PRIVATE ${LIBXML2_INCLUDE_DIRS})
 target_link_libraries(xdmf_read PRIVATE ${XDMF_LIBRARY} ${XDMF_CORE_LIBRARY} HDF5::HDF5)
 get_filename_component(XDMF_LIBRARY_DIR ${XDMF_LIBRARY} DIRECTORY)
 set_target_properties(xdmf_read PROPERTIES BUILD_RPATH ${XDMF_LIBRARY_DIR})
-target_compile_definitions(test_snapshots PRIVATE HLPM_XDMF_READ="$<TARGET_FILE:xdmf_read>")
-add_dependencies(test_snapshots xdmf_read)
+foreach(t test_snapshots test_cli)
+  target_compile_definitions(${t} PRIVATE HLPM_XDMF_READ="$<TARGET_FILE:xdmf_read>")
+  add_dependencies(${t} xdmf_read)
+endforeach()
+
+# Every input in tests/fuzz/corpus/ (what make fuzz found, and inputs written to reach the
+# loader's edges) through the fuzz target, built without libFuzzer.
+add_executable(fuzz_replay fuzz/replay.cpp fuzz/fuzz_scene.cpp)
+target_link_libraries(fuzz_replay PRIVATE hlpm_scene hlpm_warnings)
+add_test(NAME "fuzz corpus replays through the scene loader" COMMAND fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
+set_tests_properties("fuzz corpus replays through the scene loader" PROPERTIES TIMEOUT ${HLPM_TEST_TIMEOUT})

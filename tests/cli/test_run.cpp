@@ -1,7 +1,9 @@
 // The hlpm command end to end: run directories, outputs, determinism across thread counts.
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
+#include <algorithm>
 #include <sstream>
+#include <vector>
 
 #include "core/version.hpp"
 #include "support.hpp"
@@ -43,6 +45,30 @@ TEST_CASE("run writes the scene, summary and CSVs with their documented columns"
   // Each break removes the bond's force within a step, an O(dt) energy error per event: a
   // few percent here after fracture (0.1% on the full plate), falling as the step falls.
   CHECK(std::abs(s["energy_balance_error"].get<double>()) < 0.05);
+  // The crack speeds as docs/outputs.md defines them, from crack_tip.csv: the largest windowed
+  // speed, and the projected length gained from the first sample at or after initiation to the
+  // cut-through sample over the time between them.
+  {
+    std::istringstream rows(crack);
+    std::string line;
+    std::getline(rows, line);
+    const double t_init = s["crack_initiation_time_ms"].get<double>();
+    REQUIRE(s["cut_through_time_ms"].is_number());
+    const double t_cut = s["cut_through_time_ms"].get<double>();
+    double max_speed = 0, ti = -1, li = 0, tc = -1, lc = 0;
+    while (std::getline(rows, line)) {
+      std::vector<double> v;
+      std::istringstream cells(line);
+      for (std::string c; std::getline(cells, c, ',');) v.push_back(c.empty() ? 0.0 : std::stod(c));
+      max_speed = std::max(max_speed, v[5]);
+      if (ti < 0 && v[0] >= t_init) ti = v[0], li = v[3];
+      if (tc < 0 && v[0] >= t_cut) tc = v[0], lc = v[3];
+    }
+    REQUIRE(tc > ti);
+    CHECK(s["max_crack_speed_m_per_s"].get<double>() == Approx(max_speed).epsilon(1e-8));
+    // length cm over time ms: x 10 to m/s
+    CHECK(s["mean_crack_speed_m_per_s"].get<double>() == Approx((lc - li) / (tc - ti) * 10).epsilon(1e-8));
+  }
   // Only the effects the plate needs.
   CHECK(s["effects"] == nlohmann::json({"lennard_jones_bonds(brittle)", "prescribed_motion(grip_top)",
                                         "prescribed_motion(grip_bottom)"}));
@@ -83,27 +109,46 @@ TEST_CASE("an existing run directory is never overwritten without --force", "[cl
 }
 
 TEST_CASE("1 and 2 threads write byte-identical CSVs", "[cli][determinism]") {
-  // The small plate runs its loops on one thread whatever --threads says; the wide plate is
-  // above that size, so its second run really splits the rows between two threads.
-  for (const std::string& scene : {kScene, source_dir() + "/tests/data/wide_plate.toml"}) {
-    TempDir tmp("threads");
-    const fs::path one = tmp.path / "one", two = tmp.path / "two";
-    REQUIRE(hlpm_cmd("run " + scene + " --out " + one.string() + " --threads 1 --quiet") == 0);
-    REQUIRE(hlpm_cmd("run " + scene + " --out " + two.string() + " --threads 2 --quiet") == 0);
-    for (const char* f : {"crack_tip.csv", "energy.csv"}) {
-      INFO(scene << ": " << f);
-      const std::string a = read_file(one / f), b = read_file(two / f);
-      CHECK(a.size() > 1000);
-      CHECK(a == b);
-    }
-    const auto s1 = nlohmann::json::parse(read_file(one / "summary.json"));
-    const auto s2 = nlohmann::json::parse(read_file(two / "summary.json"));
-    CHECK(s1["threads"] == 1);
-    CHECK(s2["threads"] == 2);
-    CHECK(s1["broken_bonds"].get<int>() > 20);
-    CHECK(s1["broken_bonds"] == s2["broken_bonds"]);
-    CHECK(s1["crack_initiation_time_ms"] == s2["crack_initiation_time_ms"]);
+  // The small plate is far below the size at which loops split between threads: the forced
+  // split makes its second run really share the rows between two threads.
+  TempDir tmp("threads");
+  const fs::path one = tmp.path / "one", two = tmp.path / "two";
+  REQUIRE(hlpm_cmd("run " + kScene + " --out " + one.string() + " --threads 1 --quiet") == 0);
+  REQUIRE(run_shell(split_threads() + hlpm_binary() + " run " + kScene + " --out " + two.string() +
+                    " --threads 2 --quiet >/dev/null 2>&1") == 0);
+  for (const char* f : {"crack_tip.csv", "energy.csv"}) {
+    INFO(f);
+    const std::string a = read_file(one / f), b = read_file(two / f);
+    CHECK(a.size() > 1000);
+    CHECK(a == b);
   }
+  const auto s1 = nlohmann::json::parse(read_file(one / "summary.json"));
+  const auto s2 = nlohmann::json::parse(read_file(two / "summary.json"));
+  CHECK(s1["threads"] == 1);
+  CHECK(s2["threads"] == 2);
+  CHECK(s1["broken_bonds"].get<int>() > 20);
+  CHECK(s1["broken_bonds"] == s2["broken_bonds"]);
+  CHECK(s1["crack_initiation_time_ms"] == s2["crack_initiation_time_ms"]);
+}
+
+TEST_CASE("summary.json reports the threads the loops ran on, not the threads asked for", "[cli]") {
+  TempDir tmp("threads-used");
+  const fs::path scene = tmp.path / "tiny.toml";
+  std::string text = read_file(source_dir() + "/tests/data/tiny_plate.toml");
+  const std::string end = "end_ms = 1.5";
+  text.replace(text.find(end), end.size(), "end_ms = 0.05");
+  write_file(scene, text);
+  auto threads = [&](const std::string& env, int asked) {
+    const fs::path dir = tmp.path / ("run" + std::to_string(asked) + (env.empty() ? "" : "split"));
+    REQUIRE(run_shell(env + hlpm_binary() + " run " + scene.string() + " --out " + dir.string() + " --threads " +
+                      std::to_string(asked) + " --quiet >/dev/null 2>&1") == 0);
+    return nlohmann::json::parse(read_file(dir / "summary.json"))["threads"].get<int>();
+  };
+  // 231 grid points: one thread whatever --threads asks, unless the split is forced.
+  CHECK(threads("", 2) == 1);
+  CHECK(threads("", 1) == 1);
+  CHECK(threads(split_threads(), 2) == 2);
+  CHECK(threads(split_threads(), 1) == 1);
 }
 
 TEST_CASE("list, calibrate and predefined names", "[cli]") {
