@@ -64,6 +64,11 @@ add_library(hlpm_study STATIC study/study.cpp)
 target_include_directories(hlpm_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hlpm_study PUBLIC hlpm_run PRIVATE hlpm_warnings)
 
+# Parameter sweeps: a scene over values of its keys, a run directory each, and their table.
+add_library(hlpm_sweep STATIC sweep/sweep.cpp)
+target_include_directories(hlpm_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hlpm_sweep PUBLIC hlpm_io nlohmann_json::nlohmann_json PRIVATE tomlplusplus::tomlplusplus hlpm_warnings)
+
 add_library(hlpm_cli_lib STATIC
   cli/commands.cpp
   cli/progress.cpp
@@ -75,9 +80,10 @@ add_library(hlpm_cli_lib STATIC
   cli/render_command.cpp
   cli/stop_signal.cpp
   cli/study_command.cpp
+  cli/sweep_command.cpp
 )
 target_include_directories(hlpm_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hlpm_cli_lib PUBLIC hlpm_run hlpm_study CLI11::CLI11 PRIVATE hlpm_warnings)
+target_link_libraries(hlpm_cli_lib PUBLIC hlpm_run hlpm_study hlpm_sweep CLI11::CLI11 PRIVATE hlpm_warnings)
 target_compile_definitions(hlpm_cli_lib PRIVATE HLPM_EXPERIMENTS_DIR="${PROJECT_SOURCE_DIR}/experiments")
 
 add_executable(hlpm cli/main.cpp)

@@ -200,6 +200,43 @@ int main(int argc, char** argv) {
   study_cmd->footer("Exit codes: 0 every run completed; 1 a run failed or an output could not be written; 2 bad\n"
                     "input; 130/143 stopped by SIGINT/SIGTERM (the runs so far are kept).");
 
+  SweepOptions sw;
+  CLI::App* sw_cmd = app.add_subcommand(
+      "sweep", "The scene over values of its numeric keys (product or zip, seeds), a run directory each");
+  sw_cmd->add_option("scene", sw.scene, "Scene file or experiment name (not with --collect)");
+  sw_cmd
+      ->add_option_function<std::string>(
+          "--set", [&sw](const std::string& t) { sw.sets.emplace_back(false, t); },
+          "An axis: KEY=V1,V2,... with KEY a table path, e.g. material.brittle.p, time.end_ms, "
+          "grip.top.velocity_cm_s[1] (an array of tables by name, edge or index); repeat for more axes")
+      ->type_name("KEY=V,...")
+      ->trigger_on_parse()
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  sw_cmd
+      ->add_option_function<std::string>(
+          "--with", [&sw](const std::string& t) { sw.sets.emplace_back(true, t); },
+          "KEY=W1,W2,...: a key that takes its values together with the --set before it (as many values)")
+      ->type_name("KEY=W,...")
+      ->trigger_on_parse()
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  sw_cmd->add_flag("--zip", sw.zip, "Step all axes together (each has as many values) instead of their product");
+  sw_cmd->add_option("--seeds", sw.seeds, "Each point with disorder seeds 1..N (every material's disorder.seed)")
+      ->check(CLI::Range(1, 100000));
+  sw_cmd->add_option("--jobs", sw.jobs, "Runs at a time (default 1)")->check(CLI::Range(1, 1024));
+  sw_cmd->add_option("--threads", sw.threads, "Threads of each run (default: the cores divided among the jobs)")
+      ->check(CLI::Range(1, 1024));
+  sw_cmd->add_option("--out", sw.out, "Sweep directory (default: out/sweep/<scene name>); an existing one of the "
+                                      "same sweep continues with the runs still to do");
+  sw_cmd->add_flag("--force", sw.force, "Replace a directory that holds another sweep");
+  sw_cmd->add_flag("--quiet", sw.quiet, "No progress output");
+  sw_cmd->add_flag("--plan-only", sw.plan_only, "Write the plan and the points' scenes, run nothing");
+  sw_cmd->add_option("--collect", sw.collect, "Rebuild DIR/sweep.csv, sweep.md and the plots from DIR's runs")
+      ->type_name("DIR");
+  sw_cmd->footer("Writes DIR/sweep.json (the plan), DIR/scenes/ID.toml, DIR/runs/ID/ (hlpm run's outputs), DIR/logs/,\n"
+                 "DIR/sweep.csv, DIR/sweep.md, DIR/plots/ (docs/sweeps.md).\n"
+                 "Exit codes: 0 every run completed; 1 a run failed; 2 bad input (a key that leads nowhere, a value\n"
+                 "out of range: the first such point is named); 130/143 stopped (the same command continues).");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -215,6 +252,7 @@ int main(int argc, char** argv) {
   }
   if (ren_cmd->parsed()) return render_command(ren);
   if (study_cmd->parsed()) return study_command(study);
+  if (sw_cmd->parsed()) return sweep_command(sw);
   if (cal_cmd->parsed()) return calibrate_command(cal);
   if (cmp_cmd->parsed()) return compare_command(cmp);
   return list_command();

@@ -67,7 +67,25 @@ struct StudyOptions {
   std::string crack_join;  // empty: the scene's
 };
 
+// hlpm sweep: the scene over values of its keys, each point a run directory (src/sweep).
+struct SweepOptions {
+  std::string scene;
+  std::string out;  // default out/sweep/<scene name>
+  // In command-line order: (false, KEY=V,...) for --set, a new axis; (true, ...) for --with,
+  // a key that steps with the axis before it.
+  std::vector<std::pair<bool, std::string>> sets;
+  bool zip = false;
+  int seeds = 0;
+  int jobs = 1;
+  int threads = 0;  // of each run; 0: the cores shared among the jobs
+  bool force = false;
+  bool quiet = false;
+  bool plan_only = false;
+  std::string collect;  // --collect DIR
+};
+
 int run_command(const RunOptions& options);
+int sweep_command(const SweepOptions& options);
 int render_command(const RenderOptions& options);
 int study_command(const StudyOptions& options);
 int compare_command(const CompareOptions& options);  // 0 within tolerance, 1 out, 2 bad input

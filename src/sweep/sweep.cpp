@@ -1,0 +1,640 @@
+#include "sweep/sweep.hpp"
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include <toml++/toml.h>
+
+#include "io/csv_writer.hpp"
+#include "io/run_directory.hpp"
+
+namespace hlpm::sweep {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return {};
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A value as it appears in a run's name: short, and the same for the same double.
+std::string id_number(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.12g", v);
+  return buf;
+}
+
+// grip.top.velocity_cm_s[1] -> grip.top.velocity_cm_s.1: a name without shell metacharacters.
+std::string id_key(const std::string& key) {
+  std::string out;
+  for (char c : key) {
+    if (c == '[') out.push_back('.');
+    else if (c != ']') out.push_back(c);
+  }
+  return out;
+}
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> parts;
+  std::string cur;
+  for (char c : s) {
+    if (c == sep) {
+      parts.push_back(cur);
+      cur.clear();
+    } else {
+      cur.push_back(c);
+    }
+  }
+  parts.push_back(cur);
+  return parts;
+}
+
+std::string element_names(const toml::array& arr) {
+  std::string names;
+  for (std::size_t i = 0; i < arr.size(); ++i) {
+    const toml::table* t = arr[i].as_table();
+    std::string label = "[" + std::to_string(i) + "]";
+    if (t) {
+      if (auto n = (*t)["name"].value<std::string>()) label += " name \"" + *n + "\"";
+      else if (auto e = (*t)["edge"].value<std::string>()) label += " edge \"" + *e + "\"";
+    }
+    names += (i ? ", " : "") + label;
+  }
+  return names;
+}
+
+// The element of an array of tables that a path segment names: its index, or the one element
+// whose name (or, failing that, edge) is the segment.
+toml::table& element(toml::array& arr, const std::string& seg, const std::string& key, const std::string& where) {
+  if (!seg.empty() && std::all_of(seg.begin(), seg.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+    const std::size_t i = std::stoul(seg);
+    if (i >= arr.size())
+      throw std::invalid_argument(key + ": [[" + where + "]] has " + std::to_string(arr.size()) +
+                                  " elements (index from 0)");
+    return *arr[i].as_table();
+  }
+  for (const char* field : {"name", "edge"}) {
+    toml::table* found = nullptr;
+    int count = 0;
+    for (auto& n : arr) {
+      toml::table* t = n.as_table();
+      if (t && (*t)[field].value<std::string>() == seg) {
+        found = t;
+        ++count;
+      }
+    }
+    if (count > 1)
+      throw std::invalid_argument(key + ": several [[" + where + "]] have " + field + " \"" + seg +
+                                  "\": name one by its index (" + element_names(arr) + ")");
+    if (found) return *found;
+  }
+  throw std::invalid_argument(key + ": no [[" + where + "]] named \"" + seg + "\" (the scene has " +
+                              element_names(arr) + ")");
+}
+
+// Whole numbers are written as TOML integers, so a key that wants a whole number (rows,
+// above_row) reads as one.
+void assign(toml::table& t, const std::string& leaf, double v) {
+  if (v == std::floor(v) && std::fabs(v) < 9e15) t.insert_or_assign(leaf, static_cast<std::int64_t>(v));
+  else t.insert_or_assign(leaf, v);
+}
+
+void set_key(toml::table& root, const std::string& key, double value) {
+  std::string path = key;
+  std::optional<std::size_t> component;
+  if (!path.empty() && path.back() == ']') {
+    const auto open = path.rfind('[');
+    const std::string idx = open == std::string::npos ? "" : path.substr(open + 1, path.size() - open - 2);
+    if (idx != "0" && idx != "1") throw std::invalid_argument(key + ": a pair's component is [0] or [1]");
+    component = static_cast<std::size_t>(idx[0] - '0');
+    path = path.substr(0, open);
+  }
+  const std::vector<std::string> segs = split(path, '.');
+  for (const std::string& s : segs)
+    if (s.empty()) throw std::invalid_argument(key + ": an empty name in the key (TABLE.KEY, e.g. time.end_ms)");
+  toml::table* t = &root;
+  std::string where;
+  for (std::size_t i = 0; i + 1 < segs.size(); ++i) {
+    const std::string& seg = segs[i];
+    where += (where.empty() ? "" : ".") + seg;
+    toml::node* n = t->get(seg);
+    if (!n) {
+      // A table the scene leaves out takes its defaults; the loader rejects a misspelt one.
+      t->insert_or_assign(seg, toml::table{});
+      t = t->get(seg)->as_table();
+    } else if (n->is_table()) {
+      t = n->as_table();
+    } else if (n->is_array_of_tables()) {
+      if (i + 2 >= segs.size())
+        throw std::invalid_argument(key + ": [[" + where + "]] is an array of tables: name an element, " + where +
+                                    ".NAME." + segs.back() + " (" + element_names(*n->as_array()) + ")");
+      t = &element(*n->as_array(), segs[++i], key, where);
+      where += "." + segs[i];
+    } else {
+      throw std::invalid_argument(key + ": " + where + " is a value, not a table");
+    }
+  }
+  const std::string& leaf = segs.back();
+  toml::node* n = t->get(leaf);
+  if (component) {
+    toml::array* arr = n ? n->as_array() : nullptr;
+    if (!arr || arr->size() != 2 || !(*arr)[0].is_number() || !(*arr)[1].is_number())
+      throw std::invalid_argument(key + ": [" + std::to_string(*component) +
+                                  "] needs a pair the scene gives (" + path + " = [a, b])");
+    const double other = (*arr)[1 - *component].value<double>().value_or(0.0);
+    toml::array pair;
+    for (std::size_t c = 0; c < 2; ++c) {
+      const double v = c == *component ? value : other;
+      if (v == std::floor(v) && std::fabs(v) < 9e15) pair.push_back(static_cast<std::int64_t>(v));
+      else pair.push_back(v);
+    }
+    t->insert_or_assign(leaf, std::move(pair));
+    return;
+  }
+  if (n && n->is_array())
+    throw std::invalid_argument(key + ": a pair: set one component, " + key + "[0] or " + key + "[1]");
+  if (n && !n->is_number())
+    throw std::invalid_argument(key + ": " + std::string(n->is_string() ? "a string" : n->is_boolean() ? "a boolean" : "a table") +
+                                ", not a number");
+  assign(*t, leaf, value);
+}
+
+// Every material's [material.disorder] seed.
+void set_seed(toml::table& root, int seed) {
+  int count = 0;
+  if (toml::array* mats = root["material"].as_array())
+    for (auto& m : *mats)
+      if (toml::table* mt = m.as_table())
+        if (toml::table* d = (*mt)["disorder"].as_table()) {
+          d->insert_or_assign("seed", static_cast<std::int64_t>(seed));
+          ++count;
+        }
+  if (count == 0)
+    throw std::invalid_argument("--seeds: no material has a [material.disorder] table; every seed would run the same scene");
+}
+
+std::string csv_cell(const std::optional<double>& v) { return v ? format_number(*v) : std::string(); }
+
+std::string quoted_gp(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) {
+    if (c == '\'') q.append("''");
+    else q.push_back(c);
+  }
+  return q + "'";
+}
+
+std::string run_gnuplot(const fs::path& dir) {
+  const pid_t pid = ::fork();
+  if (pid < 0) return "cannot start gnuplot (fork failed)";
+  if (pid == 0) {
+    if (::chdir(dir.c_str()) != 0) ::_exit(126);
+    const int log = ::open("plots/gnuplot.log", O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (log >= 0) {
+      ::dup2(log, STDOUT_FILENO);
+      ::dup2(log, STDERR_FILENO);
+    }
+    ::execlp("gnuplot", "gnuplot", "sweep.gp", static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  int status = 0;
+  if (::waitpid(pid, &status, 0) < 0) return "gnuplot: wait failed";
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 127) return "gnuplot not found (Debian: gnuplot-nox)";
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    return "gnuplot failed (see " + (dir / "plots/gnuplot.log").string() + ")";
+  return "";
+}
+
+struct Stats {
+  std::size_t n = 0;
+  double mean = 0, sd = 0, min = 0, max = 0;
+};
+
+Stats stats_of(const std::vector<double>& v) {
+  Stats s;
+  s.n = v.size();
+  if (v.empty()) return s;
+  s.min = *std::min_element(v.begin(), v.end());
+  s.max = *std::max_element(v.begin(), v.end());
+  for (double x : v) s.mean += x;
+  s.mean /= static_cast<double>(v.size());
+  if (v.size() > 1) {
+    double ss = 0;
+    for (double x : v) ss += (x - s.mean) * (x - s.mean);
+    s.sd = std::sqrt(ss / static_cast<double>(v.size() - 1));
+  }
+  return s;
+}
+
+}  // namespace
+
+std::pair<std::string, std::vector<double>> parse_set(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw std::invalid_argument(text + ": KEY=V1,V2,... (e.g. material.brittle.p=3,5,7)");
+  const std::string key = text.substr(0, eq);
+  std::vector<double> values;
+  for (const std::string& v : split(text.substr(eq + 1), ',')) {
+    std::size_t used = 0;
+    double x = 0;
+    try {
+      x = std::stod(v, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (v.empty() || used != v.size() || !std::isfinite(x))
+      throw std::invalid_argument(key + ": \"" + v + "\": not a number (values are comma-separated numbers)");
+    if (std::find(values.begin(), values.end(), x) != values.end())
+      throw std::invalid_argument(key + ": " + v + " is given twice");
+    values.push_back(x);
+  }
+  return {key, values};
+}
+
+std::vector<Point> plan_points(const std::vector<Axis>& axes, bool zip, int seeds) {
+  std::vector<std::vector<std::size_t>> steps;  // per point, each axis's step
+  if (axes.empty()) {
+    steps.push_back({});
+  } else if (zip) {
+    const std::size_t n = axes[0].values[0].size();
+    for (const Axis& a : axes)
+      if (a.values[0].size() != n)
+        throw std::invalid_argument("--zip: every --set needs as many values (" + axes[0].keys[0] + " has " +
+                                    std::to_string(n) + ", " + a.keys[0] + " " + std::to_string(a.values[0].size()) + ")");
+    for (std::size_t i = 0; i < n; ++i) steps.push_back(std::vector<std::size_t>(axes.size(), i));
+  } else {
+    // An odometer, the last axis fastest.
+    std::vector<std::size_t> idx(axes.size(), 0);
+    bool more = true;
+    while (more) {
+      steps.push_back(idx);
+      more = false;
+      for (std::size_t a = axes.size(); a-- > 0;) {
+        if (++idx[a] < axes[a].values[0].size()) {
+          more = true;
+          break;
+        }
+        idx[a] = 0;
+      }
+    }
+  }
+  std::vector<Point> points;
+  for (const auto& st : steps) {
+    Point base;
+    for (std::size_t a = 0; a < axes.size(); ++a)
+      for (std::size_t k = 0; k < axes[a].keys.size(); ++k) {
+        const double v = axes[a].values[k][st[a]];
+        base.settings.push_back({axes[a].keys[k], v});
+        if (!base.id.empty()) base.id.push_back('_');
+        base.id.append(id_key(axes[a].keys[k])).append("=").append(id_number(v));
+      }
+    if (base.id.empty()) base.id = "base";
+    if (seeds <= 0) {
+      points.push_back(base);
+      continue;
+    }
+    for (int s = 1; s <= seeds; ++s) {
+      Point p = base;
+      p.seed = s;
+      p.id = axes.empty() ? std::string() : base.id;
+      if (!p.id.empty()) p.id.push_back('_');
+      p.id.append("seed=").append(std::to_string(s));
+      points.push_back(p);
+    }
+  }
+  return points;
+}
+
+std::string point_scene_text(const std::string& base_text, const std::string& base_path, const Point& point) {
+  toml::table root;
+  try {
+    root = toml::parse(base_text, base_path);
+  } catch (const toml::parse_error& e) {
+    throw std::invalid_argument(base_path + ": not TOML: " + std::string(e.description()));
+  }
+  std::string head = "# hlpm sweep: " + base_path + " with";
+  for (const Setting& s : point.settings) {
+    set_key(root, s.key, s.value);
+    head += " " + s.key + " = " + id_number(s.value);
+  }
+  if (point.seed) {
+    set_seed(root, *point.seed);
+    head += " disorder.seed = " + std::to_string(*point.seed);
+  }
+  std::ostringstream out;
+  out << head << "\n" << toml::toml_formatter(root) << "\n";
+  return out.str();
+}
+
+const std::vector<std::string>& metric_names() {
+  static const std::vector<std::string> names{
+      "crack_initiation_time_ms", "first_break_time_ms",     "cut_through_time_ms",     "grip_force_drop_time_ms",
+      "mean_crack_speed_m_per_s", "max_crack_speed_m_per_s", "mean_speed_over_rayleigh", "rayleigh_speed_m_per_s",
+      "roughness_cm",             "microcracks_max",         "broken_bonds",            "final_length_projected_cm",
+      "peak_grip_force_N",        "peak_load_N",             "max_energy_balance_error", "end_time_ms",
+      "steps"};
+  return names;
+}
+
+RunRecord read_run(const fs::path& run_dir) {
+  RunRecord r;
+  r.metrics.assign(metric_names().size(), std::nullopt);
+  const std::string text = read_text(run_dir / "summary.json");
+  if (text.empty()) {
+    r.status = "missing";
+    return r;
+  }
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const std::exception&) {
+    r.status = "unreadable";
+    return r;
+  }
+  r.status = j.value("status", std::string("unknown"));
+  r.wall_time_s = j.value("wall_time_s", 0.0);
+  auto number = [&](const std::string& k) -> std::optional<double> {
+    if (!j.contains(k) || !j[k].is_number()) return std::nullopt;
+    return j[k].get<double>();
+  };
+  const auto& names = metric_names();
+  for (std::size_t m = 0; m < names.size(); ++m) {
+    if (names[m] == "mean_speed_over_rayleigh") {
+      const auto v = number("mean_crack_speed_m_per_s"), c = number("rayleigh_speed_m_per_s");
+      if (v && c && *c > 0) r.metrics[m] = *v / *c;
+    } else {
+      r.metrics[m] = number(names[m]);
+    }
+  }
+  return r;
+}
+
+bool needs_run(const fs::path& dir, const Point& point) {
+  const fs::path run = dir / "runs" / point.id;
+  const RunRecord r = read_run(run);
+  if (r.status != "completed" && r.status != "failed") return true;
+  return read_text(run / "scene.toml") != read_text(dir / "scenes" / (point.id + ".toml"));
+}
+
+nlohmann::ordered_json plan_json(const std::string& scene_path, const std::vector<Axis>& axes, bool zip, int seeds,
+                                 const std::vector<Point>& points) {
+  nlohmann::ordered_json j;
+  j["scene"] = scene_path;
+  j["zip"] = zip;
+  j["seeds"] = seeds;
+  j["axes"] = nlohmann::ordered_json::array();
+  for (const Axis& a : axes) j["axes"].push_back({{"keys", a.keys}, {"values", a.values}});
+  j["points"] = nlohmann::ordered_json::array();
+  for (const Point& p : points) {
+    nlohmann::ordered_json pj;
+    pj["id"] = p.id;
+    nlohmann::ordered_json set = nlohmann::ordered_json::object();
+    for (const Setting& s : p.settings) set[s.key] = s.value;
+    pj["set"] = set;
+    pj["seed"] = p.seed ? nlohmann::ordered_json(*p.seed) : nlohmann::ordered_json(nullptr);
+    j["points"].push_back(pj);
+  }
+  return j;
+}
+
+Plan plan_from_json(const nlohmann::json& j) {
+  Plan p;
+  p.scene_path = j.at("scene").get<std::string>();
+  p.zip = j.at("zip").get<bool>();
+  p.seeds = j.at("seeds").get<int>();
+  for (const auto& a : j.at("axes"))
+    p.axes.push_back({a.at("keys").get<std::vector<std::string>>(), a.at("values").get<std::vector<std::vector<double>>>()});
+  // The points are planned again, in the same order, and checked against the file's.
+  p.points = plan_points(p.axes, p.zip, p.seeds);
+  const auto& listed = j.at("points");
+  if (listed.size() != p.points.size()) throw std::runtime_error("sweep.json: its points do not match its axes");
+  for (std::size_t i = 0; i < listed.size(); ++i)
+    if (listed[i].at("id").get<std::string>() != p.points[i].id)
+      throw std::runtime_error("sweep.json: point " + std::to_string(i) + " is not " + p.points[i].id);
+  return p;
+}
+
+std::string collect(const fs::path& dir, const Plan& plan) {
+  const auto& names = metric_names();
+  std::vector<RunRecord> records;
+  for (const Point& p : plan.points) records.push_back(read_run(dir / "runs" / p.id));
+
+  // sweep.csv: nothing in it depends on the clock or the machine.
+  std::vector<std::string> keys;
+  for (const Axis& a : plan.axes)
+    for (const std::string& k : a.keys) keys.push_back(k);
+  std::ostringstream csv;
+  csv << "run";
+  for (const std::string& k : keys) csv << ',' << k;
+  if (plan.seeds > 0) csv << ",seed";
+  csv << ",status";
+  for (const std::string& m : names) csv << ',' << m;
+  csv << '\n';
+  std::map<std::string, int> counts;
+  double wall_sum = 0;
+  for (std::size_t i = 0; i < plan.points.size(); ++i) {
+    const Point& p = plan.points[i];
+    const RunRecord& r = records[i];
+    ++counts[r.status];
+    wall_sum += r.wall_time_s;
+    csv << p.id;
+    for (const Setting& s : p.settings) csv << ',' << format_number(s.value);
+    if (plan.seeds > 0) csv << ',' << *p.seed;
+    csv << ',' << r.status;
+    for (const auto& v : r.metrics) csv << ',' << csv_cell(v);
+    csv << '\n';
+  }
+  write_file_atomically(dir / "sweep.csv", csv.str());
+
+  // Groups: the points that differ only in their seed, in plan order.
+  const std::size_t per = plan.seeds > 0 ? static_cast<std::size_t>(plan.seeds) : 1;
+  const std::size_t groups = plan.points.size() / per;
+  auto group_stats = [&](std::size_t g, std::size_t m) {
+    std::vector<double> v;
+    for (std::size_t s = 0; s < per; ++s) {
+      const RunRecord& r = records[g * per + s];
+      if (r.status == "completed" && r.metrics[m]) v.push_back(*r.metrics[m]);
+    }
+    return stats_of(v);
+  };
+  // Each group's step on each axis, from its first point's settings.
+  std::vector<std::vector<std::size_t>> steps(groups);
+  for (std::size_t g = 0; g < groups; ++g) {
+    const Point& p = plan.points[g * per];
+    std::size_t k = 0;
+    for (const Axis& a : plan.axes) {
+      const auto& vals = a.values[0];
+      steps[g].push_back(static_cast<std::size_t>(std::find(vals.begin(), vals.end(), p.settings[k].value) - vals.begin()));
+      k += a.keys.size();
+    }
+  }
+
+  fs::create_directories(dir / "plots");
+  std::ostringstream gp;
+  gp << "# Written by hlpm sweep: run `gnuplot sweep.gp` in this directory to redraw the plots.\n"
+        "set terminal pngcairo size 960,640 noenhanced font ',11'\n"
+        "set grid\nset key top left box opaque\nset offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\n";
+  std::vector<std::string> pngs;
+  for (std::size_t a = 0; a < plan.axes.size(); ++a) {
+    const Axis& axis = plan.axes[a];
+    if (axis.values[0].size() < 2) continue;  // a key held at one value is no axis to plot against
+    for (std::size_t k = 0; k < axis.keys.size(); ++k) {
+      // Series: the groups that share every other axis's step.
+      std::map<std::vector<std::size_t>, std::vector<std::size_t>> series;
+      // Zipped axes step together: one series.
+      for (std::size_t g = 0; g < groups; ++g) {
+        auto other = plan.zip ? std::vector<std::size_t>{} : steps[g];
+        if (!plan.zip) other.erase(other.begin() + static_cast<long>(a));
+        series[other].push_back(g);
+      }
+      for (std::size_t m = 0; m < names.size(); ++m) {
+        const std::string base = names[m] + "__" + id_key(axis.keys[k]);
+        std::ostringstream dat;
+        dat << "# " << axis.keys[k] << " mean sd min max n (" << names[m] << ", over seeds)\n";
+        std::vector<std::string> titles;
+        bool any = false;
+        for (const auto& [other, gs] : series) {
+          std::string title;
+          for (std::size_t b = 0, oa = 0; b < plan.axes.size() && !plan.zip; ++b) {
+            if (b == a) continue;
+            if (plan.axes[b].values[0].size() < 2) {
+              ++oa;
+              continue;
+            }
+            title += (title.empty() ? "" : ", ") + plan.axes[b].keys[0] + " = " + id_number(plan.axes[b].values[0][other[oa++]]);
+          }
+          if (!titles.empty()) dat << "\n\n";
+          titles.push_back(title.empty() ? names[m] : title);
+          for (std::size_t g : gs) {
+            const Stats s = group_stats(g, m);
+            dat << format_number(axis.values[k][steps[g][a]]) << ' ';
+            if (s.n == 0) {
+              dat << "NaN NaN NaN NaN 0\n";
+              continue;
+            }
+            any = true;
+            dat << format_number(s.mean) << ' ' << format_number(s.sd) << ' ' << format_number(s.min) << ' '
+                << format_number(s.max) << ' ' << s.n << '\n';
+          }
+        }
+        write_file_atomically(dir / "plots" / (base + ".dat"), dat.str());
+        if (!any) continue;
+        const std::string png = "plots/" + base + ".png";
+        pngs.push_back(png);
+        gp << "set output " << quoted_gp(png) << "\nset xlabel " << quoted_gp(axis.keys[k]) << "\nset ylabel "
+           << quoted_gp(names[m] + (per > 1 ? " (mean, bars: sd over " + std::to_string(per) + " seeds)" : ""))
+           << "\nplot ";
+        for (std::size_t s = 0; s < titles.size(); ++s)
+          gp << (s ? ", \\\n     " : "") << quoted_gp("plots/" + base + ".dat") << " index " << s
+             << " using 1:2:3 with yerrorlines title " << quoted_gp(titles[s]);
+        gp << "\n";
+      }
+    }
+  }
+  write_file_atomically(dir / "sweep.gp", gp.str());
+
+  // sweep.md: what was swept, what came of each run, the means over seeds.
+  std::ostringstream md;
+  md << "# Sweep of " << plan.scene_path << "\n\n";
+  for (const Axis& a : plan.axes) {
+    md << "- ";
+    for (std::size_t k = 0; k < a.keys.size(); ++k) {
+      md << (k ? " with `" : "`") << a.keys[k] << "` =";
+      for (double v : a.values[k]) md << ' ' << id_number(v);
+    }
+    md << "\n";
+  }
+  md << "- " << (plan.zip ? "zipped" : "product") << ", " << plan.points.size() << " runs";
+  if (plan.seeds > 0) md << " (" << plan.seeds << " disorder seeds each)";
+  md << "\n- runs by status:";
+  for (const auto& [status, n] : counts) md << ' ' << status << ' ' << n;
+  char wall[64];
+  std::snprintf(wall, sizeof wall, "%.1f", wall_sum);
+  md << "\n- the runs' own wall times sum to " << wall << " s\n\n## Runs\n\n| run | status |";
+  const std::vector<std::string> shown{"crack_initiation_time_ms", "mean_crack_speed_m_per_s", "mean_speed_over_rayleigh",
+                                       "roughness_cm", "microcracks_max", "broken_bonds"};
+  std::vector<std::size_t> shown_idx;
+  for (const auto& s : shown) shown_idx.push_back(static_cast<std::size_t>(std::find(names.begin(), names.end(), s) - names.begin()));
+  for (const auto& s : shown) md << ' ' << s << " |";
+  md << "\n|---|---|";
+  for (std::size_t i = 0; i < shown.size(); ++i) md << "---|";
+  md << "\n";
+  auto short_number = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4g", v);
+    return std::string(buf);
+  };
+  for (std::size_t i = 0; i < plan.points.size(); ++i) {
+    md << "| " << plan.points[i].id << " | " << records[i].status << " |";
+    for (std::size_t m : shown_idx) md << ' ' << (records[i].metrics[m] ? short_number(*records[i].metrics[m]) : "") << " |";
+    md << "\n";
+  }
+  if (per > 1) {
+    md << "\n## Means over seeds (sd)\n\n| point |";
+    for (const auto& s : shown) md << ' ' << s << " |";
+    md << "\n|---|";
+    for (std::size_t i = 0; i < shown.size(); ++i) md << "---|";
+    md << "\n";
+    for (std::size_t g = 0; g < groups; ++g) {
+      const std::string& id = plan.points[g * per].id;
+      md << "| " << id.substr(0, id.rfind("seed=")) << " |";
+      for (std::size_t m : shown_idx) {
+        const Stats s = group_stats(g, m);
+        md << ' ' << (s.n ? short_number(s.mean) + " (" + short_number(s.sd) + ")" : "") << " |";
+      }
+      md << "\n";
+    }
+  }
+  md << "\nThe table with every metric: `sweep.csv`. Plots (each metric against each swept key";
+  md << (per > 1 ? ", mean and sd over seeds" : "") << "): `plots/`, drawn by `gnuplot sweep.gp`.\n";
+  write_file_atomically(dir / "sweep.md", md.str());
+
+  if (pngs.empty()) return "";
+  const std::string err = run_gnuplot(dir);
+  if (!err.empty()) return err + "; sweep.csv and sweep.md are written, the plots are not";
+  for (const std::string& png : pngs)
+    if (!fs::exists(dir / png)) return "gnuplot did not write " + png;
+  return "";
+}
+
+std::vector<std::string> run_argv(const std::string& hlpm, const fs::path& dir, const Point& point, int threads) {
+  return {hlpm,    "run",   (dir / "scenes" / (point.id + ".toml")).string(), "--out", (dir / "runs" / point.id).string(),
+          "--force", "--quiet", "--threads", std::to_string(threads)};
+}
+
+std::string shell_line(const std::vector<std::string>& argv) {
+  std::string line;
+  for (const std::string& a : argv) {
+    const bool plain = !a.empty() && std::all_of(a.begin(), a.end(), [](char c) {
+      return std::isalnum(static_cast<unsigned char>(c)) || std::string("/._-=+,:@").find(c) != std::string::npos;
+    });
+    if (!line.empty()) line += ' ';
+    if (plain) {
+      line += a;
+      continue;
+    }
+    line += '\'';
+    for (char c : a) {
+      if (c == '\'') line += "'\\''";
+      else line += c;
+    }
+    line += '\'';
+  }
+  return line;
+}
+
+}  // namespace hlpm::sweep

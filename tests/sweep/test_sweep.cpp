@@ -1,0 +1,166 @@
+// hlpm sweep: keys set in the parsed scene, points validated before anything is written, the
+// table from the run directories, a stopped sweep continued, --collect.
+#include <catch2/catch.hpp>
+
+#include <map>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "../support.hpp"
+#include "scene/scene_loader.hpp"
+#include "sweep/sweep.hpp"
+
+using namespace hlpm;
+using namespace hlpm::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kScene = source_dir() + "/tests/data/tiny_plate.toml";
+
+// Exit status; stderr into err.
+int hlpm_cmd(const std::string& args, const fs::path& err) {
+  return run_shell(hlpm_binary() + " " + args + " >/dev/null 2>" + err.string());
+}
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream s(line);
+  std::string cell;
+  while (std::getline(s, cell, ',')) out.push_back(cell);
+  if (!line.empty() && line.back() == ',') out.push_back("");
+  return out;
+}
+
+std::vector<std::map<std::string, std::string>> read_csv(const fs::path& p) {
+  std::istringstream in(read_file(p));
+  std::string line;
+  std::getline(in, line);
+  const auto header = split(line);
+  std::vector<std::map<std::string, std::string>> rows;
+  while (std::getline(in, line)) {
+    const auto cells = split(line);
+    REQUIRE(cells.size() == header.size());
+    std::map<std::string, std::string> row;
+    for (std::size_t i = 0; i < header.size(); ++i) row[header[i]] = cells[i];
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+}  // namespace
+
+TEST_CASE("sweep: a point's scene is the base scene with its keys set", "[sweep]") {
+  sweep::Point p;
+  p.settings = {{"material.brittle.p", 6}, {"material.brittle.q", 12.5}, {"grip.bottom.velocity_cm_s[1]", -80},
+                {"time.step_fraction", 0.5}, {"damping.coefficient_per_s", 3}};
+  const std::string text = sweep::point_scene_text(read_file(kScene), kScene, p);
+  const Scene s = parse_scene(text, "point.toml");
+  const auto& lj = std::get<LennardJonesSpec>(s.materials[0].law);
+  CHECK(lj.p == 6);
+  CHECK(lj.q == 12.5);
+  REQUIRE(s.grips.size() == 2);
+  CHECK(s.grips[0].velocity_cm_s[1] == 40.0);  // the top grip keeps its own
+  CHECK(s.grips[1].velocity_cm_s[0] == 0.0);
+  CHECK(s.grips[1].velocity_cm_s[1] == -80.0);
+  CHECK(s.time.step_fraction == 0.5);
+  CHECK(s.time.end_ms == 1.5);  // a table's other keys are kept
+  CHECK(s.damping.coefficient_per_s == 3.0);  // an absent table is made
+  // A grip by index reaches the same element as by its edge.
+  p.settings = {{"grip.1.velocity_cm_s[1]", -70}};
+  CHECK(parse_scene(sweep::point_scene_text(read_file(kScene), kScene, p), "p.toml").grips[1].velocity_cm_s[1] == -70.0);
+  // Paths that lead nowhere, and values that are not numbers, are refused here.
+  for (const char* bad : {"material.britle.p", "grip.left.velocity_cm_s[1]", "grip.top.velocity_cm_s", "material.p",
+                          "name", "grip.top.velocity_cm_s[2]", "lattice.spacing_cm.x", "material.3.p"}) {
+    p.settings = {{bad, 1}};
+    CHECK_THROWS_AS(sweep::point_scene_text(read_file(kScene), kScene, p), std::invalid_argument);
+  }
+}
+
+TEST_CASE("sweep: product and zip of the axes, and their names", "[sweep]") {
+  const std::vector<sweep::Axis> axes{{{"a.x", "a.y"}, {{1, 2}, {10, 20}}}, {{"b"}, {{0.5, 0.25, -3}}}};
+  const auto product = sweep::plan_points(axes, false, 0);
+  REQUIRE(product.size() == 6);
+  CHECK(product[0].id == "a.x=1_a.y=10_b=0.5");
+  CHECK(product[2].id == "a.x=1_a.y=10_b=-3");
+  CHECK(product[5].id == "a.x=2_a.y=20_b=-3");
+  const auto seeded = sweep::plan_points(axes, false, 3);
+  REQUIRE(seeded.size() == 18);
+  CHECK(seeded[4].id == "a.x=1_a.y=10_b=0.25_seed=2");
+  CHECK_THROWS_AS(sweep::plan_points(axes, true, 0), std::invalid_argument);  // 2 and 3 values
+  const auto zipped = sweep::plan_points({axes[0], {{"b"}, {{5, 6}}}}, true, 0);
+  REQUIRE(zipped.size() == 2);
+  CHECK(zipped[1].id == "a.x=2_a.y=20_b=6");
+  CHECK_THROWS_AS(sweep::parse_set("p=3,x"), std::invalid_argument);
+  CHECK_THROWS_AS(sweep::parse_set("p=3,3"), std::invalid_argument);
+  CHECK_THROWS_AS(sweep::parse_set("p"), std::invalid_argument);
+}
+
+TEST_CASE("sweep: a misspelt key or a value out of range stops it before anything is written", "[sweep]") {
+  TempDir tmp("sweep-bad");
+  const fs::path out = tmp.path / "sw", err = tmp.path / "err.txt";
+  CHECK(hlpm_cmd("sweep " + kScene + " --set material.brittle.pp=3,4 --out " + out.string(), err) == 2);
+  CHECK(read_file(err).find("material[0].pp: 3: unknown key (did you mean \"p\"?)") != std::string::npos);
+  CHECK_FALSE(fs::exists(out));
+  // The second value is the bad one: still nothing runs.
+  CHECK(hlpm_cmd("sweep " + kScene + " --set material.brittle.p=7,0.5 --out " + out.string(), err) == 2);
+  CHECK(read_file(err).find("material.brittle.p=0.5") != std::string::npos);
+  CHECK(read_file(err).find("material[0].p: 0.5: allowed range [1, 64]") != std::string::npos);
+  CHECK_FALSE(fs::exists(out));
+  CHECK(hlpm_cmd("sweep " + kScene + " --set material.soft.p=3 --out " + out.string(), err) == 2);
+  CHECK(read_file(err).find("no [[material]] named \"soft\"") != std::string::npos);
+  CHECK(hlpm_cmd("sweep " + kScene + " --set material.brittle.p=6,7 --with material.brittle.q=12 --out " + out.string(),
+                 err) == 2);
+  CHECK_FALSE(fs::exists(out));
+}
+
+TEST_CASE("sweep: runs, table, continuation and --collect", "[sweep]") {
+  TempDir tmp("sweep-run");
+  const fs::path out = tmp.path / "sw", err = tmp.path / "err.txt";
+  const std::string args = "sweep " + kScene +
+                           " --set material.brittle.p=6,7 --with material.brittle.q=12,14 --set "
+                           "'grip.top.velocity_cm_s[1]=40,80' --set time.end_ms=1.2 --jobs 2 --out " + out.string();
+  REQUIRE(hlpm_cmd(args, err) == 0);
+  const auto rows = read_csv(out / "sweep.csv");
+  REQUIRE(rows.size() == 4);
+  std::map<std::string, int> combos;
+  for (const auto& r : rows) {
+    CHECK(r.at("status") == "completed");
+    ++combos[r.at("material.brittle.p") + "/" + r.at("material.brittle.q") + "/" + r.at("grip.top.velocity_cm_s[1]")];
+    // Each run directory is a normal one: its scene.toml is the point's scene, its summary the row's.
+    const fs::path run = out / "runs" / r.at("run");
+    const Scene s = load_scene((run / "scene.toml").string());
+    CHECK(std::get<LennardJonesSpec>(s.materials[0].law).p == std::stod(r.at("material.brittle.p")));
+    CHECK(s.grips[0].velocity_cm_s[1] == std::stod(r.at("grip.top.velocity_cm_s[1]")));
+    CHECK(s.time.end_ms == 1.2);
+    const auto summary = nlohmann::json::parse(read_file(run / "summary.json"));
+    CHECK(std::stod(r.at("broken_bonds")) == summary["broken_bonds"].get<double>());
+    CHECK(std::stod(r.at("end_time_ms")) == summary["end_time_ms"].get<double>());
+    if (!summary["crack_initiation_time_ms"].is_null())
+      CHECK(std::stod(r.at("crack_initiation_time_ms")) == summary["crack_initiation_time_ms"].get<double>());
+  }
+  CHECK(combos == std::map<std::string, int>{{"6/12/40", 1}, {"6/12/80", 1}, {"7/14/40", 1}, {"7/14/80", 1}});
+  CHECK(fs::exists(out / "sweep.md"));
+  CHECK(fs::exists(out / "plots" / "crack_initiation_time_ms__grip.top.velocity_cm_s.1.png"));
+  CHECK(fs::exists(out / "plots" / "broken_bonds__material.brittle.q.png"));
+  CHECK_FALSE(fs::exists(out / "plots" / "broken_bonds__time.end_ms.png"));  // one value: no plot
+  const std::string table = read_file(out / "sweep.csv");
+
+  // Stopped with one run missing: the same command runs that one only.
+  const fs::path gone = out / "runs" / rows[1].at("run");
+  const fs::path kept = out / "runs" / rows[0].at("run") / "summary.json";
+  const auto kept_time = fs::last_write_time(kept);
+  fs::remove_all(gone);
+  REQUIRE(hlpm_cmd(args, err) == 0);
+  CHECK(read_file(err).find("4 runs, 1 to do") != std::string::npos);
+  CHECK(fs::last_write_time(kept) == kept_time);
+  CHECK(read_file(out / "sweep.csv") == table);
+
+  // The table from the run directories alone.
+  fs::remove(out / "sweep.csv");
+  REQUIRE(hlpm_cmd("sweep --collect " + out.string(), err) == 0);
+  CHECK(read_file(out / "sweep.csv") == table);
+  // Another sweep into the same directory is refused.
+  CHECK(hlpm_cmd("sweep " + kScene + " --set material.brittle.p=5 --out " + out.string(), err) == 2);
+}
