@@ -17,6 +17,7 @@ packages=(
   python3-h5py                       # the tests check snapshots.h5 and the XDMF with h5py, independently of hlpm
   python3-paraview                   # pvpython: the tests open snapshots.xdmf with ParaView's own readers; users view runs in ParaView
   ffmpeg                             # optional --video assembly
+  parallel                           # GNU parallel: hlpm sweep job lists on one or many hosts (tests)
   gnuplot-nox                        # figures of make reproduce, plots of hlpm study
   libbenchmark-dev                   # make bench: Google Benchmark for the micro benchmarks
   clang libclang-rt-14-dev libomp-14-dev  # make fuzz: libFuzzer and OpenMP for clang

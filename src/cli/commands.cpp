@@ -229,10 +229,14 @@ int main(int argc, char** argv) {
                                       "same sweep continues with the runs still to do");
   sw_cmd->add_flag("--force", sw.force, "Replace a directory that holds another sweep");
   sw_cmd->add_flag("--quiet", sw.quiet, "No progress output");
-  sw_cmd->add_flag("--plan-only", sw.plan_only, "Write the plan and the points' scenes, run nothing");
+  sw_cmd->add_flag("--plan-only", sw.plan_only,
+                   "Write the plan, the points' scenes, DIR/jobs.txt (GNU parallel) and DIR/sweep.slurm; run nothing");
+  sw_cmd->add_option("--hlpm", sw.hlpm, "The hlpm that jobs.txt runs (default: this one, by its absolute path)")
+      ->type_name("PATH");
   sw_cmd->add_option("--collect", sw.collect, "Rebuild DIR/sweep.csv, sweep.md and the plots from DIR's runs")
       ->type_name("DIR");
-  sw_cmd->footer("Writes DIR/sweep.json (the plan), DIR/scenes/ID.toml, DIR/runs/ID/ (hlpm run's outputs), DIR/logs/,\n"
+  sw_cmd->footer("Writes DIR/sweep.json (the plan), DIR/scenes/ID.toml, DIR/jobs.txt and DIR/sweep.slurm (the runs to\n"
+                 "do), DIR/runs/ID/ (hlpm run's outputs), DIR/logs/,\n"
                  "DIR/sweep.csv, DIR/sweep.md, DIR/plots/ (docs/sweeps.md).\n"
                  "Exit codes: 0 every run completed; 1 a run failed; 2 bad input (a key that leads nowhere, a value\n"
                  "out of range: the first such point is named); 130/143 stopped (the same command continues).");

@@ -82,6 +82,7 @@ struct SweepOptions {
   bool quiet = false;
   bool plan_only = false;
   std::string collect;  // --collect DIR
+  std::string hlpm;     // the command jobs.txt runs; empty: this executable's absolute path
 };
 
 int run_command(const RunOptions& options);

@@ -200,10 +200,32 @@ int sweep_command(const SweepOptions& options) {
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int threads = options.threads > 0 ? options.threads : std::max(1, cores / jobs);
   const std::string hlpm = self_path();
+  // The job list and the Slurm array over it: the same command lines the pool runs, by
+  // absolute paths, so that GNU parallel, on this host or others sharing the file system, and
+  // Slurm run each point as the pool would.
+  try {
+    const fs::path abs = fs::absolute(dir);
+    const std::string runner = options.hlpm.empty() ? hlpm : options.hlpm;
+    const int job_threads = options.threads > 0 ? options.threads : 1;
+    std::string lines;
+    for (std::size_t i : todo) lines += sweep::shell_line(sweep::run_argv(runner, abs, points[i], job_threads)) + "\n";
+    write_file_atomically(dir / "jobs.txt", lines);
+    write_file_atomically(dir / "sweep.slurm", sweep::slurm_script(abs, base.name, todo.size(), job_threads));
+  } catch (const std::exception& e) {
+    std::cerr << "hlpm sweep: " << e.what() << "\n";
+    return kExitBadInput;
+  }
   if (!options.quiet)
     std::fprintf(stderr, "hlpm sweep: %s: %zu runs, %zu to do, %d at a time with %d thread(s) each -> %s\n",
                  base.name.c_str(), points.size(), todo.size(), jobs, threads, dir.string().c_str());
-  if (options.plan_only) return kExitOk;
+  if (options.plan_only) {
+    if (!options.quiet)
+      std::fprintf(stderr,
+                   "hlpm sweep: planned: run %s/jobs.txt with GNU parallel or sbatch %s/sweep.slurm, then "
+                   "hlpm sweep --collect %s\n",
+                   dir.string().c_str(), dir.string().c_str(), dir.string().c_str());
+    return kExitOk;
+  }
 
   // The pool: each point is `hlpm run` in its own process, as a job list line would run it.
   install_stop_handlers();

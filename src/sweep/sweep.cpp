@@ -637,4 +637,29 @@ std::string shell_line(const std::vector<std::string>& argv) {
   return line;
 }
 
+std::string slurm_script(const fs::path& dir, const std::string& name, std::size_t lines, int threads) {
+  const std::string jobs = shell_line({(dir / "jobs.txt").string()});
+  std::ostringstream s;
+  s << "#!/bin/bash\n"
+       "# Written by hlpm sweep: a job array over jobs.txt, one point a task. Submit with\n"
+       "#   sbatch " << shell_line({(dir / "sweep.slurm").string()}) << "\n"
+       "# and gather the table when all are done with\n"
+       "#   hlpm sweep --collect " << shell_line({dir.string()}) << "\n"
+       "#SBATCH --job-name=" << shell_line({"hlpm-sweep-" + name}) << "\n";
+  if (lines > 0) s << "#SBATCH --array=1-" << lines << "\n";
+  else s << "# jobs.txt is empty: every point is done; there is nothing to submit.\n";
+  s << "#SBATCH --ntasks=1\n"
+       "#SBATCH --cpus-per-task=" << threads << "\n"
+       "#SBATCH --output=" << (dir / "logs" / "slurm-%A_%a.log").string() << "\n"
+       "set -euo pipefail\n"
+       ": \"${SLURM_ARRAY_TASK_ID:?run as a Slurm array task (sbatch), or set SLURM_ARRAY_TASK_ID=LINE}\"\n"
+       "line=$(sed -n \"${SLURM_ARRAY_TASK_ID}p\" " << jobs << ")\n"
+       "if [ -z \"$line\" ]; then\n"
+       "  echo \"hlpm sweep: no line ${SLURM_ARRAY_TASK_ID} in \"" << jobs << " >&2\n"
+       "  exit 2\n"
+       "fi\n"
+       "eval \"$line\"\n";
+  return s.str();
+}
+
 }  // namespace hlpm::sweep

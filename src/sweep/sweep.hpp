@@ -82,4 +82,7 @@ std::vector<std::string> run_argv(const std::string& hlpm, const std::filesystem
                                   int threads);
 std::string shell_line(const std::vector<std::string>& argv);
 
+// DIR/sweep.slurm: a Slurm job array whose task i runs line i of DIR/jobs.txt.
+std::string slurm_script(const std::filesystem::path& dir, const std::string& name, std::size_t lines, int threads);
+
 }  // namespace hlpm::sweep

@@ -2,6 +2,7 @@
 // table from the run directories, a stopped sweep continued, --collect.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <map>
 #include <sstream>
 
@@ -163,4 +164,44 @@ TEST_CASE("sweep: runs, table, continuation and --collect", "[sweep]") {
   CHECK(read_file(out / "sweep.csv") == table);
   // Another sweep into the same directory is refused.
   CHECK(hlpm_cmd("sweep " + kScene + " --set material.brittle.p=5 --out " + out.string(), err) == 2);
+}
+
+TEST_CASE("sweep: GNU parallel over jobs.txt and the Slurm array give the pool's sweep.csv", "[sweep]") {
+  REQUIRE(run_shell("command -v parallel >/dev/null") == 0);  // scripts/install-deps.sh installs it
+  TempDir tmp("sweep-jobs");
+  const fs::path err = tmp.path / "err.txt";
+  const std::string sweep = "sweep " + kScene +
+                            " --set material.brittle.p=6,7 --with material.brittle.q=12,14 --set "
+                            "'grip.top.velocity_cm_s[1]=40,80' --set time.end_ms=1.2 --out ";
+  const fs::path pool = tmp.path / "pool", par = tmp.path / "parallel", slurm = tmp.path / "slurm";
+  REQUIRE(hlpm_cmd(sweep + pool.string() + " --jobs 2", err) == 0);
+  const std::string table = read_file(pool / "sweep.csv");
+  CHECK(table.find(",completed,") != std::string::npos);
+
+  // GNU parallel, through an sshlogin file as on a cluster (":" is this host, 2 jobs at a time).
+  REQUIRE(hlpm_cmd(sweep + par.string() + " --plan-only", err) == 0);
+  CHECK_FALSE(fs::exists(par / "runs" / "material.brittle.p=6_material.brittle.q=12_grip.top.velocity_cm_s.1=40"));
+  const std::string jobs = read_file(par / "jobs.txt");
+  CHECK(std::count(jobs.begin(), jobs.end(), '\n') == 4);
+  CHECK(jobs.find(" run ") != std::string::npos);
+  write_file(tmp.path / "hosts", "2/:\n");
+  REQUIRE(run_shell("parallel --will-cite --halt now,fail=1 --sshloginfile " + (tmp.path / "hosts").string() + " < " +
+                    (par / "jobs.txt").string() + " >/dev/null 2>" + err.string()) == 0);
+  REQUIRE(hlpm_cmd("sweep --collect " + par.string(), err) == 0);
+  CHECK(read_file(par / "sweep.csv") == table);
+
+  // The Slurm script's array body, once per task id, as sbatch would run it.
+  REQUIRE(hlpm_cmd(sweep + slurm.string() + " --plan-only", err) == 0);
+  const std::string script = read_file(slurm / "sweep.slurm");
+  CHECK(script.find("#SBATCH --array=1-4\n") != std::string::npos);
+  for (int id = 1; id <= 4; ++id)
+    REQUIRE(run_shell("SLURM_ARRAY_TASK_ID=" + std::to_string(id) + " bash " + (slurm / "sweep.slurm").string() +
+                      " >/dev/null 2>" + err.string()) == 0);
+  CHECK(run_shell("SLURM_ARRAY_TASK_ID=5 bash " + (slurm / "sweep.slurm").string() + " >/dev/null 2>&1") == 2);
+  REQUIRE(hlpm_cmd("sweep --collect " + slurm.string(), err) == 0);
+  CHECK(read_file(slurm / "sweep.csv") == table);
+  // Planned again once everything ran, the job list is empty: nothing is run twice.
+  REQUIRE(hlpm_cmd(sweep + slurm.string() + " --plan-only", err) == 0);
+  CHECK(read_file(slurm / "jobs.txt").empty());
+  CHECK(read_file(slurm / "sweep.slurm").find("--array") == std::string::npos);
 }
