@@ -384,6 +384,12 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks(&micro);
   std::vector<Result> micro_results = micro.results;
   const Scene plate = parse_scene(plate_text(), "notched_plate_brittle.toml");
+  // The same plate with a Weibull scatter of bond strength: the bond loop then tests each bond
+  // against its own break length (docs/model.md 3.6).
+  const Scene plate_scatter = parse_scene(
+      replace(plate_text(), "[[region]]",
+              "[material.disorder]\ndistribution = \"weibull\"\nmodulus = 10\nseed = 1\n\n[[region]]"),
+      "notched_plate_brittle_scatter.toml");
   std::vector<Result> results = micro_results;
   // Whole runs: the best of three repetitions: on a shared machine the fastest run is the one least
   // disturbed by other work; ratios are taken between bests of the same session.
@@ -424,6 +430,8 @@ int main(int argc, char** argv) {
       return whole_run("plate_brittle_run_snapshots", plate, threads, 3.0, plate.output.snapshots_every_ms);
     });
     maybe("plate_brittle_bond_kernel", [&] { return bond_kernel("plate_brittle_bond_kernel", plate, threads, 20000); });
+    maybe("plate_brittle_bond_kernel_scatter",
+          [&] { return bond_kernel("plate_brittle_bond_kernel_scatter", plate_scatter, threads, 20000); });
     maybe("lattice_1e5_run", [&] { return whole_run("lattice_1e5_run", lattice_scene(1e5), threads, 0.05); });
     maybe("lattice_1e6_run", [&] { return whole_run("lattice_1e6_run", lattice_scene(1e6), threads, 0.01); });
   }

@@ -2,6 +2,7 @@
 add_library(hlpm_core STATIC
   core/lattice.cpp
   core/bond_law.cpp
+  core/bond_scatter.cpp
   core/materials.cpp
   core/body.cpp
   core/axial_bonds.cpp

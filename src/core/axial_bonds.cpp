@@ -15,10 +15,10 @@ namespace {
 // integer-sum reductions, so the compiler vectorises it; x and y point at the row's first
 // owner, off at its partner. It counts the bonds that broke and the intact bonds shorter
 // than the compression guard allows (a min reduction over doubles would not vectorise).
-template <class Law>
-void bond_row(const Law& law, const double* __restrict x, const double* __restrict y, std::ptrdiff_t off,
-              std::uint8_t* __restrict alive, double* __restrict fbx, double* __restrict fby, int n,
-              double guard2, double floor2, int& broke, int& compressed) {
+template <class Law, class Limit>
+void bond_row(const Law& law, const Limit& limit, const double* __restrict x, const double* __restrict y,
+              std::ptrdiff_t off, std::uint8_t* __restrict alive, double* __restrict fbx, double* __restrict fby,
+              int n, double guard2, double floor2, int& broke, int& compressed) {
   int newly_broken = 0;
   int too_short = 0;
   for (int i = 0; i < n; ++i) {
@@ -27,7 +27,7 @@ void bond_row(const Law& law, const double* __restrict x, const double* __restri
     const double r2 = dx * dx + dy * dy;
     const double inv = 1.0 / std::sqrt(r2 + floor2);
     const int was = alive[i];
-    const int keep = was & static_cast<int>(law.intact(r2));
+    const int keep = was & static_cast<int>(limit(law, r2, i));
     // A product, not a select: GCC 12 does not if-convert the select into a blend here.
     const double f_over_r = law.force_over_r(r2, inv) * keep;
     fbx[i] = f_over_r * dx;
@@ -40,11 +40,28 @@ void bond_row(const Law& law, const double* __restrict x, const double* __restri
   compressed += too_short;
 }
 
+// Every bond breaks at the law's length: the loop of a material without scatter.
+struct LawLimit {
+  template <class Kernel>
+  bool operator()(const Kernel& k, double r2, int) const {
+    return k.intact(r2);
+  }
+};
+
+// Each bond at its own length (docs/model.md 3.6).
+struct BondLimit {
+  const double* __restrict break2;
+  template <class Kernel>
+  bool operator()(const Kernel& k, double r2, int i) const {
+    return k.intact_within(r2, break2[i]);
+  }
+};
+
 }  // namespace
 
 AxialBonds::AxialBonds(std::string name, const TriangularLattice& lattice, const BondLaw& law,
                        const std::array<std::vector<std::uint8_t>, kDirections>& members, double min_mass,
-                       double max_compression)
+                       double max_compression, const BondScatter* scatter)
     : name_(std::move(name)), lattice_(lattice), law_(law), min_mass_(min_mass), max_compression_(max_compression) {
   // Own only the rows that hold this group's bonds, so a thin layer costs only its rows.
   int first = lattice.ny, last = -1;
@@ -69,6 +86,22 @@ AxialBonds::AxialBonds(std::string name, const TriangularLattice& lattice, const
   }
   row_breaks_.assign(static_cast<std::size_t>(row_end_ - row_begin_), 0);
   row_compressed_.assign(row_breaks_.size(), 0);
+  if (!scatter) return;
+  // Each bond's break length from its own failure strain; a slot without a bond keeps the law's.
+  const double r0 = law_.rest_length(), strain = law_.failure_strain(), rb = law_.break_length();
+  for (int d = 0; d < kDirections; ++d) {
+    break2_[d].assign(alive_[d].size(), rb * rb);
+    for (std::size_t l = 0; l < alive_[d].size(); ++l) {
+      if (!alive_[d][l]) continue;
+      const double r = r0 * (1.0 + strain * scatter_factor(*scatter, d, base_ + l));
+      break2_[d][l] = r * r;
+    }
+  }
+}
+
+double AxialBonds::break_length(int d, std::size_t k) const {
+  if (break2_[d].empty() || k < base_ || k - base_ >= break2_[d].size()) return law_.break_length();
+  return std::sqrt(break2_[d][k - base_]);
 }
 
 bool AxialBonds::intact(int d, std::size_t k) const {
@@ -82,7 +115,7 @@ std::size_t AxialBonds::intact_count() const {
   return c;
 }
 
-template <class Kernel, class Rows>
+template <bool Scattered, class Kernel, class Rows>
 void AxialBonds::sweep_row(const Kernel& kernel, const State& s, int j, Rows&& rows) {
   const double guard = law_.rest_length() * (1.0 - max_compression_);
   const double guard2 = guard * guard;
@@ -98,8 +131,12 @@ void AxialBonds::sweep_row(const Kernel& kernel, const State& s, int j, Rows&& r
     const std::size_t k = lattice_.index(first, j);
     const std::ptrdiff_t off = lattice_.partner_offset(dir, j);
     const auto [bx, by] = rows(d, j);
-    bond_row(kernel, s.x.data() + k, s.y.data() + k, off, alive_[d].data() + local(k), bx + first, by + first,
-             last - first, guard2, floor2, broke, compressed);
+    if constexpr (Scattered)
+      bond_row(kernel, BondLimit{break2_[d].data() + local(k)}, s.x.data() + k, s.y.data() + k, off,
+               alive_[d].data() + local(k), bx + first, by + first, last - first, guard2, floor2, broke, compressed);
+    else
+      bond_row(kernel, LawLimit{}, s.x.data() + k, s.y.data() + k, off, alive_[d].data() + local(k), bx + first,
+               by + first, last - first, guard2, floor2, broke, compressed);
   }
   row_breaks_[static_cast<std::size_t>(j - row_begin_)] = broke;
   row_compressed_[static_cast<std::size_t>(j - row_begin_)] = compressed;
@@ -154,17 +191,20 @@ void AxialBonds::add_forces(ForceContext& ctx) {
     const std::size_t l = local(lattice_.index(0, j));
     return std::pair<double*, double*>{fbx_[d].data() + l, fby_[d].data() + l};
   };
-  // The kernel is chosen once per evaluation; the loops below are compiled for each kernel.
-  law_.visit([&](const auto& law) {
-    law.with_kernel([&](const auto& kernel) {
+  // The kernel and the break test are chosen once per evaluation; the loops below are
+  // compiled for each pair.
+  with_limit([&](auto scattered) {
+    law_.visit([&](const auto& law) {
+      law.with_kernel([&](const auto& kernel) {
 #pragma omp parallel if (parallel_worthwhile(lattice_.size()))
-      {
+        {
 #pragma omp for schedule(static)
-        for (int r = 0; r < rows; ++r) sweep_row(kernel, s, row_begin_ + r, full);
-        const int target_end = std::min(row_end_ + 1, lattice_.ny);
+          for (int r = 0; r < rows; ++r) sweep_row<decltype(scattered)::value>(kernel, s, row_begin_ + r, full);
+          const int target_end = std::min(row_end_ + 1, lattice_.ny);
 #pragma omp for schedule(static)
-        for (int t = row_begin_; t < target_end; ++t) gather_row(t, s.fx.data(), s.fy.data(), full);
-      }
+          for (int t = row_begin_; t < target_end; ++t) gather_row(t, s.fx.data(), s.fy.data(), full);
+        }
+      });
     });
   });
   finish_evaluation(ctx);
@@ -183,20 +223,22 @@ void AxialBonds::step_alone(ForceContext& ctx, Advance* advance) {
     return std::pair<double*, double*>{ring_x_[r][static_cast<std::size_t>(d)].data(),
                                        ring_y_[r][static_cast<std::size_t>(d)].data()};
   };
-  law_.visit([&](const auto& law) {
-    law.with_kernel([&](const auto& kernel) {
-      for (int t = 0; t < lattice_.ny; ++t) {
-        const std::size_t k0 = lattice_.index(0, t);
-        double* fx = s.fx.data();
-        double* fy = s.fy.data();
-        std::fill(fx + k0, fx + k0 + nx, 0.0);
-        std::fill(fy + k0, fy + k0 + nx, 0.0);
-        if (t >= row_begin_ && t < row_end_) sweep_row(kernel, s, t, ring);
-        gather_row(t, fx, fy, ring);
-        // Row t's force is final: no later row's bonds add to it. Its kick and drift go to the
-        // next state's arrays, so the bonds of row t+1 still see the positions of this step.
-        if (advance) advance_row(s, *advance, k0, static_cast<std::size_t>(nx));
-      }
+  with_limit([&](auto scattered) {
+    law_.visit([&](const auto& law) {
+      law.with_kernel([&](const auto& kernel) {
+        for (int t = 0; t < lattice_.ny; ++t) {
+          const std::size_t k0 = lattice_.index(0, t);
+          double* fx = s.fx.data();
+          double* fy = s.fy.data();
+          std::fill(fx + k0, fx + k0 + nx, 0.0);
+          std::fill(fy + k0, fy + k0 + nx, 0.0);
+          if (t >= row_begin_ && t < row_end_) sweep_row<decltype(scattered)::value>(kernel, s, t, ring);
+          gather_row(t, fx, fy, ring);
+          // Row t's force is final: no later row's bonds add to it. Its kick and drift go to the
+          // next state's arrays, so the bonds of row t+1 still see the positions of this step.
+          if (advance) advance_row(s, *advance, k0, static_cast<std::size_t>(nx));
+        }
+      });
     });
   });
   finish_evaluation(ctx);

@@ -2,10 +2,12 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "core/body.hpp"
 #include "core/bond_law.hpp"
+#include "core/bond_scatter.hpp"
 #include "core/effect.hpp"
 #include "core/lattice.hpp"
 
@@ -17,10 +19,11 @@ namespace hlpm {
 class AxialBonds final : public Effect {
  public:
   // members[d][k] = 1 for each bond slot of this group. max_compression bounds the
-  // compression (1 - r/r0) the stable step is computed for.
+  // compression (1 - r/r0) the stable step is computed for. With scatter, each bond breaks at
+  // its own length (docs/model.md 3.6); without, no per-bond array exists.
   AxialBonds(std::string name, const TriangularLattice& lattice, const BondLaw& law,
              const std::array<std::vector<std::uint8_t>, kDirections>& members, double min_mass,
-             double max_compression);
+             double max_compression, const BondScatter* scatter = nullptr);
 
   std::string name() const override { return name_; }
   EffectPhase phase() const override { return EffectPhase::Bonds; }
@@ -45,13 +48,22 @@ class AxialBonds final : public Effect {
   bool intact(int d, std::size_t k) const;
   // Rebuilds from a bond state (checkpoints): alive[d][k] for each member slot.
   std::size_t intact_count() const;
+  bool scattered() const { return !break2_[0].empty(); }
+  // The tensile break length of the bond in slot (d, k), cm: its own with scatter.
+  double break_length(int d, std::size_t k) const;
 
  private:
   std::size_t local(std::size_t k) const { return k - base_; }
   void record_breaks(const State& s, std::vector<BreakEvent>& out, double time);
   // The bonds of owner row j through the law's kernel; rows(d, j) gives the row's force arrays.
-  template <class Kernel, class Rows>
+  template <bool Scattered, class Kernel, class Rows>
   void sweep_row(const Kernel& kernel, const State& s, int j, Rows&& rows);
+  // Calls f(std::true_type) with per-bond break lengths, f(std::false_type) without.
+  template <class F>
+  void with_limit(F&& f) const {
+    if (scattered()) f(std::true_type{});
+    else f(std::false_type{});
+  }
   // The total force on the particles of row t from the swept rows t and t-1.
   template <class Rows>
   void gather_row(int t, double* fx, double* fy, Rows&& rows) const;
@@ -75,6 +87,8 @@ class AxialBonds final : public Effect {
   std::size_t bond_count_ = 0;
   std::array<std::vector<std::uint8_t>, kDirections> alive_;   // the hot loop's mask
   std::array<std::vector<std::uint8_t>, kDirections> status_;  // 0 no bond, 1 intact, 2 broken
+  // Each bond's own break length squared, cm^2; empty without scatter.
+  std::array<std::vector<double>, kDirections> break2_;
   // Force on the partner, dyn: every row's (add_forces, which may split rows between threads;
   // allocated on its first use), or the last two rows' (step_alone, serial).
   std::array<std::vector<double>, kDirections> fbx_, fby_;

@@ -33,6 +33,8 @@ struct LennardJonesFixedKernel {
     return (-G * detail::ipow<P>(inv) + H * detail::ipow<Q>(inv)) * inv;
   }
   bool intact(double r2) const { return r2 <= break2; }
+  // The same test with the bond's own (scattered) break length squared.
+  bool intact_within(double r2, double bond_break2) const { return r2 <= bond_break2; }
 };
 
 struct LennardJonesAnyKernel {
@@ -42,12 +44,15 @@ struct LennardJonesAnyKernel {
     return (-G * std::exp(-p * log_r) + H * std::exp(-q * log_r)) * inv;
   }
   bool intact(double r2) const { return r2 <= break2; }
+  bool intact_within(double r2, double bond_break2) const { return r2 <= bond_break2; }
 };
 
 struct LinearBrittleKernel {
   double S0, r0, break2, compress2;
   double force_over_r(double, double inv) const { return -S0 * (1.0 - r0 * inv); }
   bool intact(double r2) const { return (r2 <= break2) & (r2 >= compress2); }
+  // Scatter moves the tensile limit only; the compressive one stays the material's.
+  bool intact_within(double r2, double bond_break2) const { return (r2 <= bond_break2) & (r2 >= compress2); }
 };
 
 // Lennard-Jones-type law (Eq. 1): F(r) = -G/r^p + H/r^q, F > 0 pushes apart; CGS throughout.

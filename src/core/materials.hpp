@@ -1,7 +1,9 @@
 #pragma once
+#include <optional>
 #include <string>
 
 #include "core/bond_law.hpp"
+#include "core/bond_scatter.hpp"
 
 namespace hlpm {
 
@@ -12,6 +14,7 @@ struct Material {
   double density = 0;  // g/cm^3
   double poisson_ratio = 1.0 / 3.0;
   double angular_stiffness = 0;  // S_phi, dyn (docs/model.md 3.3); 0: no angular springs
+  std::optional<BondScatter> scatter;  // of its own bonds' failure strains (docs/model.md 3.6)
 };
 
 // G from the nominal modulus: S0 = (q-p) G r0^-(p+1) = E r0, so G = E r0^(p+2)/(q-p); H = G r0^(q-p).

@@ -40,6 +40,14 @@ Material material_from_spec(const MaterialSpec& spec, double spacing_cm) {
     m.law = linear_brittle_from_modulus(spacing_cm, E_bond, lb.tensile_strength_MPa * units::dyn_per_cm2_per_MPa * scale,
                                         lb.compressive_strength_MPa * units::dyn_per_cm2_per_MPa * scale);
   }
+  if (spec.disorder) {
+    BondScatter sc;
+    sc.kind = spec.disorder->distribution == "normal" ? BondScatter::Kind::Normal : BondScatter::Kind::Weibull;
+    sc.weibull_modulus = spec.disorder->weibull_modulus;
+    sc.cov = spec.disorder->cov;
+    sc.seed = static_cast<std::uint64_t>(spec.disorder->seed);
+    m.scatter = sc;
+  }
   m.angular_stiffness = angular_spring_stiffness(E_nominal, spec.poisson_ratio, spacing_cm);
   // Round-off in nu = 1/3 must not create springs of stiffness 1e-17 E r0^2.
   if (m.angular_stiffness < 1e-9 * E_nominal * spacing_cm * spacing_cm) m.angular_stiffness = 0;
@@ -160,7 +168,10 @@ Assembly assemble(const Scene& scene) {
     const std::string name = same ? std::string(a.law.bonds_effect()) + "(" + a.name + ")"
                                   : "interface_bonds(" + a.name + "|" + b.name + ")";
     const double min_mass = particle_mass(std::min(a.density, b.density), lat.spacing);
-    effects.push_back(std::make_unique<AxialBonds>(name, lat, law, members, min_mass, scene.time.max_compression));
+    // Scatter belongs to a material's own bonds; interface bonds keep their rule's strain.
+    const BondScatter* scatter = same && a.scatter ? &*a.scatter : nullptr;
+    effects.push_back(
+        std::make_unique<AxialBonds>(name, lat, law, members, min_mass, scene.time.max_compression, scatter));
     particle_sets.push_back(same ? pair.first : -1);
   }
 

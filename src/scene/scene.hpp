@@ -55,12 +55,21 @@ struct LinearBrittleSpec {
   double compressive_strength_MPa = 0;  // 0: no compressive failure
 };
 
+// [material.disorder]: scatter of the material's bond failure strains (docs/model.md 3.6).
+struct DisorderSpec {
+  std::string distribution = "weibull";  // "weibull" or "normal"
+  double weibull_modulus = 0;
+  double cov = 0;
+  double seed = 1;  // a whole number
+};
+
 struct MaterialSpec {
   std::string name;
   std::variant<LennardJonesSpec, LinearBrittleSpec> law;
   double density_g_cm3 = 0;
   double poisson_ratio = 1.0 / 3.0;
   Calibration calibration = Calibration::Paper;
+  std::optional<DisorderSpec> disorder;
 
   // The nominal Young's modulus as the scene gives it (an LJ material given by G has none).
   std::optional<double> youngs_modulus_GPa() const;

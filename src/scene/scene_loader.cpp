@@ -73,6 +73,17 @@ LinearBrittleSpec read_linear_brittle(TableReader& t) {
   return lb;
 }
 
+DisorderSpec read_disorder(TableReader t) {
+  DisorderSpec d;
+  d.distribution = t.required_string("distribution", {"weibull", "normal"});
+  if (d.distribution == "weibull") d.weibull_modulus = t.required_number("modulus", closed(1, 1000));
+  else d.cov = t.required_number("cov", open_closed(0, 1));
+  d.seed = t.number("seed", d.seed, closed(0, 9007199254740992.0));
+  if (d.seed != std::floor(d.seed)) t.fail("seed", show(d.seed), "a whole number in [0, 2^53]");
+  t.finish();
+  return d;
+}
+
 MaterialSpec read_material(TableReader& t) {
   MaterialSpec m;
   m.name = t.required_string("name");
@@ -83,6 +94,7 @@ MaterialSpec read_material(TableReader& t) {
   m.calibration = t.choice("calibration", m.calibration, kCalibrationNames);
   if (linear) m.law = read_linear_brittle(t);
   else m.law = read_lennard_jones(t);
+  if (t.has("disorder")) m.disorder = read_disorder(t.table("disorder"));
   t.finish();
   return m;
 }

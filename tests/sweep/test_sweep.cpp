@@ -205,3 +205,35 @@ TEST_CASE("sweep: GNU parallel over jobs.txt and the Slurm array give the pool's
   CHECK(read_file(slurm / "jobs.txt").empty());
   CHECK(read_file(slurm / "sweep.slurm").find("--array") == std::string::npos);
 }
+
+TEST_CASE("sweep: --seeds runs each point with every material's disorder seed 1..N", "[sweep][scatter]") {
+  TempDir tmp("sweep-seeds");
+  const fs::path err = tmp.path / "err.txt", out = tmp.path / "sw";
+  // Without a [material.disorder] every seed would run the same scene: refused.
+  CHECK(hlpm_cmd("sweep " + kScene + " --seeds 2 --out " + out.string(), err) == 2);
+  CHECK(read_file(err).find("no material has a [material.disorder]") != std::string::npos);
+  std::string text = read_file(kScene);
+  const std::string at = "density_g_cm3 = 2.0\n";
+  text.replace(text.find(at), at.size(), at + "\n[material.disorder]\ndistribution = \"weibull\"\nmodulus = 5\n");
+  write_file(tmp.path / "disordered.toml", text);
+  REQUIRE(hlpm_cmd("sweep " + (tmp.path / "disordered.toml").string() +
+                       " --set material.brittle.disorder.modulus=5,10 --seeds 2 --jobs 2 --out " +
+                       out.string(),
+                   err) == 0);
+  const auto rows = read_csv(out / "sweep.csv");
+  REQUIRE(rows.size() == 4);
+  std::map<std::string, std::string> by_seed;
+  for (const auto& r : rows) {
+    CHECK(r.at("status") == "completed");
+    const Scene s = load_scene((out / "runs" / r.at("run") / "scene.toml").string());
+    REQUIRE(s.materials[0].disorder);
+    CHECK(s.materials[0].disorder->seed == std::stod(r.at("seed")));
+    CHECK(s.materials[0].disorder->weibull_modulus == std::stod(r.at("material.brittle.disorder.modulus")));
+    by_seed[r.at("material.brittle.disorder.modulus") + "/" + r.at("seed")] = r.at("first_break_time_ms");
+  }
+  // Another seed is another body: its first bond breaks at another time.
+  CHECK(by_seed.at("5/1") != by_seed.at("5/2"));
+  CHECK(read_file(out / "sweep.md").find("Means over seeds") != std::string::npos);
+  CHECK(read_file(out / "plots" / "broken_bonds__material.brittle.disorder.modulus.dat").find(" 2\n") !=
+        std::string::npos);  // n = 2 seeds per point
+}
