@@ -5,7 +5,7 @@ JOBS ?= $(shell nproc)
 WERROR ?= $(if $(CI),ON,OFF)
 CMAKE_FLAGS ?=
 
-.PHONY: deps configure build test sanitize reproduce references bench study fuzz clean
+.PHONY: deps configure build test sanitize reproduce references bench study map fuzz clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -48,6 +48,10 @@ bench: build
 # Accuracy against cost over time steps and lattice spacings: the brittle plate and the bare beam.
 study: build
 	@bash scripts/study.sh $(BUILD_DIR)/hlpm
+
+# The ductility map: the (p, 2p) plates at three rates, with and without scatter, two sweeps.
+map: build
+	@bash scripts/map.sh $(BUILD_DIR)/hlpm
 
 fuzz: deps
 	@bash scripts/fuzz.sh
