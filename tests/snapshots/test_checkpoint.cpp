@@ -142,6 +142,23 @@ TEST_CASE("A run stopped by SIGINT and resumed writes what an uninterrupted run 
   }
 }
 
+TEST_CASE("A run with scattered bond strengths resumes bitwise: the factors are drawn again", "[checkpoint][scatter]") {
+  TempDir tmp("sigint-scatter");
+  const fs::path scene = tmp.path / "plate.toml";
+  std::string text = ci_scene("ci_plate_brittle");
+  const std::string at = "[[region]]";
+  text.replace(text.find(at), at.size(), "[material.disorder]\ndistribution = \"weibull\"\nmodulus = 8\nseed = 3\n\n" + at);
+  write_file(scene, text);
+  const std::string opts = "--snapshots-every 0.1";
+  REQUIRE(run_shell(hlpm_cmd() + " run " + scene.string() + " --out " + (tmp.path / "full").string() +
+                    " --quiet --threads 1 " + opts) == 0);
+  // Stopped once the crack runs (about 1.6 ms, 160 samples, in the plate without scatter).
+  const fs::path part = tmp.path / "part";
+  REQUIRE(run_and_signal(scene, part, 175, "INT", opts) == 130);
+  REQUIRE(run_shell(hlpm_cmd() + " run --resume " + part.string() + " --quiet --threads 2") == 0);
+  require_same_run(tmp.path / "full", part, {"crack_tip.csv", "energy.csv"});
+}
+
 TEST_CASE("A run killed by SIGKILL resumes from its last periodic checkpoint, bitwise", "[checkpoint]") {
   TempDir tmp("sigkill");
   const fs::path scene = tmp.path / "beam.toml";
