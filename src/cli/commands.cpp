@@ -236,8 +236,8 @@ int main(int argc, char** argv) {
   sw_cmd->add_option("--collect", sw.collect, "Rebuild DIR/sweep.csv, sweep.md and the plots from DIR's runs")
       ->type_name("DIR");
   sw_cmd->footer("Writes DIR/sweep.json (the plan), DIR/scenes/ID.toml, DIR/jobs.txt and DIR/sweep.slurm (the runs to\n"
-                 "do), DIR/runs/ID/ (hlpm run's outputs), DIR/logs/,\n"
-                 "DIR/sweep.csv, DIR/sweep.md, DIR/plots/ (docs/sweeps.md).\n"
+                 "do), DIR/runs/ID/ (hlpm run's outputs), DIR/logs/, DIR/sweep.csv, DIR/sweep.md, DIR/plots/\n"
+                 "(docs/sweeps.md).\n"
                  "Exit codes: 0 every run completed; 1 a run failed; 2 bad input (a key that leads nowhere, a value\n"
                  "out of range: the first such point is named); 130/143 stopped (the same command continues).");
 
