@@ -36,6 +36,7 @@ hlpm_test(test_core SOURCES
   core/test_wave_speeds.cpp
   core/test_step_alone.cpp
   core/test_energy.cpp
+  core/test_scatter.cpp
   LIBS hlpm_scene)
 hlpm_test(test_scene SOURCES scene/test_validation.cpp LIBS hlpm_scene)
 hlpm_test(test_cli SOURCES cli/test_run.cpp cli/test_bad_input.cpp cli/test_faults.cpp cli/test_crack_record.cpp LIBS hlpm_scene nlohmann_json::nlohmann_json)
@@ -74,6 +75,7 @@ foreach(t test_snapshots test_cli)
   target_compile_definitions(${t} PRIVATE HLPM_XDMF_READ="$<TARGET_FILE:xdmf_read>")
   add_dependencies(${t} xdmf_read)
 endforeach()
+hlpm_test(test_sweep SOURCES sweep/test_sweep.cpp LIBS hlpm_sweep hlpm_scene)
 
 # Every input in tests/fuzz/corpus/ (what make fuzz found, and inputs written to reach the
 # loader's edges) through the fuzz target, built without libFuzzer.
