@@ -15,19 +15,50 @@ double angular_spring_stiffness(double youngs_modulus_dyn_cm2, double poisson_ra
 
 namespace {
 
-constexpr double kPhi0 = std::numbers::pi / 3.0;
+constexpr double kPi = std::numbers::pi;
+// cos and sin of the rest angle phi0 = 60 deg.
+constexpr double kCos0 = 0.5;
+constexpr double kSin0 = 0.86602540378443864676;
+
+// atan2(y, x), within a few units in the last place, with selects instead of branches and no
+// library call, so that the loops over a row of triangles vectorise on any instruction set.
+// Cephes' atan: |z| <= 0.66 by a rational function, the rest by atan(t) = pi/4 + atan((t - 1)/(t + 1))
+// and the octant's symmetries; kPio2Lo is the part of pi/2 a double cannot hold.
+inline double atan2_branchless(double y, double x) {
+  constexpr double kPio2Lo = 6.123233995736765886130e-17;
+  const double ax = std::abs(x), ay = std::abs(y);
+  const bool swap = ay > ax;  // |y/x| > 1: pi/2 - atan(x/y)
+  const double lo = swap ? ax : ay, hi = swap ? ay : ax;
+  const bool mid = lo > 0.66 * hi;  // lo/hi in (0.66, 1]
+  const double num = mid ? lo - hi : lo;
+  const double den = mid ? lo + hi : hi;
+  const double z = num / (den > 0 ? den : 1.0);  // atan2(0, 0) = 0
+  const double z2 = z * z;
+  const double p = (((-8.750608600031904122785e-1 * z2 - 1.615753718733365076637e1) * z2 - 7.500855792314704667340e1) * z2 -
+                    1.228866684490136173410e2) * z2 - 6.485021904942025371773e1;
+  const double q = ((((z2 + 2.485846490142306297962e1) * z2 + 1.650270098316988542046e2) * z2 + 4.328810604912902668951e2) * z2 +
+                    4.853903996359136964868e2) * z2 + 1.945506571482613964425e2;
+  double r = z + z * (z2 * p / q);
+  r = mid ? 0.25 * kPi + (r + 0.5 * kPio2Lo) : r;
+  r = swap ? (0.5 * kPi - r) + kPio2Lo : r;
+  r = x < 0 ? (kPi - r) + 2 * kPio2Lo : r;
+  return std::copysign(r, y);
+}
 
 // The spring at corner c of a counter-clockwise triangle (c, a, b): phi is the signed angle from
 // a - c to b - c, so an inverted triangle is resisted instead of read as another 60 degrees.
 // dphi/da = (u_y, -u_x)/|u|^2 and dphi/db = (-w_y, w_x)/|w|^2; the centre takes minus their sum.
+// phi - phi0 comes straight from the cross and dot products rotated by -phi0 (the sine and cosine
+// of the deviation, times |u||w|), on the branch phi in (-pi, pi]: phi - phi0 in (-4pi/3, 2pi/3].
 struct Corner {
   double fax, fay, fbx, fby, energy;
 };
 
 inline Corner corner(double cx, double cy, double ax, double ay, double bx, double by, double K, double alive) {
   const double ux = ax - cx, uy = ay - cy, wx = bx - cx, wy = by - cy;
-  const double phi = std::atan2(ux * wy - uy * wx, ux * wx + uy * wy);
-  const double dphi = phi - kPhi0;
+  const double cross = ux * wy - uy * wx, dot = ux * wx + uy * wy;
+  const double deviation = atan2_branchless(cross * kCos0 - dot * kSin0, dot * kCos0 + cross * kSin0);
+  const double dphi = deviation > 2.0 * kPi / 3.0 ? deviation - 2.0 * kPi : deviation;
   const double coeff = -K * dphi * alive;
   const double iu = coeff / (ux * ux + uy * uy);
   const double iw = coeff / (wx * wx + wy * wy);
@@ -38,11 +69,11 @@ struct TriangleForces {
   double f0x, f0y, f1x, f1y, f2x, f2y, energy;
 };
 
-inline TriangleForces triangle(const double* x, const double* y, std::size_t k0, std::size_t k1, std::size_t k2,
-                               double K, double a0, double a1, double a2) {
-  const Corner c0 = corner(x[k0], y[k0], x[k1], y[k1], x[k2], y[k2], K, a0);
-  const Corner c1 = corner(x[k1], y[k1], x[k2], y[k2], x[k0], y[k0], K, a1);
-  const Corner c2 = corner(x[k2], y[k2], x[k0], y[k0], x[k1], y[k1], K, a2);
+inline TriangleForces triangle(double x0, double y0, double x1, double y1, double x2, double y2, double K, double a0,
+                               double a1, double a2) {
+  const Corner c0 = corner(x0, y0, x1, y1, x2, y2, K, a0);
+  const Corner c1 = corner(x1, y1, x2, y2, x0, y0, K, a1);
+  const Corner c2 = corner(x2, y2, x0, y0, x1, y1, K, a2);
   TriangleForces t;
   // Each corner's force is the sum of its three roles (centre, first arm, second arm), in a
   // fixed order.
@@ -54,6 +85,44 @@ inline TriangleForces triangle(const double* x, const double* y, std::size_t k0,
   t.f2y = c0.fby + c1.fay - (c2.fay + c2.fby);
   t.energy = c0.energy + c1.energy + c2.energy;
   return t;
+}
+
+inline TriangleForces triangle(const double* x, const double* y, std::size_t k0, std::size_t k1, std::size_t k2,
+                               double K, double a0, double a1, double a2) {
+  return triangle(x[k0], y[k0], x[k1], y[k1], x[k2], y[k2], K, a0, a1, a2);
+}
+
+// The forces of a row of n triangles of one kind: corner 0 at p[i], corners 1 and 2 at fixed
+// offsets o1, o2 from it; the row's slots start at k0. Streams only, so the loop vectorises.
+[[gnu::noinline]] void triangle_row(const double* x, const double* y, std::ptrdiff_t o1, std::ptrdiff_t o2, std::size_t n, double K,
+                  const std::array<std::vector<double>, 3>& alive, std::array<std::vector<double>, 3>& fx,
+                  std::array<std::vector<double>, 3>& fy, std::size_t k0) {
+  const double* __restrict p0x = x;
+  const double* __restrict p0y = y;
+  const double* __restrict p1x = x + o1;
+  const double* __restrict p1y = y + o1;
+  const double* __restrict p2x = x + o2;
+  const double* __restrict p2y = y + o2;
+  const double* __restrict a0 = alive[0].data() + k0;
+  const double* __restrict a1 = alive[1].data() + k0;
+  const double* __restrict a2 = alive[2].data() + k0;
+  double* __restrict g0x = fx[0].data() + k0;
+  double* __restrict g0y = fy[0].data() + k0;
+  double* __restrict g1x = fx[1].data() + k0;
+  double* __restrict g1y = fy[1].data() + k0;
+  double* __restrict g2x = fx[2].data() + k0;
+  double* __restrict g2y = fy[2].data() + k0;
+  // The vectoriser cannot prove seventeen streams apart by itself.
+#pragma omp simd
+  for (std::size_t i = 0; i < n; ++i) {
+    const TriangleForces f = triangle(p0x[i], p0y[i], p1x[i], p1y[i], p2x[i], p2y[i], K, a0[i], a1[i], a2[i]);
+    g0x[i] = f.f0x;
+    g0y[i] = f.f0y;
+    g1x[i] = f.f1x;
+    g1y[i] = f.f1y;
+    g2x[i] = f.f2x;
+    g2y[i] = f.f2y;
+  }
 }
 
 // Columns of row j that own a triangle of kind t (all three corners inside the grid).
@@ -195,21 +264,9 @@ void AngularSprings::add_forces(ForceContext& ctx) {
         const std::ptrdiff_t o1 = t == 0 ? 1 : lat.partner_offset(BondDirection::NorthEast, j);
         const std::ptrdiff_t o2 = lat.partner_offset(t == 0 ? BondDirection::NorthEast : BondDirection::NorthWest, j);
         const auto tt = static_cast<std::size_t>(t);
-        const double* a0 = alive_[tt][0].data();
-        const double* a1 = alive_[tt][1].data();
-        const double* a2 = alive_[tt][2].data();
-        for (int i = first; i < last; ++i) {
-          const std::size_t k = lat.index(i, j);
-          const TriangleForces f =
-              triangle(x, y, k, static_cast<std::size_t>(static_cast<std::ptrdiff_t>(k) + o1),
-                       static_cast<std::size_t>(static_cast<std::ptrdiff_t>(k) + o2), K, a0[k], a1[k], a2[k]);
-          fx_[tt][0][k] = f.f0x;
-          fy_[tt][0][k] = f.f0y;
-          fx_[tt][1][k] = f.f1x;
-          fy_[tt][1][k] = f.f1y;
-          fx_[tt][2][k] = f.f2x;
-          fy_[tt][2][k] = f.f2y;
-        }
+        if (last <= first) continue;
+        const std::size_t k0 = lat.index(first, j);
+        triangle_row(x + k0, y + k0, o1, o2, static_cast<std::size_t>(last - first), K, alive_[tt], fx_[tt], fy_[tt], k0);
       }
     }
 

@@ -92,6 +92,70 @@ TEST_CASE("beam: angular springs: forces are the exact gradient of the energy", 
     }
 }
 
+namespace {
+
+// The springs' energy and forces written directly from phi = atan2(cross, dot), phi0 = 60 deg, for a
+// patch whose every triangle holds its three springs.
+double atan2_energy(const AngularSprings& a, const Body& b, const State& s, std::vector<double>& fx,
+                    std::vector<double>& fy, std::size_t& springs) {
+  const TriangularLattice& lat = b.lattice;
+  const double K = a.stiffness() * r0;
+  fx.assign(s.size(), 0.0);
+  fy.assign(s.size(), 0.0);
+  springs = 0;
+  double total = 0;
+  for (int j = 0; j + 1 < lat.ny; ++j)
+    for (int i = 0; i < lat.nx; ++i)
+      for (int t = 0; t < 2; ++t) {
+        const auto inside = [&](std::array<int, 2> p) { return p[0] >= 0 && p[0] < lat.nx && p[1] < lat.ny; };
+        const bool complete = t == 0 ? inside(lat.partner(BondDirection::East, i, j)) && inside(lat.partner(BondDirection::NorthEast, i, j))
+                                     : inside(lat.partner(BondDirection::NorthEast, i, j)) && inside(lat.partner(BondDirection::NorthWest, i, j));
+        if (!complete) continue;
+        const auto v = a.corners(t, lat.index(i, j));
+        for (int c = 0; c < 3; ++c) {
+          const std::size_t p0 = v[static_cast<std::size_t>(c)], p1 = v[static_cast<std::size_t>((c + 1) % 3)],
+                            p2 = v[static_cast<std::size_t>((c + 2) % 3)];
+          const double ux = s.x[p1] - s.x[p0], uy = s.y[p1] - s.y[p0], wx = s.x[p2] - s.x[p0], wy = s.y[p2] - s.y[p0];
+          const double dphi = std::atan2(ux * wy - uy * wx, ux * wx + uy * wy) - std::acos(-1.0) / 3.0;
+          total += 0.5 * K * dphi * dphi;
+          const double iu = -K * dphi / (ux * ux + uy * uy), iw = -K * dphi / (wx * wx + wy * wy);
+          fx[p1] += iu * uy;
+          fy[p1] -= iu * ux;
+          fx[p2] -= iw * wy;
+          fy[p2] += iw * wx;
+          fx[p0] -= iu * uy - iw * wy;
+          fy[p0] -= -iu * ux + iw * wx;
+          ++springs;
+        }
+      }
+  return total;
+}
+
+}  // namespace
+
+TEST_CASE("beam: angular springs: energy and forces are those of phi = atan2(cross, dot), to rounding", "[beam][angular]") {
+  const Body b = patch(9, 8);
+  AngularSprings a("a", b, 0, S_phi, particle_mass(1.2, r0), 0.1);
+  // Small strains as in a run, and a scramble that turns triangles inside out and opens angles
+  // past 180 degrees: every octant of the angle.
+  for (const double amplitude : {0.01 * r0, 0.1 * r0, 0.6 * r0}) {
+    State s = reference_state(b);
+    perturb(s, amplitude, 5);
+    forces(a, s);
+    std::vector<double> fx, fy;
+    std::size_t springs = 0;
+    const double expected = atan2_energy(a, b, s, fx, fy, springs);
+    REQUIRE(springs == a.spring_count());
+    INFO("amplitude " << amplitude / r0 << " r0");
+    CHECK(a.potential_energy(s) == Approx(expected).epsilon(1e-11));
+    double fmax = 0, worst = 0;
+    for (std::size_t k = 0; k < s.size(); ++k) fmax = std::max({fmax, std::abs(fx[k]), std::abs(fy[k])});
+    for (std::size_t k = 0; k < s.size(); ++k) worst = std::max({worst, std::abs(s.fx[k] - fx[k]), std::abs(s.fy[k] - fy[k])});
+    REQUIRE(fmax > 0);
+    CHECK(worst <= 1e-11 * fmax);
+  }
+}
+
 TEST_CASE("beam: angular springs: forces sum to zero, no net torque, none under a rigid rotation", "[beam][angular]") {
   const Body b = patch(6, 5);
   AngularSprings a("a", b, 0, S_phi, particle_mass(1.2, r0), 0.1);
