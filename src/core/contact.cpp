@@ -11,27 +11,67 @@ Contact::Contact(const Body& body, double stiffness_override, double skin_fracti
     : lattice_(body.lattice), r0_(body.lattice.spacing), skin_(skin_fraction * body.lattice.spacing), min_mass_(min_mass) {
   const std::size_t n = lattice_.size();
   stiffness_.assign(n, 0.0);
+  open_.assign(n, 0);
+  is_candidate_.assign(n, 0);
+  bonded_ = body.bond;
+  std::array<std::uint32_t, 6> other{}, slot{};
   for (std::size_t k = 0; k < n; ++k) {
     if (!body.present(k)) continue;
-    present_.push_back(static_cast<std::uint32_t>(k));
     stiffness_[k] = stiffness_override > 0 ? stiffness_override
                                            : body.materials[static_cast<std::size_t>(body.material[k])].law.stiffness_at_rest();
     max_stiffness_ = std::max(max_stiffness_, stiffness_[k]);
+    const int count = lattice_neighbours(k, other, slot);
+    if (count < 6) edge_.push_back(static_cast<std::uint32_t>(k));
+    for (int q = 0; q < count; ++q)
+      if (!bonded(slot[static_cast<std::size_t>(q)])) mark_open(k);
   }
-  bonded_ = body.bond;
 }
 
 double Contact::pair_stiffness(std::size_t a, std::size_t b) const { return std::min(stiffness_[a], stiffness_[b]); }
 
+int Contact::lattice_neighbours(std::size_t k, std::array<std::uint32_t, 6>& other,
+                                std::array<std::uint32_t, 6>& slot) const {
+  const int nx = lattice_.nx;
+  const int i = static_cast<int>(k % static_cast<std::size_t>(nx));
+  const int j = static_cast<int>(k / static_cast<std::size_t>(nx));
+  int count = 0;
+  const auto add = [&](int pi, int pj, BondDirection d, bool k_owns) {
+    if (pi < 0 || pi >= nx || pj < 0 || pj >= lattice_.ny) return;
+    const std::size_t q = lattice_.index(pi, pj);
+    other[static_cast<std::size_t>(count)] = static_cast<std::uint32_t>(q);
+    slot[static_cast<std::size_t>(count)] = lattice_.pack({d, k_owns ? k : q});
+    ++count;
+  };
+  // k's own three bonds, then the three it is the partner of (owned by the neighbour).
+  for (int d = 0; d < kDirections; ++d) {
+    const auto dir = static_cast<BondDirection>(d);
+    const auto [pi, pj] = lattice_.partner(dir, i, j);
+    add(pi, pj, dir, true);
+  }
+  const int odd = j & 1;
+  add(i - 1, j, BondDirection::East, false);
+  add(i - 1 + odd, j - 1, BondDirection::NorthEast, false);  // its NorthEast partner is k
+  add(i + odd, j - 1, BondDirection::NorthWest, false);      // its NorthWest partner is k
+  return count;
+}
+
+bool Contact::mark_open(std::size_t k) {
+  if (open_[k]) return false;
+  open_[k] = 1;
+  ++open_count_;
+  stale_ = true;
+  return true;
+}
+
 bool Contact::needs_rebuild(const State& s) const {
-  if (!built_) return true;
+  if (stale_ || !built_) return true;
   const double limit2 = 0.25 * skin_ * skin_;
   double worst = 0;
-  const std::size_t count = present_.size();
+  const std::size_t count = candidates_.size();
 #pragma omp parallel for schedule(static) reduction(max : worst) if (parallel_worthwhile(count))
-  for (std::size_t a = 0; a < count; ++a) {
-    const std::size_t k = present_[a];
-    const double dx = s.x[k] - x_built_[k], dy = s.y[k] - y_built_[k];
+  for (std::size_t c = 0; c < count; ++c) {
+    const std::size_t k = candidates_[c];
+    const double dx = s.x[k] - x_built_[c], dy = s.y[k] - y_built_[c];
     worst = std::max(worst, dx * dx + dy * dy);
   }
   // A non-finite position makes worst NaN: rebuild never helps then; the run's finite check reports it.
@@ -41,22 +81,48 @@ bool Contact::needs_rebuild(const State& s) const {
 void Contact::rebuild(const State& s) {
   ++rebuilds_;
   built_ = true;
-  x_built_ = s.x;
-  y_built_ = s.y;
-  const std::size_t n = lattice_.size();
+  if (stale_) {
+    // The open particles and their present lattice neighbours (active), and the grid's edge
+    // particles (which a loose piece can reach from outside), in index order.
+    std::array<std::uint32_t, 6> other{}, slot{};
+    for (std::uint32_t k : candidates_) is_candidate_[k] = 0;
+    candidates_.clear();
+    for (std::uint32_t k : edge_) is_candidate_[k] = kEdge;
+    const std::size_t n = lattice_.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!open_[k] || stiffness_[k] == 0.0) continue;
+      is_candidate_[k] = kActive;
+      const int count = lattice_neighbours(k, other, slot);
+      for (int q = 0; q < count; ++q)
+        if (stiffness_[other[static_cast<std::size_t>(q)]] != 0.0) is_candidate_[other[static_cast<std::size_t>(q)]] = kActive;
+    }
+    for (std::size_t k = 0; k < n; ++k)
+      if (is_candidate_[k]) candidates_.push_back(static_cast<std::uint32_t>(k));
+    stale_ = false;
+  }
+  const std::size_t count = candidates_.size();
+  x_built_.resize(count);
+  y_built_.resize(count);
   double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
-  for (std::uint32_t k : present_) {
+  for (std::size_t c = 0; c < count; ++c) {
+    const std::size_t k = candidates_[c];
+    x_built_[c] = s.x[k];
+    y_built_[c] = s.y[k];
     if (!std::isfinite(s.x[k]) || !std::isfinite(s.y[k])) continue;
     x0 = std::min(x0, s.x[k]);
     x1 = std::max(x1, s.x[k]);
     y0 = std::min(y0, s.y[k]);
     y1 = std::max(y1, s.y[k]);
   }
+  begin_.assign(count + 1, 0);
+  neighbours_.clear();
+  bond_slot_.clear();
+  if (count == 0) return;
   const double reach = r0_ + skin_;
-  // Cells at least as wide as the reach, and never more than a few per particle, so a particle
+  // Cells at least as wide as the reach, and never more than a few per candidate, so a particle
   // thrown far away cannot make the grid huge.
   double h = reach;
-  const double max_cells = 4.0 * static_cast<double>(present_.size()) + 16.0;
+  const double max_cells = 4.0 * static_cast<double>(count) + 16.0;
   while (((x1 - x0) / h + 1) * ((y1 - y0) / h + 1) > max_cells) h *= 2;
   const auto gx = static_cast<std::size_t>((x1 - x0) / h) + 1;
   const auto gy = static_cast<std::size_t>((y1 - y0) / h) + 1;
@@ -66,57 +132,43 @@ void Contact::rebuild(const State& s) {
     return cy * gx + cx;
   };
   cell_start_.assign(gx * gy + 1, 0);
-  for (std::uint32_t k : present_) ++cell_start_[cell_of(k) + 1];
+  for (std::uint32_t k : candidates_) ++cell_start_[cell_of(k) + 1];
   for (std::size_t c = 0; c < gx * gy; ++c) cell_start_[c + 1] += cell_start_[c];
-  cell_items_.resize(present_.size());
-  std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-  for (std::uint32_t k : present_) cell_items_[fill[cell_of(k)]++] = k;
+  cell_items_.resize(count);
+  fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::uint32_t k : candidates_) cell_items_[fill_[cell_of(k)]++] = k;
 
-  // The lattice bond slot joining a and b, -1 if they were never nearest neighbours.
-  const auto slot_of = [&](std::size_t a, std::size_t b) -> std::int64_t {
-    for (std::size_t owner : {a, b}) {
-      const std::size_t other = owner == a ? b : a;
-      const int i = static_cast<int>(owner % static_cast<std::size_t>(lattice_.nx));
-      const int j = static_cast<int>(owner / static_cast<std::size_t>(lattice_.nx));
-      for (int d = 0; d < kDirections; ++d) {
-        const auto [pi, pj] = lattice_.partner(static_cast<BondDirection>(d), i, j);
-        if (pi < 0 || pi >= lattice_.nx || pj >= lattice_.ny) continue;
-        if (lattice_.index(pi, pj) == other) return lattice_.pack({static_cast<BondDirection>(d), owner});
-      }
-    }
-    return -1;
-  };
-
-  begin_.assign(n + 1, 0);
-  neighbours_.clear();
-  bond_slot_.clear();
   const double reach2 = reach * reach;
   std::vector<std::uint32_t> found;
-  std::size_t next = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    begin_[k] = static_cast<std::uint32_t>(neighbours_.size());
-    if (next >= present_.size() || present_[next] != k) continue;
-    ++next;
-    const std::size_t c = cell_of(k);
-    const std::size_t cx = c % gx, cy = c / gx;
+  std::array<std::uint32_t, 6> other{}, slot{};
+  for (std::size_t c = 0; c < count; ++c) {
+    const std::size_t k = candidates_[c];
+    begin_[c] = static_cast<std::uint32_t>(neighbours_.size());
+    const std::size_t cell0 = cell_of(k);
+    const std::size_t cx = cell0 % gx, cy = cell0 / gx;
     found.clear();
     for (std::size_t yy = cy > 0 ? cy - 1 : 0; yy <= std::min(gy - 1, cy + 1); ++yy)
       for (std::size_t xx = cx > 0 ? cx - 1 : 0; xx <= std::min(gx - 1, cx + 1); ++xx) {
         const std::size_t cell = yy * gx + xx;
         for (std::uint32_t q = cell_start_[cell]; q < cell_start_[cell + 1]; ++q) {
           const std::uint32_t o = cell_items_[q];
-          if (o == k) continue;
+          // Two edge particles that never lost a bond meet only if an intact body folds onto itself.
+          if (o == k || (is_candidate_[k] != kActive && is_candidate_[o] != kActive)) continue;
           const double dx = s.x[o] - s.x[k], dy = s.y[o] - s.y[k];
           if (dx * dx + dy * dy < reach2) found.push_back(o);
         }
       }
     std::sort(found.begin(), found.end());
+    const int near = lattice_neighbours(k, other, slot);
     for (std::uint32_t o : found) {
       neighbours_.push_back(o);
-      bond_slot_.push_back(slot_of(k, o));
+      std::int64_t joined = -1;
+      for (int q = 0; q < near; ++q)
+        if (other[static_cast<std::size_t>(q)] == o) joined = slot[static_cast<std::size_t>(q)];
+      bond_slot_.push_back(joined);
     }
   }
-  begin_[n] = static_cast<std::uint32_t>(neighbours_.size());
+  begin_[count] = static_cast<std::uint32_t>(neighbours_.size());
 }
 
 void Contact::add_forces(ForceContext& ctx) {
@@ -124,17 +176,19 @@ void Contact::add_forces(ForceContext& ctx) {
   for (const BreakEvent& e : ctx.breaks) {
     const BondSlot b = lattice_.unpack(e.slot);
     bonded_[b.direction_index()][b.owner] = 0;
+    for (std::size_t p : lattice_.bond_ends(b)) mark_open(p);
   }
+  if (open_count_ == 0) return;
   if (needs_rebuild(s)) rebuild(s);
   const double r02 = r0_ * r0_;
-  const std::size_t count = present_.size();
+  const std::size_t count = candidates_.size();
   double* fx = s.fx.data();
   double* fy = s.fy.data();
 #pragma omp parallel for schedule(static) if (parallel_worthwhile(count))
-  for (std::size_t a = 0; a < count; ++a) {
-    const std::size_t k = present_[a];
+  for (std::size_t c = 0; c < count; ++c) {
+    const std::size_t k = candidates_[c];
     double gx = 0, gy = 0;
-    for (std::uint32_t q = begin_[k]; q < begin_[k + 1]; ++q) {
+    for (std::uint32_t q = begin_[c]; q < begin_[c + 1]; ++q) {
       const std::size_t o = neighbours_[q];
       const double dx = s.x[k] - s.x[o], dy = s.y[k] - s.y[o];
       const double r2 = dx * dx + dy * dy;
@@ -155,8 +209,9 @@ void Contact::add_forces(ForceContext& ctx) {
 double Contact::potential_energy(const State& s) const {
   if (!built_) return 0.0;
   double total = 0;
-  for (std::uint32_t k : present_)
-    for (std::uint32_t q = begin_[k]; q < begin_[k + 1]; ++q) {
+  for (std::size_t c = 0; c < candidates_.size(); ++c) {
+    const std::size_t k = candidates_[c];
+    for (std::uint32_t q = begin_[c]; q < begin_[c + 1]; ++q) {
       const std::size_t o = neighbours_[q];
       if (o < k) continue;
       const double d = std::hypot(s.x[k] - s.x[o], s.y[k] - s.y[o]);
@@ -165,6 +220,7 @@ double Contact::potential_energy(const State& s) const {
       if (slot >= 0 && bonded(static_cast<std::uint32_t>(slot))) continue;
       total += 0.5 * pair_stiffness(k, o) * (r0_ - d) * (r0_ - d);
     }
+  }
   return total;
 }
 
@@ -180,22 +236,40 @@ double Contact::max_frequency_squared() const {
 // in another order, and the sum of the forces would differ in the last bits.
 void Contact::save(Archive& a, const std::string& prefix) const {
   for (int d = 0; d < kDirections; ++d) a.put(prefix + "bonded_" + std::to_string(d), bonded_[d]);
-  a.put(prefix + "begin", begin_);
+  a.put(prefix + "open", open_);
+  a.put(prefix + "candidates", candidates_);
+  a.put_int(prefix + "stale", stale_ ? 1 : 0);
+  a.put(prefix + "candidate_begin", begin_);
   a.put(prefix + "neighbours", neighbours_);
   a.put(prefix + "bond_slot", bond_slot_);
-  a.put(prefix + "x_built", x_built_);
-  a.put(prefix + "y_built", y_built_);
+  a.put(prefix + "candidate_x_built", x_built_);
+  a.put(prefix + "candidate_y_built", y_built_);
   a.put_int(prefix + "rebuilds", static_cast<std::int64_t>(rebuilds_));
   a.put_int(prefix + "built", built_ ? 1 : 0);
 }
 
 void Contact::restore(const Archive& a, const std::string& prefix) {
   for (int d = 0; d < kDirections; ++d) a.get(prefix + "bonded_" + std::to_string(d), bonded_[d]);
-  a.get(prefix + "begin", begin_, true);
+  a.get(prefix + "open", open_);
+  open_count_ = static_cast<std::size_t>(std::count(open_.begin(), open_.end(), std::uint8_t{1}));
+  for (std::uint32_t k : candidates_) is_candidate_[k] = 0;
+  a.get(prefix + "candidates", candidates_, true);
+  for (std::uint32_t k : candidates_) is_candidate_[k] = kEdge;
+  // Which of them are active follows from the open marks, as rebuild() sets them.
+  std::array<std::uint32_t, 6> other{}, slot{};
+  for (std::uint32_t k : candidates_) {
+    if (!open_[k]) continue;
+    is_candidate_[k] = kActive;
+    const int count = lattice_neighbours(k, other, slot);
+    for (int q = 0; q < count; ++q)
+      if (stiffness_[other[static_cast<std::size_t>(q)]] != 0.0) is_candidate_[other[static_cast<std::size_t>(q)]] = kActive;
+  }
+  stale_ = a.get_int(prefix + "stale") != 0;
+  a.get(prefix + "candidate_begin", begin_, true);
   a.get(prefix + "neighbours", neighbours_, true);
   a.get(prefix + "bond_slot", bond_slot_, true);
-  a.get(prefix + "x_built", x_built_, true);
-  a.get(prefix + "y_built", y_built_, true);
+  a.get(prefix + "candidate_x_built", x_built_, true);
+  a.get(prefix + "candidate_y_built", y_built_, true);
   rebuilds_ = static_cast<std::size_t>(a.get_int(prefix + "rebuilds"));
   built_ = a.get_int(prefix + "built") != 0;
 }

@@ -66,6 +66,9 @@ class Effect {
   // compression allowance), under names that begin with prefix. An effect whose forces depend
   // only on the state needs neither.
   virtual void save(Archive&, const std::string& /*prefix*/) const {}
+  // True while this effect adds no force unless a bond breaks in the evaluation (contact on an
+  // intact lattice): the bonds may then step alone, the step redone as usual if one breaks.
+  virtual bool idle_without_breaks() const { return false; }
   // True when, as a simulation's only effect, it can compute all the forces itself (zeroing
   // them) and advance each particle as soon as its force is final: one pass over memory
   // instead of four (docs/model.md 2). The bits are those of add_forces and the leapfrog.
