@@ -30,7 +30,15 @@ Simulation::Simulation(Body body, std::vector<std::unique_ptr<Effect>> effects, 
 
 void Simulation::allow_step_alone(bool on) {
   options_.step_alone = on;
-  stepping_alone_ = on && effects_.size() == 1 && effects_.front()->can_step_alone();
+  stepping_alone_ = on && !effects_.empty() && effects_.front()->can_step_alone();
+  for (std::size_t i = 1; i < effects_.size(); ++i)
+    stepping_alone_ = stepping_alone_ && effects_[i]->phase() == EffectPhase::AfterBreaks;
+}
+
+bool Simulation::others_idle() const {
+  for (std::size_t i = 1; i < effects_.size(); ++i)
+    if (!effects_[i]->idle_without_breaks()) return false;
+  return true;
 }
 
 void Simulation::order_effects_by_phase() {
@@ -104,7 +112,9 @@ void Simulation::step(bool measure) {
   // One effect that steps alone (a plate's bonds), serially: forces, kick and drift in one pass
   // into the next arrays; a sample's step, or a step the guard shortens, takes the usual
   // kick and drift below instead, from the state the pass left untouched.
-  const bool alone = stepping_alone_ && !runs_in_parallel(n);
+  // The other effects (contact on an intact lattice) add nothing unless a bond breaks; when one
+  // does, they add their forces to the pass's and the step takes the usual kick and drift.
+  const bool alone = stepping_alone_ && !runs_in_parallel(n) && others_idle();
   Advance advance;
   if (alone) {
     for (auto* a : {&next_x_, &next_y_, &next_vx_, &next_vy_})
@@ -118,6 +128,11 @@ void Simulation::step(bool measure) {
     advance.vy_next = next_vy_.data();
     effects_.front()->step_alone(ctx, measure ? nullptr : &advance);
     dissipated += effects_.front()->dissipated_last_step();
+    if (!breaks_.empty())
+      for (std::size_t i = 1; i < effects_.size(); ++i) {
+        effects_[i]->add_forces(ctx);
+        dissipated += effects_[i]->dissipated_last_step();
+      }
   } else {
     std::fill(s.fx.begin(), s.fx.end(), 0.0);
     std::fill(s.fy.begin(), s.fy.end(), 0.0);
@@ -130,7 +145,7 @@ void Simulation::step(bool measure) {
   apply_breaks();
 
   const bool step_changed = guard_compression();
-  const bool advanced = alone && !measure && !step_changed;
+  const bool advanced = alone && !measure && !step_changed && (effects_.size() == 1 || breaks_.empty());
 
   // Work of the prescribed motions by the trapezoid rule over the steps.
   double power = 0;

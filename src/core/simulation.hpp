@@ -43,9 +43,9 @@ struct SimulationOptions {
   double step_fraction = 1.0;
   double compression_limit = 0.5;
   std::vector<int> particle_sets;  // per effect, for stable_time_step(effects, sets)
-  // A simulation of one effect that can step alone (Effect::can_step_alone) does, when its
-  // loops run serially; off, every step takes the separate force, kick and drift passes. Both
-  // give the same bits (tested).
+  // A simulation whose first effect can step alone (Effect::can_step_alone) does, when its
+  // loops run serially and its other effects are idle (Effect::idle_without_breaks); off, every
+  // step takes the separate force, kick and drift passes. Both give the same bits (tested).
   bool step_alone = true;
 };
 
@@ -97,6 +97,8 @@ class Simulation {
   bool guard_compression();
   [[noreturn]] void report_runaway(double vmax) const;
   void apply_breaks();
+  // Every effect after the first adds nothing unless a bond breaks in the evaluation.
+  bool others_idle() const;
   double kinetic_energy() const;
   double potential_energy() const;
 

@@ -55,3 +55,28 @@ TEST_CASE("stepping alone gives the bits of the separate force, kick and drift p
   CHECK(a.step_changes() >= 1);
   CHECK(a.step_changes() == b.step_changes());
 }
+
+TEST_CASE("the beam's bonds step alone while its contact is idle, and the same bits through its breaks", "[core][step]") {
+  Scene scene = load_scene(source_dir() + "/experiments/ci/ci_beam_bare.toml");
+  Assembly fused = assemble(scene), split = assemble(scene);
+  split.simulation->allow_step_alone(false);
+  REQUIRE(fused.simulation->steps_alone());
+  REQUIRE(fused.simulation->effects().size() == 2u);  // the bonds and the contact
+  Simulation& a = *fused.simulation;
+  Simulation& b = *split.simulation;
+  std::size_t breaks = 0;
+  for (int k = 0; a.state().time < scene.time.end_ms * 1e-3; ++k) {
+    const bool measure = k % 50 == 0;
+    a.step(measure);
+    b.step(measure);
+    REQUIRE(a.last_breaks().size() == b.last_breaks().size());
+    breaks += a.last_breaks().size();
+    if (measure) REQUIRE(a.energy().potential == b.energy().potential);
+  }
+  CHECK(same_bits(a.state().x, b.state().x));
+  CHECK(same_bits(a.state().y, b.state().y));
+  CHECK(same_bits(a.state().vx, b.state().vx));
+  CHECK(same_bits(a.state().vy, b.state().vy));
+  CHECK(breaks > 10);
+  CHECK_FALSE(a.effects().back()->idle_without_breaks());  // the contact woke with the first break
+}
