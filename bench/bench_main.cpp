@@ -17,6 +17,8 @@
 #include <vector>
 #include <unistd.h>
 
+#include "core/angular_springs.hpp"
+#include "core/axial_bonds.hpp"
 #include "core/crack_tracker.hpp"
 #include "core/run_loop.hpp"
 #include "io/checkpoint_file.hpp"
@@ -40,6 +42,7 @@ struct Result {
   int threads;
   std::int64_t steps;
   double wall_s;
+  std::size_t broken = 0;  // bonds broken by the end of a whole run
 };
 
 std::string experiment_text(const std::string& name) {
@@ -106,7 +109,7 @@ Result whole_run(const std::string& name, Scene scene, int threads, double end_m
   recorder.close();
   fs::remove_all(dir);
   if (!s.failure.empty()) throw std::runtime_error(name + ": " + s.failure);
-  return {name, a.simulation->body().particle_count, threads, s.steps, wall};
+  return {name, a.simulation->body().particle_count, threads, s.steps, wall, a.simulation->broken_bonds()};
 }
 
 // The bond kernel alone: force evaluation of the axial bonds, nothing else.
@@ -194,6 +197,11 @@ void effect_forces(benchmark::State& state, const std::string& scene_name, const
     benchmark::ClobberMemory();
   }
   state.counters["particles"] = static_cast<double>(sim.body().particle_count);
+  // Per evaluation: bonds for a bond effect, springs for the angular springs (items_per_second).
+  std::int64_t items = 0;
+  if (const auto* b = dynamic_cast<const AxialBonds*>(&e)) items = static_cast<std::int64_t>(b->intact_count());
+  if (const auto* springs = dynamic_cast<const AngularSprings*>(&e)) items = static_cast<std::int64_t>(springs->intact_count());
+  if (items > 0) state.SetItemsProcessed(items * static_cast<std::int64_t>(state.iterations()));
 }
 
 // The leapfrog alone: the plate's body with no effects (kick, drift, prescribed motions).
@@ -416,7 +424,10 @@ int main(int argc, char** argv) {
     if (wanted(name)) report(best_of_3(measure));
   };
   maybe("plate_brittle_bare_kernel", [&] { return bare_kernel("plate_brittle_bare_kernel", plate, 20000); });
+  // HLPM_BENCH_THREADS=1 (or 2) runs the whole-run cases on that many threads only.
+  const char* only_threads = std::getenv("HLPM_BENCH_THREADS");
   for (int threads : {1, 2}) {
+    if (only_threads && std::atoi(only_threads) != threads) continue;
     // The plate through initiation and propagation (3 ms), tracking and CSVs on.
     maybe("plate_brittle_run", [&] { return whole_run("plate_brittle_run", plate, threads, 3.0); });
     // The same with snapshots at the scenes' default interval: their share of a run.
@@ -424,6 +435,12 @@ int main(int argc, char** argv) {
       return whole_run("plate_brittle_run_snapshots", plate, threads, 3.0, plate.output.snapshots_every_ms);
     });
     maybe("plate_brittle_bond_kernel", [&] { return bond_kernel("plate_brittle_bond_kernel", plate, threads, 20000); });
+    // The bare beam with its contact on, to 1.0 ms: loaded, before its first break (checked).
+    maybe("beam_bare_run_intact", [&] {
+      Result r = whole_run("beam_bare_run_intact", experiment("beam_bare"), threads, 1.0);
+      if (r.broken != 0) throw std::runtime_error("bench: beam_bare broke bonds before 1.0 ms");
+      return r;
+    });
     maybe("lattice_1e5_run", [&] { return whole_run("lattice_1e5_run", lattice_scene(1e5), threads, 0.05); });
     maybe("lattice_1e6_run", [&] { return whole_run("lattice_1e6_run", lattice_scene(1e6), threads, 0.01); });
   }
