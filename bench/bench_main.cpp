@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <cstdio>
+#include <ctime>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -43,6 +44,7 @@ struct Result {
   std::int64_t steps;
   double wall_s;
   std::size_t broken = 0;  // bonds broken by the end of a whole run
+  double cpu_s = 0;        // the process's CPU time over the same span (whole runs)
 };
 
 std::string experiment_text(const std::string& name) {
@@ -103,13 +105,15 @@ Result whole_run(const std::string& name, Scene scene, int threads, double end_m
     observers.b = snapshots.get();
   }
   const auto t0 = Clock::now();
+  const std::clock_t c0 = std::clock();
   const RunSummary s = run(*a.simulation, *a.tracker, a.control, observers);
   if (snapshots) snapshots->close();
   const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   recorder.close();
   fs::remove_all(dir);
   if (!s.failure.empty()) throw std::runtime_error(name + ": " + s.failure);
-  return {name, a.simulation->body().particle_count, threads, s.steps, wall, a.simulation->broken_bonds()};
+  return {name, a.simulation->body().particle_count, threads, s.steps, wall, a.simulation->broken_bonds(), cpu};
 }
 
 // The bond kernel alone: force evaluation of the axial bonds, nothing else.
@@ -374,7 +378,7 @@ class CsvCollector final : public benchmark::ConsoleReporter {
       if (r.error_occurred || r.run_type != Run::RT_Iteration) continue;
       const auto p = r.counters.find("particles");
       results.push_back({r.benchmark_name(), p == r.counters.end() ? 0 : static_cast<std::size_t>(p->second.value), 1,
-                         static_cast<std::int64_t>(r.iterations), r.real_accumulated_time});
+                         static_cast<std::int64_t>(r.iterations), r.real_accumulated_time, 0, r.cpu_accumulated_time});
     }
   }
   std::vector<Result> results;
@@ -405,19 +409,26 @@ int main(int argc, char** argv) {
   };
   auto report = [&](const Result& r) {
     results.push_back(r);
-    std::printf("%-28s %9zu particles  %d thread(s)  %8lld steps  %8.3f s  %8.1f M particle-steps/s\n",
-                r.name.c_str(), r.particles, r.threads, static_cast<long long>(r.steps), r.wall_s,
+    std::printf("%-28s %9zu particles  %d thread(s)  %8lld steps  %8.3f s  %8.1f M particle-steps/s", r.name.c_str(),
+                r.particles, r.threads, static_cast<long long>(r.steps), r.wall_s,
                 static_cast<double>(r.particles) * static_cast<double>(r.steps) / r.wall_s / 1e6);
+    // On a loaded machine the CPU time of a one-thread run is the steadier measure.
+    if (r.cpu_s > 0)
+      std::printf("  (CPU %.3f s: %.1f M/s)", r.cpu_s,
+                  static_cast<double>(r.particles) * static_cast<double>(r.steps) / r.cpu_s / 1e6);
+    std::printf("\n");
     std::fflush(stdout);
   };
-  // HLPM_BENCH_RUNS=prefix,prefix,... runs only the whole-run cases whose names start so.
+  // HLPM_BENCH_RUNS=prefix,prefix,... runs only the whole-run cases whose names start so (name$: that
+  // name alone).
   const std::string only = std::getenv("HLPM_BENCH_RUNS") ? std::getenv("HLPM_BENCH_RUNS") : "";
   auto wanted = [&](const std::string& name) {
     if (only.empty()) return true;
     std::istringstream list(only);
     std::string prefix;
     while (std::getline(list, prefix, ','))
-      if (name.rfind(prefix, 0) == 0) return true;
+      if (!prefix.empty() && prefix.back() == '$' ? name == prefix.substr(0, prefix.size() - 1) : name.rfind(prefix, 0) == 0)
+        return true;
     return false;
   };
   auto maybe = [&](const std::string& name, auto measure) {
@@ -449,11 +460,11 @@ int main(int argc, char** argv) {
     std::cerr << out << ": cannot write\n";
     return 1;
   }
-  std::fprintf(f, "case,particles,threads,steps,wall_s,particle_steps_per_s\n");
+  std::fprintf(f, "case,particles,threads,steps,wall_s,particle_steps_per_s,cpu_s\n");
   for (const Result& r : results)
-    std::fprintf(f, "%s,%zu,%d,%lld,%.6f,%.6g\n", r.name.c_str(), r.particles, r.threads,
+    std::fprintf(f, "%s,%zu,%d,%lld,%.6f,%.6g,%.6f\n", r.name.c_str(), r.particles, r.threads,
                  static_cast<long long>(r.steps), r.wall_s,
-                 static_cast<double>(r.particles) * static_cast<double>(r.steps) / r.wall_s);
+                 static_cast<double>(r.particles) * static_cast<double>(r.steps) / r.wall_s, r.cpu_s);
   std::fclose(f);
   std::cout << "wrote " << out.string() << "\n";
   return 0;
