@@ -152,7 +152,7 @@ void all_pairs_contact(const Body& b, const std::vector<std::uint8_t>& broken, c
 
 }  // namespace
 
-TEST_CASE("beam: contact: an intact lattice has no candidates; a break makes its ends and its edge candidates", "[beam][contact]") {
+TEST_CASE("beam: contact: an intact lattice has no candidates, a break makes its ends and its edge candidates", "[beam][contact]") {
   const Body b = beam_patch(12, 8);
   Contact c(b, 0.0, 0.3, particle_mass(1.2, r0));
   State s;
