@@ -7,6 +7,7 @@ add_library(hlpm_core STATIC
   core/axial_bonds.cpp
   core/angular_springs.cpp
   core/contact.cpp
+  core/rigid_tools.cpp
   core/calibration.cpp
   core/damping.cpp
   core/prescribed_motion.cpp

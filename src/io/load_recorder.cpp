@@ -1,5 +1,6 @@
 #include "io/load_recorder.hpp"
 
+#include "core/rigid_tools.hpp"
 #include "core/units.hpp"
 
 namespace hlpm {
@@ -8,6 +9,9 @@ std::vector<std::string> load_displacement_columns(const std::vector<std::string
   std::vector<std::string> c = {"time_ms", "load_displacement_cm", "load_N", "midspan_bottom_deflection_cm"};
   for (const std::string& m : material_names) c.push_back("broken_bonds_" + m);
   c.push_back("interface_broken_bonds");
+  c.push_back("support_reaction_N");
+  c.push_back("load_filtered_N");
+  c.push_back("midspan_relative_deflection_cm");
   return c;
 }
 
@@ -27,6 +31,13 @@ LoadRecorder::LoadRecorder(const std::filesystem::path& dir, const Simulation& s
   bottom_y0_ = s.y[load_.bottom_particle];
   broken_.assign(names_.size(), 0);
   particle_node_.assign(s.size(), -1);
+  if (load_.rigid_supports)
+    for (const auto& e : sim.effects())
+      if (const auto* t = dynamic_cast<const RigidTools*>(e.get())) tools_ = t;
+  for (std::uint32_t p : load_.support_particles) {
+    support_x0_.push_back(s.x[p]);
+    support_y0_.push_back(s.y[p]);
+  }
   if (!resume) return;
   const Archive& a = *resume;
   std::vector<std::int64_t> broken(broken_.size());
@@ -47,6 +58,19 @@ LoadRecorder::LoadRecorder(const std::filesystem::path& dir, const Simulation& s
   sampled_area_ = v[3];
   last_load_ = v[4];
   last_displacement_ = v[5];
+  std::vector<double> f;
+  a.get("load/filter", f, true);
+  for (std::size_t i = 0; i + 1 < f.size(); i += 2) {
+    window_.push_back({f[i], f[i + 1]});
+    window_sum_ += f[i + 1];
+  }
+  std::vector<double> pf(2);
+  a.get("load/peak_filtered", pf);
+  peak_filtered_ = pf[0];
+  peak_filtered_time_ = pf[1];
+  std::vector<double> fb;
+  if (a.has("load/first_break")) a.get("load/first_break", fb, true);
+  if (fb.size() == 3) first_break_ = std::array<double, 3>{fb[0], fb[1], fb[2]};
 }
 
 void LoadRecorder::save(Archive& a) const {
@@ -61,6 +85,26 @@ void LoadRecorder::save(Archive& a) const {
   a.put_int("load/has_sample", has_sample_ ? 1 : 0);
   a.put("load/values", std::vector<double>{peak_load_, peak_displacement_, work_, sampled_area_, last_load_,
                                            last_displacement_, 0.0});
+  std::vector<double> f;
+  for (const auto& w : window_) f.insert(f.end(), {w[0], w[1]});
+  a.put("load/filter", f);
+  a.put("load/peak_filtered", std::vector<double>{peak_filtered_, peak_filtered_time_});
+  if (first_break_) a.put("load/first_break", std::vector<double>((*first_break_).begin(), (*first_break_).end()));
+}
+
+double LoadRecorder::support_reaction(const Simulation& sim) const {
+  const auto& dir = load_.direction;
+  double push = 0;
+  for (std::size_t m : load_.support_motions) {
+    const auto r = sim.reaction(m);
+    push -= r[0] * dir[0] + r[1] * dir[1];
+  }
+  if (tools_)
+    for (std::size_t i = 0; i < tools_->tools().size(); ++i) {
+      const auto r = tools_->reaction(i);
+      push -= r[0] * dir[0] + r[1] * dir[1];
+    }
+  return push;
 }
 
 int LoadRecorder::find(int a) {
@@ -76,6 +120,15 @@ void LoadRecorder::on_breaks(const std::vector<BreakEvent>& breaks, const Simula
   const TriangularLattice& lat = body.lattice;
   for (const BreakEvent& e : breaks) {
     const auto [k, kp] = lat.bond_ends(e.slot);
+    if (!first_break_) {
+      const int nx = lat.nx;
+      const auto at = [&](std::size_t p) -> std::array<double, 2> {
+        const int i = static_cast<int>(p % static_cast<std::size_t>(nx)), j = static_cast<int>(p / static_cast<std::size_t>(nx));
+        return {lat.x(i, j), lat.y(j)};
+      };
+      const auto a = at(k), b = at(kp);
+      first_break_ = std::array<double, 3>{e.time, 0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])};
+    }
     const int ma = body.material[k], mb = body.material[kp];
     const bool inside = ma == mb;
     if (inside) ++broken_[static_cast<std::size_t>(ma)];
@@ -112,9 +165,32 @@ void LoadRecorder::on_sample(const Sample& s, const Simulation& sim) {
   const std::uint32_t b = load_.bottom_particle;
   const double deflection = (st.x[b] - bottom_x0_) * dir[0] + (st.y[b] - bottom_y0_) * dir[1];
 
+  // The trailing mean over the filter window (docs/outputs.md): it averages out the vibrations
+  // faster than the window that the raw reaction carries.
+  window_.push_back({s.time, load});
+  window_sum_ += load;
+  while (window_.size() > 1 && window_.front()[0] <= s.time - load_.filter_window) {
+    window_sum_ -= window_.front()[1];
+    window_.pop_front();
+  }
+  const double filtered = window_sum_ / static_cast<double>(window_.size());
+  if (filtered > peak_filtered_) {
+    peak_filtered_ = filtered;
+    peak_filtered_time_ = s.time;
+  }
+  double support_deflection = 0;
+  for (std::size_t i = 0; i < load_.support_particles.size(); ++i) {
+    const std::uint32_t p = load_.support_particles[i];
+    support_deflection += (st.x[p] - support_x0_[i]) * dir[0] + (st.y[p] - support_y0_[i]) * dir[1];
+  }
+  if (!load_.support_particles.empty()) support_deflection /= static_cast<double>(load_.support_particles.size());
+
   std::vector<double> row = {s.time / units::s_per_ms, displacement, load / units::dyn_per_N, deflection};
   for (std::size_t m : broken_) row.push_back(static_cast<double>(m));
   row.push_back(static_cast<double>(interface_broken_));
+  row.push_back(support_reaction(sim) / units::dyn_per_N);
+  row.push_back(filtered / units::dyn_per_N);
+  row.push_back(deflection - support_deflection);
   csv_.row(row);
 
   if (load > peak_load_) {
@@ -132,8 +208,16 @@ void LoadRecorder::add_to_summary(nlohmann::ordered_json& j) const {
   const double J = 1.0 / units::erg_per_J;
   j["peak_load_N"] = peak_load_ / units::dyn_per_N;
   j["displacement_at_peak_cm"] = peak_displacement_;
-  // Supports hold a component at rest and do no work, so the prescribed motions' work is the
-  // load's: the area under its load-displacement curve at every step, not only at the samples.
+  if (first_break_) {
+    j["first_break_time_ms"] = (*first_break_)[0] / units::s_per_ms;
+    j["first_break_x_cm"] = (*first_break_)[1];
+    j["first_break_y_cm"] = (*first_break_)[2];
+  }
+  j["peak_load_filtered_N"] = peak_filtered_ / units::dyn_per_N;
+  j["peak_load_filtered_time_ms"] = peak_filtered_time_ / units::s_per_ms;
+  j["load_filter_ms"] = load_.filter_window / units::s_per_ms;
+  // Supports hold a component at rest, or are fixed rigid tools, and do no work, so the
+  // prescribed motions' work is the load's: the area under its load-displacement curve at every step, not only at the samples.
   j["energy_absorbed_J"] = work_ * J;
   j["energy_absorbed_sampled_J"] = sampled_area_ * J;
   nlohmann::ordered_json by;

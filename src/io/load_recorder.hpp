@@ -1,5 +1,7 @@
 #pragma once
+#include <deque>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,7 +14,7 @@
 namespace hlpm {
 
 // time_ms, load_displacement_cm, load_N, midspan_bottom_deflection_cm, broken_bonds_<material>...,
-// interface_broken_bonds.
+// interface_broken_bonds, support_reaction_N, load_filtered_N, midspan_relative_deflection_cm.
 std::vector<std::string> load_displacement_columns(const std::vector<std::string>& material_names);
 
 // Writes load_displacement.csv for a scene with a displacement-controlled load (docs/model.md 4) and
@@ -35,6 +37,7 @@ class LoadRecorder final : public RunObserver {
   void add_to_summary(nlohmann::ordered_json& j) const;
 
   double peak_load() const { return peak_load_; }                // dyn
+  double peak_filtered_load() const { return peak_filtered_; }   // dyn
   double displacement_at_peak() const { return peak_displacement_; }  // cm
   double energy_absorbed() const { return work_; }               // erg
   const std::vector<std::size_t>& broken_by_material() const { return broken_; }
@@ -43,6 +46,8 @@ class LoadRecorder final : public RunObserver {
 
  private:
   int find(int a);
+  // The supports' push on the body along -direction (up for a downward load), dyn.
+  double support_reaction(const Simulation& sim) const;
 
   CsvWriter csv_;
   LoadSetup load_;
@@ -60,6 +65,12 @@ class LoadRecorder final : public RunObserver {
   double sampled_area_ = 0;  // erg: trapezoids over the samples, a check on work_
   double last_load_ = 0, last_displacement_ = 0;
   bool has_sample_ = false;
+  const class RigidTools* tools_ = nullptr;
+  std::vector<double> support_x0_, support_y0_;
+  std::deque<std::array<double, 2>> window_;  // (time s, load dyn) of the samples in the filter window
+  double window_sum_ = 0;
+  double peak_filtered_ = 0, peak_filtered_time_ = 0;
+  std::optional<std::array<double, 3>> first_break_;  // time s, bond midpoint x, y cm (reference)
 };
 
 }  // namespace hlpm

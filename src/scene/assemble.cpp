@@ -11,6 +11,7 @@
 #include "core/calibration.hpp"
 #include "core/contact.hpp"
 #include "core/damping.hpp"
+#include "core/rigid_tools.hpp"
 #include "core/stable_step.hpp"
 #include "core/units.hpp"
 #include "scene/scene_error.hpp"
@@ -212,14 +213,82 @@ Assembly assemble(const Scene& scene) {
     return particles;
   };
   Assembly out;
-  for (const SupportSpec& sp : scene.supports)
-    motions.emplace_back("support_" + std::string(edge_name(sp.edge)) + "_" + std::to_string(motions.size()),
-                         patch_particles(sp.edge, sp.x_cm, sp.line, "support"), false, true, ConstantVelocity{0, 0});
+  std::vector<std::size_t> support_motions;
+  std::vector<RigidTool> tools;
+  for (std::size_t i = 0; i < scene.supports.size(); ++i) {
+    const SupportSpec& sp = scene.supports[i];
+    const std::string name = "support_" + std::string(edge_name(sp.edge)) + "_" + std::to_string(i);
+    if (sp.kind == SupportKind::Hold) {
+      support_motions.push_back(motions.size());
+      motions.emplace_back(name, patch_particles(sp.edge, sp.x_cm, sp.line, "support"), false, true,
+                           ConstantVelocity{0, 0});
+      continue;
+    }
+    // A rigid tool under (over) the edge's row, touching its particles' discs (radius r0/2) at rest.
+    const std::vector<std::uint32_t> row = edge_particles(body, sp.edge);
+    const double row_y = lat.y(static_cast<int>(row.front() / static_cast<std::size_t>(lat.nx)));
+    RigidTool t;
+    t.name = name;
+    t.radius = sp.kind == SupportKind::Roller ? sp.radius_cm : (sp.radius_cm > 0 ? sp.radius_cm : lat.spacing);
+    if (sp.kind == SupportKind::Roller) t.x_left = t.x_right = sp.center_x_cm;
+    else std::tie(t.x_left, t.x_right) = std::pair((*sp.x_cm)[0], (*sp.x_cm)[1]);
+    const double side = sp.edge == Edge::Bottom ? -1.0 : 1.0;
+    t.y = row_y + side * (0.5 * lat.spacing + t.radius);
+    t.candidates = tool_candidates(body, t.x_left, t.x_right, t.y, t.radius, 3.0 * lat.spacing);
+    bool touches = false;
+    for (std::uint32_t k : row) {
+      const double x = lat.x(static_cast<int>(k % static_cast<std::size_t>(lat.nx)), static_cast<int>(k / static_cast<std::size_t>(lat.nx)));
+      touches = touches || std::abs(x - std::clamp(x, t.x_left, t.x_right)) <= 0.5 * lat.spacing + 1e-9;
+    }
+    if (!touches) {
+      std::ostringstream v;
+      if (sp.kind == SupportKind::Roller) v << sp.center_x_cm;
+      else v << "[" << t.x_left << ", " << t.x_right << "]";
+      throw SceneError(scene.source_path, sp.line,
+                       sp.kind == SupportKind::Roller ? "support.center_x_cm" : "support.x_cm", v.str(),
+                       std::string("a position over the particles of the ") + edge_name(sp.edge) + " edge");
+    }
+    double stiffest = 0;
+    for (std::uint32_t k : t.candidates)
+      stiffest = std::max(stiffest, body.materials[static_cast<std::size_t>(body.material[k])].law.stiffness_at_rest());
+    t.stiffness = sp.stiffness_dyn_per_cm > 0 ? sp.stiffness_dyn_per_cm : stiffest;
+    tools.push_back(std::move(t));
+  }
+  if (!tools.empty()) {
+    double lightest = std::numeric_limits<double>::max();
+    for (const Material& mat : body.materials) lightest = std::min(lightest, particle_mass(mat.density, lat.spacing));
+    effects.push_back(std::make_unique<RigidTools>(std::move(tools), 0.5 * lat.spacing, lightest));
+    particle_sets.push_back(-1);
+  }
   if (scene.load) {
     const LoadSpec& ld = *scene.load;
     std::vector<std::uint32_t> particles = patch_particles(ld.edge, ld.x_cm, ld.line, "load");
     out.load = LoadSetup{};
     out.load->motion = motions.size();
+    out.load->support_motions = support_motions;
+    out.load->rigid_supports = !scene.supports.empty() && support_motions.size() < scene.supports.size();
+    out.load->filter_window = scene.output.load_filter_ms * units::s_per_ms;
+    const std::vector<std::uint32_t> bottom_row = edge_particles(body, Edge::Bottom);
+    auto bottom_nearest = [&](double x) {
+      std::uint32_t best_k = bottom_row.front();
+      double best_dx = std::numeric_limits<double>::max();
+      for (std::uint32_t k : bottom_row) {
+        const double dx = std::abs(lat.x(static_cast<int>(k % static_cast<std::size_t>(lat.nx)),
+                                         static_cast<int>(k / static_cast<std::size_t>(lat.nx))) - x);
+        if (dx < best_dx) best_dx = dx, best_k = k;
+      }
+      return best_k;
+    };
+    for (std::size_t m : support_motions) {
+      double cx = 0;
+      for (std::uint32_t k : motions[m].particles())
+        cx += lat.x(static_cast<int>(k % static_cast<std::size_t>(lat.nx)), static_cast<int>(k / static_cast<std::size_t>(lat.nx)));
+      out.load->support_particles.push_back(bottom_nearest(cx / static_cast<double>(motions[m].particles().size())));
+    }
+    for (const SupportSpec& sp : scene.supports) {
+      if (sp.kind == SupportKind::Roller) out.load->support_particles.push_back(bottom_nearest(sp.center_x_cm));
+      if (sp.kind == SupportKind::Platen) out.load->support_particles.push_back(bottom_nearest(0.5 * ((*sp.x_cm)[0] + (*sp.x_cm)[1])));
+    }
     const double speed = std::hypot(ld.velocity_cm_s[0], ld.velocity_cm_s[1]);
     out.load->direction = {ld.velocity_cm_s[0] / speed, ld.velocity_cm_s[1] / speed};
     // The deflection is read at the bottom-surface particle nearest the load's mean x.

@@ -14,6 +14,9 @@
 namespace hlpm {
 
 enum class Edge { Top, Bottom, Left, Right };
+// [[support]] kind (docs/model.md 4): "hold" holds v_y = 0 on the edge's particles (pushes and
+// pulls); "roller" and "platen" are rigid tools that push through a penalty law and never pull.
+enum class SupportKind { Hold, Roller, Platen };
 // docs/model.md 3.3: "paper" maps E, nu to S0 = E r0 and Eq. 17's S_phi; "lattice-exact" picks
 // the bond stiffness so the lattice's measured E and nu are the targets.
 enum class Calibration { Paper, LatticeExact };
@@ -25,6 +28,8 @@ enum class MaterialOutlines { Auto, On, Off };
 // messages list them; crack.join's are core/crack_join.hpp's.
 inline constexpr OptionName<Edge> kEdgeNames[] = {
     {"top", Edge::Top}, {"bottom", Edge::Bottom}, {"left", Edge::Left}, {"right", Edge::Right}};
+inline constexpr OptionName<SupportKind> kSupportKindNames[] = {
+    {"hold", SupportKind::Hold}, {"roller", SupportKind::Roller}, {"platen", SupportKind::Platen}};
 inline constexpr OptionName<Calibration> kCalibrationNames[] = {{"paper", Calibration::Paper},
                                                                 {"lattice-exact", Calibration::LatticeExact}};
 inline constexpr OptionName<FrameLayout> kFrameLayoutNames[] = {
@@ -86,11 +91,17 @@ struct GripSpec {
   bool hold_y = true;
 };
 
-// [[support]]: a roller, the edge's particles (with x in x_cm on a top or bottom edge) hold
-// v_y = 0 with x free (docs/model.md 4).
+// [[support]] (docs/model.md 4). kind "hold": the edge's particles (with x in x_cm on a top or
+// bottom edge) hold v_y = 0 with x free. kind "roller": a rigid cylinder of radius_cm under
+// (over) the edge at center_x_cm; kind "platen": a rigid flat spanning x_cm with its ends
+// rounded to radius_cm (0: r0). Both touch the edge's row at rest and push only.
 struct SupportSpec {
   Edge edge = Edge::Bottom;
+  SupportKind kind = SupportKind::Hold;
   std::optional<std::array<double, 2>> x_cm;
+  double center_x_cm = 0;
+  double radius_cm = 0;
+  double stiffness_dyn_per_cm = 0;  // 0: the stiffest S0 of the materials it can touch
   long line = 1;  // of its table, for errors found when the body is built
 };
 
@@ -158,6 +169,9 @@ struct OutputSpec {
   // snapshots.h5 at this interval of simulated time (0: none; at most time.end_ms) and
   // checkpoint.h5 at this one (0: only when the run is stopped by a signal).
   double snapshots_every_ms = 0.5;
+  // load_displacement.csv's load_filtered_N: the mean of the load over the samples of this
+  // trailing window (docs/outputs.md); 0: the raw load.
+  double load_filter_ms = 0.3;
   double checkpoint_every_ms = 1.0;
 };
 

@@ -168,6 +168,19 @@ void read_patch(TableReader& t, Patch& p) {
 SupportSpec read_support(TableReader& t) {
   SupportSpec s;
   read_patch(t, s);
+  s.kind = t.choice("kind", s.kind, kSupportKindNames);
+  if (s.kind != SupportKind::Hold && s.edge != Edge::Top && s.edge != Edge::Bottom)
+    t.fail("edge", edge_name(s.edge), "\"top\" or \"bottom\" for a rigid support (kind \"roller\" or \"platen\")");
+  if (s.kind == SupportKind::Roller) {
+    if (s.x_cm) t.fail("x_cm", show(*s.x_cm), "no x_cm for a roller (center_x_cm and radius_cm place it)");
+    s.center_x_cm = t.required_number("center_x_cm", closed(-kBig, kBig));
+    s.radius_cm = t.required_number("radius_cm", open_closed(0, kBig));
+  } else if (s.kind == SupportKind::Platen) {
+    if (!s.x_cm) t.fail("x_cm", "(missing)", "the platen's flat [min, max], cm");
+    s.radius_cm = t.number("radius_cm", s.radius_cm, closed(0, kBig));
+  }
+  if (s.kind != SupportKind::Hold)
+    s.stiffness_dyn_per_cm = t.number("stiffness_dyn_per_cm", s.stiffness_dyn_per_cm, closed(0, 1e30));
   t.finish();
   return s;
 }
@@ -254,6 +267,7 @@ OutputSpec read_output(TableReader t, double end_ms) {
   // Frames are drawn at samples, so they cannot come more often than samples do.
   o.frames_every_ms = t.optional_number("frames_every_ms", closed(o.sample_interval_ms, end_ms));
   // Snapshots too are taken at samples; 0 turns them off.
+  o.load_filter_ms = t.number("load_filter_ms", std::min(o.load_filter_ms, end_ms), closed(0, end_ms));
   o.snapshots_every_ms = t.number("snapshots_every_ms", std::min(o.snapshots_every_ms, end_ms), closed(0, end_ms));
   if (o.snapshots_every_ms > 0 && o.snapshots_every_ms < o.sample_interval_ms)
     t.fail("snapshots_every_ms", show(o.snapshots_every_ms),
