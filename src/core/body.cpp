@@ -63,8 +63,8 @@ Body build_body(const BodyDefinition& def) {
       const double y = lat.y(j);
       if (y < r.y_min - tol || y > r.y_max + tol) continue;
       for (int i = 0; i < lat.nx; ++i) {
-        const double column_x = lat.origin_x + lat.spacing * i;
-        if (column_x < r.x_min - tol || column_x > r.x_max + tol) continue;
+        const double x = lat.x(i, j);
+        if (x < r.x_min - tol || x > r.x_max + tol) continue;
         body.material[lat.index(i, j)] = r.hole ? std::int16_t{-1} : static_cast<std::int16_t>(r.material);
       }
     }

@@ -10,8 +10,10 @@
 
 namespace hlpm {
 
-// A rectangle of the body. It holds the particles whose column (position before the odd-row
-// shift of +r0/2) and row lie inside it; so 64 cm at r0 = 0.2 cm gives 321 particles a row.
+// A rectangle of the body. It holds the particles whose position (after the odd-row shift of
+// +r0/2) lies inside it, so a body symmetric about a vertical line is built symmetric: x in
+// [0, 12.7] at r0 = 0.05 cm gives 255 particles on even rows and 254 on odd rows. A strip with
+// the same count on every row reaches r0/2 further: [0, 64.1] at r0 = 0.2 cm, 321 a row.
 struct Region {
   double x_min = 0, x_max = 0, y_min = 0, y_max = 0;  // cm
   int material = 0;   // index into BodyDefinition::materials; ignored for holes

@@ -80,7 +80,7 @@ TEST_CASE("an unknown key names the nearest valid one", "[scene]") {
 TEST_CASE("wrong types are named", "[scene]") {
   expect(with("p = 7", "p = \"seven\""), "material[0].p", "\"seven\"", "a number", "p = \"seven\"");
   expect(with("end_ms = 12.0", "end_ms = true"), "time.end_ms", "true", "a number", "end_ms = true");
-  expect(with("x_cm = [0.0, 64.0]", "x_cm = 64.0"), "region[0].x_cm", "64", "an array of two numbers",
+  expect(with("x_cm = [0.0, 64.1]", "x_cm = 64.0"), "region[0].x_cm", "64", "an array of two numbers",
          "x_cm = 64.0");
 }
 
@@ -109,7 +109,7 @@ TEST_CASE("values out of range are stopped with the allowed range", "[scene]") {
 TEST_CASE("NaN, infinity and absurd sizes are out of range", "[scene]") {
   expect(with("end_ms = 12.0", "end_ms = nan"), "time.end_ms", "nan", "allowed range", "end_ms = nan");
   expect(with("end_ms = 12.0", "end_ms = inf"), "time.end_ms", "inf", "allowed range", "end_ms = inf");
-  expect(with("x_cm = [0.0, 64.0]", "x_cm = [0.0, 1e308]"), "region[0].x_cm", "1e+308", "allowed range",
+  expect(with("x_cm = [0.0, 64.1]", "x_cm = [0.0, 1e308]"), "region[0].x_cm", "1e+308", "allowed range",
          "x_cm = [0.0, 1e308]");
 }
 
