@@ -28,6 +28,14 @@ void PrescribedMotion::apply(State& s) const {
   }
 }
 
+void PrescribedMotion::set_step_velocity(State& s, double t, double dt) const {
+  const auto d = displacement(t, t + dt);
+  for (std::uint32_t k : particles_) {
+    if (hold_x_) s.vx[k] = d[0] / dt;
+    if (hold_y_) s.vy[k] = d[1] / dt;
+  }
+}
+
 std::array<double, 2> PrescribedMotion::reaction(const State& s) const {
   double rx = 0, ry = 0;
   for (std::uint32_t k : particles_) {

@@ -20,7 +20,23 @@ struct ConstantVelocity {
   std::array<double, 2> displacement(double t0, double t1) const { return {vx * (t1 - t0), vy * (t1 - t0)}; }
 };
 
-using MotionProfile = std::variant<ConstantVelocity>;
+// From rest to (vx, vy) at constant acceleration over ramp seconds, then constant: a load that
+// starts gently excites the beam's flexural vibration less than a velocity jump does.
+struct RampedVelocity {
+  double vx = 0, vy = 0;  // cm/s, reached at t = ramp
+  double ramp = 0;        // s, > 0
+
+  // The fraction of the final velocity at t, and the time integral of that fraction from 0.
+  double fraction(double t) const { return t >= ramp ? 1.0 : (t <= 0 ? 0.0 : t / ramp); }
+  double travelled(double t) const { return t <= 0 ? 0.0 : (t < ramp ? 0.5 * t * t / ramp : t - 0.5 * ramp); }
+  std::array<double, 2> velocity(double t) const { return {vx * fraction(t), vy * fraction(t)}; }
+  std::array<double, 2> displacement(double t0, double t1) const {
+    const double d = travelled(t1) - travelled(t0);
+    return {vx * d, vy * d};
+  }
+};
+
+using MotionProfile = std::variant<ConstantVelocity, RampedVelocity>;
 
 // Particles that move exactly as prescribed (grips, roller supports, a displacement-controlled
 // load; docs/model.md 4): a constrained component follows its profile, whatever the forces.
@@ -36,6 +52,12 @@ class PrescribedMotion {
   // Sets the constrained velocity components (at the state's time) and zeroes their inverse
   // mass, so the integrator moves them with no branch.
   void apply(State& s) const;
+  // False for a profile whose velocity changes: the simulation then sets the constrained
+  // components before each drift (set_step_velocity).
+  bool constant_velocity() const { return std::holds_alternative<ConstantVelocity>(profile_); }
+  // The half-step velocity that carries the constrained components exactly along the profile
+  // over [t, t + dt]: displacement(t, t + dt) / dt.
+  void set_step_velocity(State& s, double t, double dt) const;
   // The force the constraint exerts on its particles: minus the sum of the internal forces
   // on the constrained components, dyn.
   std::array<double, 2> reaction(const State& s) const;

@@ -26,6 +26,21 @@ Simulation::Simulation(Body body, std::vector<std::unique_ptr<Effect>> effects, 
   allow_step_alone(options_.step_alone);
   initialise_state();
   broken_per_particle_.assign(body_.lattice.size(), 0);
+  for (std::size_t m = 0; m < motions_.size(); ++m)
+    if (!motions_[m].constant_velocity()) ramped_.push_back(m);
+}
+
+void Simulation::set_ramp_velocities() {
+  State& s = state_;
+  ramp_previous_.clear();
+  for (std::size_t m : ramped_) {
+    const PrescribedMotion& pm = motions_[m];
+    for (std::uint32_t k : pm.particles()) {
+      if (pm.holds_x()) ramp_previous_.push_back(s.vx[k]);
+      if (pm.holds_y()) ramp_previous_.push_back(s.vy[k]);
+    }
+    pm.set_step_velocity(s, s.time, dt_);
+  }
 }
 
 void Simulation::allow_step_alone(bool on) {
@@ -99,6 +114,9 @@ void Simulation::step(bool measure) {
   State& s = state_;
   const std::size_t n = s.size();
   breaks_.clear();
+  // A ramped motion's particles take their half-step velocity now, before the forces: the pass
+  // that steps alone drifts them with it too.
+  if (!ramped_.empty()) set_ramp_velocities();
   ForceContext ctx{s, breaks_, dt_};
   double dissipated = 0;
   // One effect that steps alone (a plate's bonds), serially: forces, kick and drift in one pass
@@ -130,6 +148,11 @@ void Simulation::step(bool measure) {
   apply_breaks();
 
   const bool step_changed = guard_compression();
+  if (step_changed && !ramped_.empty()) {
+    const std::vector<double> before = ramp_previous_;
+    set_ramp_velocities();
+    ramp_previous_ = before;
+  }
   const bool advanced = alone && !measure && !step_changed;
 
   // Work of the prescribed motions by the trapezoid rule over the steps.
@@ -182,7 +205,21 @@ void Simulation::step(bool measure) {
       vx[k] += h * fx[k] * imx[k];
       vy[k] += h * fy[k] * imy[k];
     }
-    energy_.kinetic = s.step == 0 ? ke_before : ke_before + 0.5 * cross;
+    // ke_before saw a ramped particle's new half-step velocity v+; its share is 1/2 m v- . v+
+    // (1/2 m v(0)^2 at the first step), from the velocity v- it had before this step.
+    double ramp_fix = 0;
+    std::size_t r = 0;
+    for (std::size_t m : ramped_) {
+      const PrescribedMotion& pm = motions_[m];
+      for (std::uint32_t k : pm.particles()) {
+        for (int c = 0; c < 2; ++c) {
+          if (!(c == 0 ? pm.holds_x() : pm.holds_y())) continue;
+          const double now = c == 0 ? vx[k] : vy[k], before = ramp_previous_[r++];
+          ramp_fix += 0.5 * s.mass[k] * (s.step == 0 ? before * before - now * now : before * now - now * now);
+        }
+      }
+    }
+    energy_.kinetic = (s.step == 0 ? ke_before : ke_before + 0.5 * cross) + ramp_fix;
     energy_.external_work = external_work_;
     energy_.released = released_;
     energy_.dissipated = dissipated_;

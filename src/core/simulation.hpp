@@ -97,6 +97,9 @@ class Simulation {
   bool guard_compression();
   [[noreturn]] void report_runaway(double vmax) const;
   void apply_breaks();
+  // The motions whose velocity changes (RampedVelocity): their constrained components get the
+  // half-step velocity of the coming drift. Keeps the velocities they had in ramp_previous_.
+  void set_ramp_velocities();
   double kinetic_energy() const;
   double potential_energy() const;
 
@@ -111,6 +114,8 @@ class Simulation {
   State state_;
   std::vector<BreakEvent> breaks_;
   bool stepping_alone_ = false;
+  std::vector<std::size_t> ramped_;     // indices of the motions that are not constant
+  std::vector<double> ramp_previous_;  // their held components' velocities before this step
   std::vector<double> next_x_, next_y_, next_vx_, next_vy_;  // the step_alone pass writes here
   std::vector<std::uint8_t> broken_per_particle_;
   std::size_t broken_bonds_ = 0;

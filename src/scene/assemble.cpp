@@ -306,8 +306,10 @@ Assembly assemble(const Scene& scene) {
         out.load->bottom_particle = k;
       }
     }
-    motions.emplace_back("load", std::move(particles), ld.hold_x, true,
-                         ConstantVelocity{ld.velocity_cm_s[0], ld.velocity_cm_s[1]});
+    const MotionProfile profile =
+        ld.ramp_ms > 0 ? MotionProfile(RampedVelocity{ld.velocity_cm_s[0], ld.velocity_cm_s[1], ld.ramp_ms * units::s_per_ms})
+                       : MotionProfile(ConstantVelocity{ld.velocity_cm_s[0], ld.velocity_cm_s[1]});
+    motions.emplace_back("load", std::move(particles), ld.hold_x, true, profile);
   }
   for (const Material& mat : body.materials) {
     out.material_names.push_back(mat.name);

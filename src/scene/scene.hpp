@@ -111,6 +111,8 @@ struct LoadSpec {
   std::optional<std::array<double, 2>> x_cm;
   std::array<double, 2> velocity_cm_s{0, 0};
   bool hold_x = true;  // false lets the patch slide in x
+  // > 0: from rest to velocity_cm_s at constant acceleration over this time (RampedVelocity).
+  double ramp_ms = 0;
   long line = 1;
 };
 

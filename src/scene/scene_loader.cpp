@@ -192,6 +192,7 @@ LoadSpec read_load(TableReader t) {
   if (l.velocity_cm_s[0] == 0.0 && l.velocity_cm_s[1] == 0.0)
     t.fail("velocity_cm_s", show(l.velocity_cm_s), "a non-zero velocity (displacement control)");
   l.hold_x = t.boolean("hold_x", l.hold_x);
+  l.ramp_ms = t.number("ramp_ms", l.ramp_ms, closed(0, kBig));
   t.finish();
   return l;
 }

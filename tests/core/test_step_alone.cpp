@@ -55,3 +55,49 @@ TEST_CASE("stepping alone gives the bits of the separate force, kick and drift p
   CHECK(a.step_changes() >= 1);
   CHECK(a.step_changes() == b.step_changes());
 }
+
+TEST_CASE("a ramped load moves the same bits stepping alone, along its profile", "[core][step]") {
+  // The plate pulled by a ramped load on its top edge, its bottom edge held: the ramp's
+  // velocities change every step, and the fused pass must drift them as the separate one does.
+  Scene scene = load_scene(source_dir() + "/experiments/ci/ci_plate_brittle.toml");
+  scene.grips.clear();
+  SupportSpec bottom;
+  bottom.edge = Edge::Bottom;
+  scene.supports = {bottom};
+  LoadSpec load;
+  load.edge = Edge::Top;
+  load.velocity_cm_s = {0.0, 400.0};
+  load.ramp_ms = 0.5;
+  scene.load = load;
+  scene.time.max_compression = 0.02;
+  Assembly fused = assemble(scene), split = assemble(scene);
+  split.simulation->allow_step_alone(false);
+  REQUIRE(fused.simulation->steps_alone());
+  Simulation& a = *fused.simulation;
+  Simulation& b = *split.simulation;
+  const std::uint32_t k = a.motions()[fused.load->motion].particles().front();
+  const double y0 = a.state().y[k];
+  std::size_t breaks = 0;
+  double worst_balance = 0;
+  for (int i = 0; a.state().time < 1.5e-3; ++i) {
+    const bool measure = i % 50 == 0;
+    a.step(measure);
+    b.step(measure);
+    breaks += a.last_breaks().size();
+    if (measure) {
+      REQUIRE(a.energy().kinetic == b.energy().kinetic);
+      REQUIRE(a.energy().external_work == b.energy().external_work);
+      // Before the first break: a bond breaking far from rest takes an energy the books value
+      // at its own step, which is what moves the balance afterwards, ramp or not.
+      if (a.state().time > 0.2e-3 && breaks == 0) worst_balance = std::max(worst_balance, std::abs(a.energy().balance_error()));
+    }
+  }
+  CHECK(same_bits(a.state().y, b.state().y));
+  CHECK(same_bits(a.state().vy, b.state().vy));
+  // The load's particles are where the profile puts them: 0.5 t^2 / T for t < T, then t - T/2.
+  const double t = a.state().time, T = 0.5e-3;
+  CHECK(a.state().y[k] - y0 == Approx(400.0 * (t - 0.5 * T)).epsilon(1e-9));
+  CHECK(worst_balance > 0);
+  CHECK(worst_balance < 1e-4);
+  CHECK(breaks > 0);
+}
