@@ -46,6 +46,7 @@ hlpm_test(test_beam SOURCES
   beam/test_supports_load.cpp
   beam/test_virtual_test.cpp
   beam/test_beam_run.cpp
+  beam/test_beam_theory.cpp
   LIBS hlpm_scene hlpm_io nlohmann_json::nlohmann_json)
 hlpm_test(test_compare SOURCES compare/test_compare.cpp LIBS hlpm_render hlpm_scene)
 hlpm_test(test_study SOURCES study/test_study.cpp LIBS hlpm_study)

@@ -30,7 +30,7 @@ TEST_CASE("beam run: load_displacement.csv, crack_tip.csv and the beam's summary
   std::getline(csv, header);
   CHECK(header ==
         "time_ms,load_displacement_cm,load_N,midspan_bottom_deflection_cm,broken_bonds_beam,broken_bonds_layer,"
-        "interface_broken_bonds");
+        "interface_broken_bonds,support_reaction_N,load_filtered_N,midspan_relative_deflection_cm");
   std::string line, last;
   int rows = 0;
   while (std::getline(csv, line)) {
