@@ -54,7 +54,7 @@ inline Body grid_body(const Material& m, double r0, int nx, int ny) {
   def.spacing = r0;
   def.materials = {m};
   Region r;
-  r.x_max = r0 * (nx - 1);
+  r.x_max = r0 * (nx - 0.5);  // odd rows, shifted by r0/2, keep their nx-th particle
   r.y_max = r0 * std::sqrt(3.0) / 2.0 * (ny - 1);
   def.regions = {r};
   return build_body(def);

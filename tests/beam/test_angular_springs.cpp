@@ -20,7 +20,7 @@ Body patch(int columns, int rows) {
   m.name = std::string(1, 'm');  // GCC 12's -Wrestrict misreads operator=(const char*) here
   m.density = 1.2;
   def.materials.push_back(m);
-  def.regions.push_back({0.0, r0 * (columns - 1), 0.0, r0 * std::sqrt(3.0) / 2.0 * (rows - 1), 0, false});
+  def.regions.push_back({0.0, r0 * (columns - 0.5), 0.0, r0 * std::sqrt(3.0) / 2.0 * (rows - 1), 0, false});
   return build_body(def);
 }
 

@@ -22,7 +22,7 @@ Body strip(double length, int rows, bool notch) {
   def.spacing = kR0;
   def.materials = {lj_material(7, 14, 1.5e12, 2.0, kR0)};
   Region r;
-  r.x_max = length;
+  r.x_max = length + 0.5 * kR0;  // odd rows, shifted by r0/2, keep their last particle
   r.y_max = (rows - 1) * kPitch;
   def.regions = {r};
   const double y = 10.5 * kPitch;
