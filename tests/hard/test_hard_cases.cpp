@@ -247,8 +247,8 @@ TEST_CASE("hard: the plate pulled 100 times faster than the paper fragments", "[
 // 500 cm/s (ten times the paper's load speed) to 0.9 cm, three quarters of its depth.
 TEST_CASE("hard: the beam crushed under its load far past failure, with contact", "[hard][beam]") {
   const std::string text = edited(read_file(source_dir() + "/experiments/ci/ci_beam_bare.toml"),
-                                  {{"x_cm = [0.0, 0.2]\n", ""},
-                                   {"[[support]]\nedge = \"bottom\"\nx_cm = [12.5, 12.7]\n", ""},
+                                  {{"kind = \"roller\"\ncenter_x_cm = 0.1\nradius_cm = 0.2\n", ""},
+                                   {"[[support]]\nedge = \"bottom\"\nkind = \"roller\"\ncenter_x_cm = 12.6\nradius_cm = 0.2\n", ""},
                                    {"x_cm = [6.25, 6.45]", "x_cm = [5.35, 7.35]"},
                                    {"velocity_cm_s = [0.0, -200.0]", "velocity_cm_s = [0.0, -500.0]"},
                                    {"end_ms = 3.0", "end_ms = 1.8"},
