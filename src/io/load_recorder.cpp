@@ -60,10 +60,7 @@ LoadRecorder::LoadRecorder(const std::filesystem::path& dir, const Simulation& s
   last_displacement_ = v[5];
   std::vector<double> f;
   a.get("load/filter", f, true);
-  for (std::size_t i = 0; i + 1 < f.size(); i += 2) {
-    window_.push_back({f[i], f[i + 1]});
-    window_sum_ += f[i + 1];
-  }
+  for (std::size_t i = 0; i + 1 < f.size(); i += 2) window_.push_back({f[i], f[i + 1]});
   std::vector<double> pf(2);
   a.get("load/peak_filtered", pf);
   peak_filtered_ = pf[0];
@@ -167,13 +164,13 @@ void LoadRecorder::on_sample(const Sample& s, const Simulation& sim) {
 
   // The trailing mean over the filter window (docs/outputs.md): it averages out the vibrations
   // faster than the window that the raw reaction carries.
+  // Summed afresh each sample, not kept as a running sum: a resumed run, which rebuilds the
+  // window from its checkpoint, then writes the same bits.
   window_.push_back({s.time, load});
-  window_sum_ += load;
-  while (window_.size() > 1 && window_.front()[0] <= s.time - load_.filter_window) {
-    window_sum_ -= window_.front()[1];
-    window_.pop_front();
-  }
-  const double filtered = window_sum_ / static_cast<double>(window_.size());
+  while (window_.size() > 1 && window_.front()[0] <= s.time - load_.filter_window) window_.pop_front();
+  double window_sum = 0;
+  for (const auto& w : window_) window_sum += w[1];
+  const double filtered = window_sum / static_cast<double>(window_.size());
   if (filtered > peak_filtered_) {
     peak_filtered_ = filtered;
     peak_filtered_time_ = s.time;

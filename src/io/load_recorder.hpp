@@ -68,7 +68,6 @@ class LoadRecorder final : public RunObserver {
   const class RigidTools* tools_ = nullptr;
   std::vector<double> support_x0_, support_y0_;
   std::deque<std::array<double, 2>> window_;  // (time s, load dyn) of the samples in the filter window
-  double window_sum_ = 0;
   double peak_filtered_ = 0, peak_filtered_time_ = 0;
   std::optional<std::array<double, 3>> first_break_;  // time s, bond midpoint x, y cm (reference)
 };
