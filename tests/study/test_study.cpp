@@ -87,12 +87,14 @@ TEST_CASE("study writes every file, and its dt errors fall as the step falls", "
     const double after = std::stod(dt[i + 1].at("energy_balance_error_before_break"));
     CHECK(std::log2(before / after) > 1.5);
   }
-  // The lattice refinement doubles the rows and columns of the same geometry in cm.
+  // The lattice refinement halves r0 over the same geometry in cm: the region x = 0 to 4.1 cm
+  // holds 21 particles a row at r0 = 0.2 cm, and at 0.1 cm 42 on even rows and 41 on odd rows
+  // (regions hold the particles whose position lies in them).
   std::size_t coarse = 0, fine = 0;
   for (const auto& r : rows)
     if (r.at("axis") == "r0") (r.at("refinement") == "1" ? coarse : fine) = std::stoul(r.at("particles"));
   CHECK(coarse == 21 * 11);
-  CHECK(fine == 41 * 21);
+  CHECK(fine == 11 * 42 + 10 * 41);
 
   const std::string md = read_file(dir / "study.md");
   CHECK(md.find("Observed orders") != std::string::npos);
