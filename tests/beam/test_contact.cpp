@@ -110,11 +110,12 @@ TEST_CASE("beam: contact: a scene without it gets no contact effect and no grid"
 namespace {
 
 // A patch of the beam material, columns x rows, every bond present.
+// Odd rows, shifted by r0/2, keep their last particle (regions hold the particles whose position lies in them).
 Body beam_patch(int columns, int rows) {
   BodyDefinition def;
   def.spacing = r0;
   def.materials.push_back(beam_material());
-  def.regions.push_back({0.0, r0 * (columns - 1), 0.0, r0 * std::sqrt(3.0) / 2.0 * (rows - 1), 0, false});
+  def.regions.push_back({0.0, r0 * (columns - 0.5), 0.0, r0 * std::sqrt(3.0) / 2.0 * (rows - 1), 0, false});
   return build_body(def);
 }
 

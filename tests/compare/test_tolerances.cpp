@@ -3,6 +3,8 @@
 // wrong value or with < for <=, shows; and a reference compared with itself must report that
 // it compared every metric, tip row, load column and frame, each with no difference.
 #include <catch2/catch.hpp>
+
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -144,11 +146,21 @@ TEST_CASE("compare: the crack tip passes within a quarter spacing and fails past
   }
 }
 
-TEST_CASE("compare: initiation passes a sample late and fails two samples late", "[compare][tolerance]") {
-  // The bare beam has no tip until its first break; samples are 0.0101 ms apart, the
-  // initiation tolerance 0.02 ms: one sample late is inside, two (0.0202 ms) outside.
-  for (int late : {1, 2}) {
-    INFO(late << " samples late");
+TEST_CASE("compare: initiation passes just inside its tolerance and fails just outside", "[compare][tolerance]") {
+  // The bare beam has no tip until its main crack starts. Clearing the tip from its first k
+  // rows makes the run's initiation k samples late; the initiation tolerance is 0.02 ms, so
+  // the largest k whose delay is within it must pass and the next must fail, whatever the
+  // sample spacing (about 0.01 ms, set by the time step).
+  const Table ref = read_table(reference("ci_beam_bare") / "crack_tip.csv");
+  std::vector<double> tip_times;
+  for (const auto& r : ref.rows)
+    if (!r[1].empty()) tip_times.push_back(std::stod(r[0]));
+  REQUIRE(tip_times.size() > 4);
+  int inside = 0;
+  while (tip_times[inside + 1] - tip_times[0] <= 0.02) ++inside;
+  REQUIRE(inside >= 1);
+  for (int late : {inside, inside + 1}) {
+    INFO(late << " samples late: " << tip_times[late] - tip_times[0] << " ms");
     Probe p("initiation", "ci_beam_bare");
     Table t = read_table(p.run / "crack_tip.csv");
     int cleared = 0;
@@ -160,8 +172,8 @@ TEST_CASE("compare: initiation passes a sample late and fails two samples late",
       }
     REQUIRE(cleared == late);
     write_table(p.run / "crack_tip.csv", t);
-    CHECK(p.result() == (late == 1 ? 0 : 1));
-    if (late == 2) CHECK(p.out().find("crack_tip.csv: initiation at") != std::string::npos);
+    CHECK(p.result() == (late == inside ? 0 : 1));
+    if (late > inside) CHECK(p.out().find("crack_tip.csv: initiation at") != std::string::npos);
   }
 }
 
@@ -295,7 +307,9 @@ TEST_CASE("a reference compared with itself compares every part and finds no dif
     CHECK(r["crack_tip"]["rows_with_tip_in_one_only"] == 0);
     if (fs::exists(reference(variant) / "load_displacement.csv")) {
       const auto& cols = r["load_displacement"]["columns"];
-      CHECK(cols.size() == 6);
+      // Every column, time_ms too.
+      const std::string header = read_table(reference(variant) / "load_displacement.csv").header;
+      CHECK(cols.size() == static_cast<std::size_t>(std::count(header.begin(), header.end(), ',')) + 1);
       for (const auto& c : cols) CHECK(c["max_deviation"] == 0.0);
     } else {
       CHECK(r["load_displacement"].is_null());
