@@ -70,7 +70,8 @@ Scene lattice_scene(double particles) {
   const double rows = std::round(std::sqrt(particles / 3.0));
   const double length = std::round(particles / rows) * 0.2;
   std::string t = plate_text();
-  t = replace(t, "x_cm = [0.0, 64.0]", "x_cm = [0.0, " + std::to_string(length) + "]");
+  // Half a spacing past the last column, as the plate's own region: odd rows keep their last particle.
+  t = replace(t, "x_cm = [0.0, 64.1]", "x_cm = [0.0, " + std::to_string(length + 0.1) + "]");
   t = replace(t, "rows = [0, 20]", "rows = [0, " + std::to_string(static_cast<long>(rows) - 1) + "]");
   t = replace(t, "tip_reaches_x_cm = 63.0", "tip_reaches_x_cm = " + std::to_string(length - 1));
   return parse_scene(t, "lattice.toml");
