@@ -42,6 +42,7 @@ target_link_libraries(hlpm_scene PUBLIC hlpm_core tomlplusplus::tomlplusplus PRI
 
 # Outputs: CSV, JSON, run directories.
 add_library(hlpm_io STATIC
+  io/gnuplot.cpp
   io/run_directory.cpp
   io/csv_writer.cpp
   io/run_recorder.cpp

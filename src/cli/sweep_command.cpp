@@ -30,14 +30,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return {};
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // The hlpm that runs the points: this executable, by its absolute path.
 std::string self_path() {
   std::error_code ec;
@@ -46,7 +38,7 @@ std::string self_path() {
 }
 
 int collect_into(const fs::path& dir, bool quiet) {
-  const std::string text = read_text(dir / "sweep.json");
+  const std::string text = read_text_file(dir / "sweep.json");
   if (text.empty()) {
     std::cerr << "hlpm sweep: " << (dir / "sweep.json").string() << ": no sweep here (unreadable or missing)\n";
     return kExitBadInput;
@@ -170,7 +162,7 @@ int sweep_command(const SweepOptions& options) {
   const std::string plan = sweep::plan_json(scene_path, axes, options.zip, options.seeds, points).dump(2) + "\n";
   try {
     std::error_code ec;
-    const bool same = read_text(dir / "sweep.json") == plan && read_text(dir / "base.toml") == base.source_text;
+    const bool same = read_text_file(dir / "sweep.json") == plan && read_text_file(dir / "base.toml") == base.source_text;
     if (fs::exists(dir, ec) && !same) {
       if (!options.force && !fs::is_empty(dir, ec)) {
         std::cerr << "hlpm sweep: " << dir.string()
@@ -185,7 +177,7 @@ int sweep_command(const SweepOptions& options) {
     write_file_atomically(dir / "base.toml", base.source_text);
     for (std::size_t i = 0; i < points.size(); ++i) {
       const fs::path file = dir / "scenes" / (points[i].id + ".toml");
-      if (read_text(file) != texts[i]) write_file_atomically(file, texts[i]);
+      if (read_text_file(file) != texts[i]) write_file_atomically(file, texts[i]);
     }
     write_file_atomically(dir / "sweep.json", plan);
   } catch (const std::exception& e) {

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <sstream>
 #include <unistd.h>
 
 namespace hlpm {
@@ -46,6 +47,14 @@ void write_file_atomically(const fs::path& path, const std::string& content) {
     std::remove(tmp.c_str());
     throw std::runtime_error(path.string() + ": cannot rename into place: " + ec.message());
   }
+}
+
+std::string read_text_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return {};
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 }  // namespace hlpm

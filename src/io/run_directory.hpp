@@ -19,4 +19,8 @@ std::filesystem::path prepare_run_directory(const std::filesystem::path& dir, bo
 // flushed, then renamed over the target.
 void write_file_atomically(const std::filesystem::path& path, const std::string& content);
 
+// The whole file as bytes; "" when it does not exist or cannot be read (callers that compare a
+// file with what it should hold treat both as "not written yet").
+std::string read_text_file(const std::filesystem::path& path);
+
 }  // namespace hlpm

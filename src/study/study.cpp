@@ -1,13 +1,9 @@
 #include "study/study.hpp"
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fcntl.h>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -17,6 +13,7 @@
 #include "core/materials.hpp"
 #include "core/units.hpp"
 #include "io/csv_writer.hpp"
+#include "io/gnuplot.hpp"
 #include "io/run_directory.hpp"
 #include "io/run_recorder.hpp"
 #include "run/run_service.hpp"
@@ -452,37 +449,6 @@ std::vector<std::size_t> pareto(const std::vector<std::size_t>& idx, const std::
   return front;
 }
 
-std::string quoted(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) {
-    if (c == '\'') q.append("''");
-    else q.push_back(c);
-  }
-  return q + "'";
-}
-
-// Runs gnuplot on script inside dir; its messages go to plots/gnuplot.log. "" when it succeeded.
-std::string run_gnuplot(const fs::path& dir, const std::string& script) {
-  const pid_t pid = ::fork();
-  if (pid < 0) return "cannot start gnuplot (fork failed)";
-  if (pid == 0) {
-    if (::chdir(dir.c_str()) != 0) ::_exit(126);
-    const int log = ::open("plots/gnuplot.log", O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (log >= 0) {
-      ::dup2(log, STDOUT_FILENO);
-      ::dup2(log, STDERR_FILENO);
-    }
-    ::execlp("gnuplot", "gnuplot", script.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  int status = 0;
-  if (::waitpid(pid, &status, 0) < 0) return "gnuplot: wait failed";
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 127) return "gnuplot not found (Debian: gnuplot-nox)";
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    return "gnuplot failed (see " + (dir / "plots/gnuplot.log").string() + ")";
-  return "";
-}
-
 }  // namespace
 
 std::string write_study(const fs::path& dir, const Scene& scene, const StudyOptions& options,
@@ -572,8 +538,8 @@ std::string write_study(const fs::path& dir, const Scene& scene, const StudyOpti
     const std::string png = "error_" + mt.key + ".png";
     pngs.push_back(png);
     std::string ylabel = mt.own ? mt.title + " (|value|, exact: 0)" : "error in " + mt.title + " (" + mt.unit + ")";
-    gp << "\nset output " << quoted(png) << "\nset ylabel " << quoted(ylabel) << "\nset title "
-       << quoted(scene.name + ": " + mt.title +
+    gp << "\nset output " << gnuplot_quoted(png) << "\nset ylabel " << gnuplot_quoted(ylabel) << "\nset title "
+       << gnuplot_quoted(scene.name + ": " + mt.title +
                  (zero ? " (" + std::to_string(zero) + " run(s) with error 0 not shown)" : std::string()))
        << "\n";
     bool any_dt = false, any_r0 = false;
@@ -589,21 +555,21 @@ std::string write_study(const fs::path& dir, const Scene& scene, const StudyOpti
     const std::string dt_title = "time step fractions at r0 = " + fmt(scene.lattice.spacing_cm) + " cm";
     const std::string r0_title = "lattice refined at step fraction " + fmt(scene.time.step_fraction);
     if (any_dt) {
-      parts.push_back(quoted("plots/" + mt.key + "_dt.dat") + " using 1:2 with points pt 7 ps 1.6 lc rgb '#1f77b4' title " +
-                      quoted(dt_title));
-      parts.push_back(quoted("plots/" + mt.key + "_dt.dat") +
+      parts.push_back(gnuplot_quoted("plots/" + mt.key + "_dt.dat") + " using 1:2 with points pt 7 ps 1.6 lc rgb '#1f77b4' title " +
+                      gnuplot_quoted(dt_title));
+      parts.push_back(gnuplot_quoted("plots/" + mt.key + "_dt.dat") +
                       " using 1:2:3 with labels offset char 0,1 tc rgb '#1f77b4' notitle");
     }
     if (any_r0) {
-      parts.push_back(quoted("plots/" + mt.key + "_r0.dat") + " using 1:2 with points pt 5 ps 1.6 lc rgb '#d62728' title " +
-                      quoted(r0_title));
-      parts.push_back(quoted("plots/" + mt.key + "_r0.dat") +
+      parts.push_back(gnuplot_quoted("plots/" + mt.key + "_r0.dat") + " using 1:2 with points pt 5 ps 1.6 lc rgb '#d62728' title " +
+                      gnuplot_quoted(r0_title));
+      parts.push_back(gnuplot_quoted("plots/" + mt.key + "_r0.dat") +
                       " using 1:2:3 with labels offset char 0,-1 tc rgb '#d62728' notitle");
     }
     const bool front_drawn = std::any_of(fronts[m].begin(), fronts[m].end(),
                                          [&](std::size_t i) { return an.errors[m][i].abs > 0; });
     if (front_drawn)
-      parts.push_back(quoted("plots/" + mt.key + "_pareto.dat") +
+      parts.push_back(gnuplot_quoted("plots/" + mt.key + "_pareto.dat") +
                     " using 1:2 with linespoints lw 2 dt 2 pt 6 ps 2.6 lc rgb 'black' title 'Pareto front'");
     for (std::size_t k = 0; k < parts.size(); ++k) gp << (k ? ", \\\n     " : "") << parts[k];
     gp << "\nunset logscale\nset offsets 0,0,0,0\n";

@@ -1,9 +1,5 @@
 #include "sweep/sweep.hpp"
 
-#include <fcntl.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -15,6 +11,7 @@
 #include <toml++/toml.h>
 
 #include "io/csv_writer.hpp"
+#include "io/gnuplot.hpp"
 #include "io/run_directory.hpp"
 
 namespace hlpm::sweep {
@@ -22,14 +19,6 @@ namespace hlpm::sweep {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return {};
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // A value as it appears in a run's name: short, and the same for the same double.
 std::string id_number(double v) {
@@ -189,36 +178,6 @@ void set_seed(toml::table& root, int seed) {
 
 std::string csv_cell(const std::optional<double>& v) { return v ? format_number(*v) : std::string(); }
 
-std::string quoted_gp(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) {
-    if (c == '\'') q.append("''");
-    else q.push_back(c);
-  }
-  return q + "'";
-}
-
-std::string run_gnuplot(const fs::path& dir) {
-  const pid_t pid = ::fork();
-  if (pid < 0) return "cannot start gnuplot (fork failed)";
-  if (pid == 0) {
-    if (::chdir(dir.c_str()) != 0) ::_exit(126);
-    const int log = ::open("plots/gnuplot.log", O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (log >= 0) {
-      ::dup2(log, STDOUT_FILENO);
-      ::dup2(log, STDERR_FILENO);
-    }
-    ::execlp("gnuplot", "gnuplot", "sweep.gp", static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  int status = 0;
-  if (::waitpid(pid, &status, 0) < 0) return "gnuplot: wait failed";
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 127) return "gnuplot not found (Debian: gnuplot-nox)";
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    return "gnuplot failed (see " + (dir / "plots/gnuplot.log").string() + ")";
-  return "";
-}
-
 struct Stats {
   std::size_t n = 0;
   double mean = 0, sd = 0, min = 0, max = 0;
@@ -353,7 +312,7 @@ const std::vector<std::string>& metric_names() {
 RunRecord read_run(const fs::path& run_dir) {
   RunRecord r;
   r.metrics.assign(metric_names().size(), std::nullopt);
-  const std::string text = read_text(run_dir / "summary.json");
+  const std::string text = read_text_file(run_dir / "summary.json");
   if (text.empty()) {
     r.status = "missing";
     return r;
@@ -387,7 +346,7 @@ bool needs_run(const fs::path& dir, const Point& point) {
   const fs::path run = dir / "runs" / point.id;
   const RunRecord r = read_run(run);
   if (r.status != "completed" && r.status != "failed") return true;
-  return read_text(run / "scene.toml") != read_text(dir / "scenes" / (point.id + ".toml"));
+  return read_text_file(run / "scene.toml") != read_text_file(dir / "scenes" / (point.id + ".toml"));
 }
 
 nlohmann::ordered_json plan_json(const std::string& scene_path, const std::vector<Axis>& axes, bool zip, int seeds,
@@ -535,12 +494,12 @@ std::string collect(const fs::path& dir, const Plan& plan) {
         if (!any) continue;
         const std::string png = "plots/" + base + ".png";
         pngs.push_back(png);
-        gp << "set output " << quoted_gp(png) << "\nset xlabel " << quoted_gp(axis.keys[k]) << "\nset ylabel "
-           << quoted_gp(names[m] + (per > 1 ? " (mean, bars: sd over " + std::to_string(per) + " seeds)" : ""))
+        gp << "set output " << gnuplot_quoted(png) << "\nset xlabel " << gnuplot_quoted(axis.keys[k]) << "\nset ylabel "
+           << gnuplot_quoted(names[m] + (per > 1 ? " (mean, bars: sd over " + std::to_string(per) + " seeds)" : ""))
            << "\nplot ";
         for (std::size_t s = 0; s < titles.size(); ++s)
-          gp << (s ? ", \\\n     " : "") << quoted_gp("plots/" + base + ".dat") << " index " << s
-             << " using 1:2:3 with yerrorlines title " << quoted_gp(titles[s]);
+          gp << (s ? ", \\\n     " : "") << gnuplot_quoted("plots/" + base + ".dat") << " index " << s
+             << " using 1:2:3 with yerrorlines title " << gnuplot_quoted(titles[s]);
         gp << "\n";
       }
     }
@@ -604,7 +563,7 @@ std::string collect(const fs::path& dir, const Plan& plan) {
   write_file_atomically(dir / "sweep.md", md.str());
 
   if (pngs.empty()) return "";
-  const std::string err = run_gnuplot(dir);
+  const std::string err = run_gnuplot(dir, "sweep.gp");
   if (!err.empty()) return err + "; sweep.csv and sweep.md are written, the plots are not";
   for (const std::string& png : pngs)
     if (!fs::exists(dir / png)) return "gnuplot did not write " + png;
