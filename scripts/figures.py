@@ -269,6 +269,10 @@ def beam_rows(out, made):
         ld = load_row(out, b, BEAM_TIME)
         mains = [c for c in cr if c["role"] == "main"]
         secondary = [c for c in cr if c["role"] == "secondary"]
+        # Secondary cracks that start within 1 cm of a beam end are support cracks; the others
+        # are microcracks around the main crack.
+        ends = (0.0, 12.7)  # the predefined beams' ends, docs/model.md 6.2
+        at_supports = [c for c in secondary if min(abs(float(c["start_x_cm"]) - e) for e in ends) < 1.0]
         damage = {k[len("broken_bonds_"):]: int(float(v)) for k, v in ld.items() if k.startswith("broken_bonds_")}
         interface = int(float(ld["interface_broken_bonds"]))
         entered = summary(out, b).get("crack_entered_layer")
@@ -277,9 +281,9 @@ def beam_rows(out, made):
                  + ", ".join(f"{k} {v}" for k, v in damage.items()) + f", interface {interface}; load "
                  f"{float(ld['load_N']):.1f} N, mid-span bottom deflection {float(ld['midspan_bottom_deflection_cm']):.3f} cm")
         if b == "beam_bare":
-            verdict = ("yes" if mains and not secondary else
+            verdict = ("yes" if mains and not at_supports else
                        "partly: a mid-span crack, and support cracks too" if mains else
-                       "no: no mid-span crack by then" + ("; the cracks are at the supports" if secondary else ""))
+                       "no: no mid-span crack by then" + ("; the cracks are at the supports" if at_supports else ""))
         elif b == "beam_retrofit_top":
             if mains and not entered:
                 m = mains[0]
@@ -288,7 +292,7 @@ def beam_rows(out, made):
                            f"{interface} interface bond(s) broken by then, so it runs in the beam's top row rather "
                            "than through the interface" if interface < 10 else
                            f"yes: the crack never enters the layer, and {interface} interface bonds are broken")
-                if secondary:
+                if at_supports:
                     verdict += "; support cracks as well"
             else:
                 verdict = "no: " + ", ".join(x for x in [
