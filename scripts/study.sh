@@ -7,7 +7,7 @@
 # (119,000 particles, 2.5e10 particle-steps) about 35 minutes on this machine. The windows:
 #   plate: 1.9 ms: initiation (about 1.6 ms) and the crack running across the strip, with
 #          crack.join = "neighbours" so that the tip follows the crack across its row steps
-#   beam:  the scene's 8 ms, past the peak load (about 7.3 ms)
+#   beam:  the scene's 10 ms, past its first break on the rollers (about 8.6 ms)
 set -euo pipefail
 hlpm=${1:-build/hlpm}
 mkdir -p out/study
