@@ -6,20 +6,13 @@
 #include <sstream>
 
 #include "render/png_io.hpp"
+#include "compare_support.hpp"
 #include "support.hpp"
 
 namespace fs = std::filesystem;
 using namespace hlpm::test;
 
 namespace {
-
-fs::path reference(const std::string& variant) { return fs::path(source_dir()) / "tests/reference" / variant; }
-
-int compare(const fs::path& run, const fs::path& ref, const fs::path& out, const std::string& extra = "") {
-  return run_shell(hlpm_binary() + " compare " + run.string() + " " + ref.string() + " --report " +
-                   (out / "report").string() + " " + extra + " >" + (out / "stdout").string() + " 2>" +
-                   (out / "stderr").string());
-}
 
 fs::path copy_reference(const TempDir& tmp, const std::string& variant) {
   const fs::path dst = tmp.path / "copy";

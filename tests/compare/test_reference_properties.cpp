@@ -11,14 +11,13 @@
 #include <sstream>
 #include <vector>
 
+#include "compare_support.hpp"
 #include "support.hpp"
 
 using namespace hlpm::test;
 namespace fs = std::filesystem;
 
 namespace {
-
-fs::path reference(const std::string& variant) { return fs::path(source_dir()) / "tests/reference" / variant; }
 
 // The named columns of a CSV with a header line; an empty cell reads as NaN.
 std::vector<std::vector<double>> read_columns(const fs::path& csv, const std::vector<std::string>& names) {

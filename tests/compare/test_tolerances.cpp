@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "render/png_io.hpp"
+#include "compare_support.hpp"
 #include "support.hpp"
 
 namespace fs = std::filesystem;
@@ -20,15 +21,6 @@ using namespace hlpm::test;
 using nlohmann::json;
 
 namespace {
-
-fs::path reference(const std::string& variant) { return fs::path(source_dir()) / "tests/reference" / variant; }
-
-// 0 within tolerance, 1 out of it, 2 bad input.
-int compare(const fs::path& run, const fs::path& ref, const fs::path& out, const std::string& extra = "") {
-  return run_shell(hlpm_binary() + " compare " + run.string() + " " + ref.string() + " --report " +
-                   (out / "report").string() + " " + extra + " >" + (out / "stdout").string() + " 2>" +
-                   (out / "stderr").string());
-}
 
 // A fresh copy of a reference to edit, one per probe.
 struct Probe {

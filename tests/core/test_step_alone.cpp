@@ -15,6 +15,22 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 
+// One scene assembled twice: `fused` may step its bonds alone, `split` keeps the separate passes.
+struct FusedAndSplit {
+  Assembly fused, split;
+  explicit FusedAndSplit(const Scene& scene) : fused(assemble(scene)), split(assemble(scene)) {
+    split.simulation->allow_step_alone(false);
+  }
+};
+
+// One step of each, sampled alike; both break the same number of bonds. Returns that number.
+std::size_t step_both(Simulation& a, Simulation& b, bool measure) {
+  a.step(measure);
+  b.step(measure);
+  REQUIRE(a.last_breaks().size() == b.last_breaks().size());
+  return a.last_breaks().size();
+}
+
 }  // namespace
 
 TEST_CASE("stepping alone gives the bits of the separate force, kick and drift passes", "[core][step]") {
@@ -22,8 +38,9 @@ TEST_CASE("stepping alone gives the bits of the separate force, kick and drift p
   // A small compression allowance, so that the guard shortens the step during the run: that
   // step is redone from the state the fused pass left untouched.
   scene.time.max_compression = 0.02;
-  Assembly fused = assemble(scene), split = assemble(scene);
-  split.simulation->allow_step_alone(false);
+  FusedAndSplit pair(scene);
+  Assembly& fused = pair.fused;
+  Assembly& split = pair.split;
   REQUIRE(fused.simulation->steps_alone());
   REQUIRE_FALSE(split.simulation->steps_alone());
   Simulation& a = *fused.simulation;
@@ -31,10 +48,7 @@ TEST_CASE("stepping alone gives the bits of the separate force, kick and drift p
   std::size_t breaks = 0;
   for (int k = 0; a.state().time < scene.time.end_ms * 1e-3; ++k) {
     const bool measure = k % 50 == 0;
-    a.step(measure);
-    b.step(measure);
-    REQUIRE(a.last_breaks().size() == b.last_breaks().size());
-    breaks += a.last_breaks().size();
+    breaks += step_both(a, b, measure);
     if (measure) {
       REQUIRE(a.energy().kinetic == b.energy().kinetic);
       REQUIRE(a.energy().potential == b.energy().potential);
@@ -63,8 +77,9 @@ TEST_CASE("the beam's bonds step alone while its contact is idle, and the same b
   scene.supports[0].kind = scene.supports[1].kind = SupportKind::Hold;
   scene.supports[0].x_cm = std::array<double, 2>{0.0, 0.2};
   scene.supports[1].x_cm = std::array<double, 2>{12.5, 12.7};
-  Assembly fused = assemble(scene), split = assemble(scene);
-  split.simulation->allow_step_alone(false);
+  FusedAndSplit pair(scene);
+  Assembly& fused = pair.fused;
+  Assembly& split = pair.split;
   REQUIRE(fused.simulation->steps_alone());
   REQUIRE(fused.simulation->effects().size() == 2u);  // the bonds and the contact
   Simulation& a = *fused.simulation;
@@ -72,10 +87,7 @@ TEST_CASE("the beam's bonds step alone while its contact is idle, and the same b
   std::size_t breaks = 0;
   for (int k = 0; a.state().time < scene.time.end_ms * 1e-3; ++k) {
     const bool measure = k % 50 == 0;
-    a.step(measure);
-    b.step(measure);
-    REQUIRE(a.last_breaks().size() == b.last_breaks().size());
-    breaks += a.last_breaks().size();
+    breaks += step_both(a, b, measure);
     if (measure) REQUIRE(a.energy().potential == b.energy().potential);
   }
   CHECK(same_bits(a.state().x, b.state().x));
@@ -100,8 +112,9 @@ TEST_CASE("a ramped load moves the same bits stepping alone, along its profile",
   load.ramp_ms = 0.5;
   scene.load = load;
   scene.time.max_compression = 0.02;
-  Assembly fused = assemble(scene), split = assemble(scene);
-  split.simulation->allow_step_alone(false);
+  FusedAndSplit pair(scene);
+  Assembly& fused = pair.fused;
+  Assembly& split = pair.split;
   REQUIRE(fused.simulation->steps_alone());
   Simulation& a = *fused.simulation;
   Simulation& b = *split.simulation;
@@ -111,9 +124,7 @@ TEST_CASE("a ramped load moves the same bits stepping alone, along its profile",
   double worst_balance = 0;
   for (int i = 0; a.state().time < 1.5e-3; ++i) {
     const bool measure = i % 50 == 0;
-    a.step(measure);
-    b.step(measure);
-    breaks += a.last_breaks().size();
+    breaks += step_both(a, b, measure);
     if (measure) {
       REQUIRE(a.energy().kinetic == b.energy().kinetic);
       REQUIRE(a.energy().external_work == b.energy().external_work);

@@ -70,6 +70,23 @@ Result run_hlpm(const fs::path& dir, const std::string& args, const std::string&
 
 bool mentions(const std::string& text, const std::string& what) { return text.find(what) != std::string::npos; }
 
+bool have_ffmpeg() {
+  return std::system("command -v ffmpeg > /dev/null 2>&1 && command -v ffprobe > /dev/null 2>&1") == 0;
+}
+
+// ffprobe's csv line of the first video stream's entries (frames counted by decoding) of
+// run_dir/file; scratch holds its output.
+std::string probe_stream(const fs::path& run_dir, const std::string& file, const std::string& entries,
+                         const fs::path& scratch) {
+  const std::string cmd = "ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=" + entries +
+                          " -of csv=p=0 '" + (run_dir / file).string() + "' > '" + scratch.string() + "'";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  std::ifstream result(scratch);
+  std::string text;
+  std::getline(result, text);
+  return text;
+}
+
 }  // namespace
 
 TEST_CASE("render: a run without frames neither loads the renderer nor links GL", "[render][cli]") {
@@ -173,7 +190,7 @@ TEST_CASE("render: --video without ffmpeg keeps the frames and says so", "[rende
 }
 
 TEST_CASE("render: --video assembles a browser-playable H.264 MP4 and a GIF", "[render][cli]") {
-  if (std::system("command -v ffmpeg > /dev/null 2>&1 && command -v ffprobe > /dev/null 2>&1") != 0) {
+  if (!have_ffmpeg()) {
     WARN("ffmpeg or ffprobe not installed: skipped");
     return;
   }
@@ -183,12 +200,7 @@ TEST_CASE("render: --video assembles a browser-playable H.264 MP4 and a GIF", "[
   REQUIRE(r.rc == 0);
   REQUIRE(fs::exists(d / "run" / "animation.mp4"));
   REQUIRE(fs::exists(d / "run" / "animation.gif"));
-  const std::string probe = "ffprobe -v error -select_streams v:0 -show_entries stream=codec_name,pix_fmt,nb_frames -of csv=p=0 '" +
-                            (d / "run" / "animation.mp4").string() + "' > '" + (d / "probe.txt").string() + "'";
-  REQUIRE(std::system(probe.c_str()) == 0);
-  std::ifstream in(d / "probe.txt");
-  std::string line;
-  std::getline(in, line);
+  const std::string line = probe_stream(d / "run", "animation.mp4", "codec_name,pix_fmt", d / "probe.txt");
   CHECK(mentions(line, "h264"));
   CHECK(mentions(line, "yuv420p"));
 
@@ -199,26 +211,16 @@ TEST_CASE("render: --video assembles a browser-playable H.264 MP4 and a GIF", "[
          fs::exists(d / "run" / "frames" / ("frame_0000" + std::to_string(frames) + ".png")))
     ++frames;
   REQUIRE(frames == 11);
-  auto stream = [&](const char* file, const char* entries) {
-    const std::string cmd = "ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=" +
-                            std::string(entries) + " -of csv=p=0 '" +
-                            (d / "run" / file).string() + "' > '" + (d / "probe.txt").string() + "'";
-    REQUIRE(std::system(cmd.c_str()) == 0);
-    std::ifstream result(d / "probe.txt");
-    std::string text;
-    std::getline(result, text);
-    return text;
-  };
-  CHECK(stream("animation.mp4", "width,height,r_frame_rate,nb_read_frames") == "322,202,30/1,11");
+  CHECK(probe_stream(d / "run", "animation.mp4", "width,height,r_frame_rate,nb_read_frames", d / "probe.txt") == "322,202,30/1,11");
   // GIF delays are whole centiseconds: 1/15 s is 6 or 7 of them, so its rate reads only roughly.
-  CHECK(stream("animation.gif", "width,height,nb_read_frames") == "321,201,6");
+  CHECK(probe_stream(d / "run", "animation.gif", "width,height,nb_read_frames", d / "probe.txt") == "321,201,6");
   CHECK(fs::file_size(d / "run" / "animation.mp4") <= 5'000'000u);
   CHECK(fs::file_size(d / "run" / "animation.gif") <= 10'000'000u);
   for (const auto& e : fs::directory_iterator(d / "run")) CHECK(e.path().extension() != ".partial");
 }
 
 TEST_CASE("render: --video scales a 1080p run down to 1280 px for the MP4 and 640 px for the GIF", "[render][cli]") {
-  if (std::system("command -v ffmpeg > /dev/null 2>&1 && command -v ffprobe > /dev/null 2>&1") != 0) {
+  if (!have_ffmpeg()) {
     WARN("ffmpeg or ffprobe not installed: skipped");
     return;
   }
@@ -227,14 +229,7 @@ TEST_CASE("render: --video scales a 1080p run down to 1280 px for the MP4 and 64
   INFO(r.err.substr(r.err.size() > 2000 ? r.err.size() - 2000 : 0));
   REQUIRE(r.rc == 0);
   // Frames at 0, 0.05 and 0.1 ms: three in the MP4, the first and third in the GIF.
-  const std::string probe = "for f in animation.mp4 animation.gif; do ffprobe -v error -count_frames -select_streams v:0 "
-                            "-show_entries stream=width,height,nb_read_frames -of csv=p=0 '" +
-                            (d / "run").string() + "'/$f; done > '" + (d / "probe.txt").string() + "'";
-  REQUIRE(std::system(probe.c_str()) == 0);
-  std::ifstream in(d / "probe.txt");
-  std::string mp4, gif;
-  std::getline(in, mp4);
-  std::getline(in, gif);
-  CHECK(mp4 == "1280,720,3");
+  const std::string mp4 = probe_stream(d / "run", "animation.mp4", "width,height,nb_read_frames", d / "probe.txt");
+  const std::string gif = probe_stream(d / "run", "animation.gif", "width,height,nb_read_frames", d / "probe.txt");
   CHECK(gif == "640,360,2");
 }

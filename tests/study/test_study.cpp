@@ -5,6 +5,7 @@
 #include <map>
 #include <sstream>
 
+#include "../csv_rows.hpp"
 #include "../support.hpp"
 #include "scene/scene_loader.hpp"
 #include "study/study.hpp"
@@ -17,32 +18,6 @@ namespace {
 const std::string kScene = source_dir() + "/tests/data/tiny_plate.toml";
 
 int hlpm_cmd(const std::string& args) { return run_shell(hlpm_binary() + " " + args + " >/dev/null 2>&1"); }
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream s(line);
-  std::string cell;
-  while (std::getline(s, cell, ',')) out.push_back(cell);
-  if (!line.empty() && line.back() == ',') out.push_back("");
-  return out;
-}
-
-// study.csv as rows of column -> text.
-std::vector<std::map<std::string, std::string>> read_csv(const fs::path& p) {
-  std::istringstream in(read_file(p));
-  std::string line;
-  std::getline(in, line);
-  const auto header = split(line);
-  std::vector<std::map<std::string, std::string>> rows;
-  while (std::getline(in, line)) {
-    const auto cells = split(line);
-    REQUIRE(cells.size() == header.size());
-    std::map<std::string, std::string> row;
-    for (std::size_t i = 0; i < header.size(); ++i) row[header[i]] = cells[i];
-    rows.push_back(row);
-  }
-  return rows;
-}
 
 }  // namespace
 
@@ -61,7 +36,7 @@ TEST_CASE("study writes every file, and its dt errors fall as the step falls", "
   // A PNG, not an empty file.
   CHECK(read_file(dir / "error_initiation_time.png").rfind("\x89PNG", 0) == 0);
 
-  const auto rows = read_csv(dir / "study.csv");
+  const auto rows = read_csv_rows(dir / "study.csv");
   REQUIRE(rows.size() == 6);
   CHECK(rows.back().rbegin()->first != "");  // wall_s is a column of its own
   std::vector<std::map<std::string, std::string>> dt;
@@ -124,7 +99,7 @@ TEST_CASE("study: a missing event shows as missing, not as an error of 0", "[stu
   results[1].initiation_ms = 0.5;
   results[1].wall_s = 2;
   hlpm::study::write_study(tmp.path, scene, o, cases, results, {});
-  const auto rows = read_csv(tmp.path / "study.csv");
+  const auto rows = read_csv_rows(tmp.path / "study.csv");
   REQUIRE(rows.size() == 4);
   CHECK(rows[0].at("initiation_time_ms") == "none");
   CHECK(rows[0].at("initiation_error_ms") == "missing");

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../csv_rows.hpp"
 #include "../support.hpp"
 #include "scene/scene_loader.hpp"
 #include "sweep/sweep.hpp"
@@ -23,31 +24,6 @@ const std::string kScene = source_dir() + "/tests/data/tiny_plate.toml";
 // Exit status; stderr into err.
 int hlpm_cmd(const std::string& args, const fs::path& err) {
   return run_shell(hlpm_binary() + " " + args + " >/dev/null 2>" + err.string());
-}
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream s(line);
-  std::string cell;
-  while (std::getline(s, cell, ',')) out.push_back(cell);
-  if (!line.empty() && line.back() == ',') out.push_back("");
-  return out;
-}
-
-std::vector<std::map<std::string, std::string>> read_csv(const fs::path& p) {
-  std::istringstream in(read_file(p));
-  std::string line;
-  std::getline(in, line);
-  const auto header = split(line);
-  std::vector<std::map<std::string, std::string>> rows;
-  while (std::getline(in, line)) {
-    const auto cells = split(line);
-    REQUIRE(cells.size() == header.size());
-    std::map<std::string, std::string> row;
-    for (std::size_t i = 0; i < header.size(); ++i) row[header[i]] = cells[i];
-    rows.push_back(row);
-  }
-  return rows;
 }
 
 }  // namespace
@@ -123,7 +99,7 @@ TEST_CASE("sweep: runs, table, continuation and --collect", "[sweep]") {
                            " --set material.brittle.p=6,7 --with material.brittle.q=12,14 --set "
                            "'grip.top.velocity_cm_s[1]=40,80' --set time.end_ms=1.2 --jobs 2 --out " + out.string();
   REQUIRE(hlpm_cmd(args, err) == 0);
-  const auto rows = read_csv(out / "sweep.csv");
+  const auto rows = read_csv_rows(out / "sweep.csv");
   REQUIRE(rows.size() == 4);
   std::map<std::string, int> combos;
   for (const auto& r : rows) {
@@ -220,7 +196,7 @@ TEST_CASE("sweep: --seeds runs each point with every material's disorder seed 1.
                        " --set material.brittle.disorder.modulus=5,10 --seeds 2 --jobs 2 --out " +
                        out.string(),
                    err) == 0);
-  const auto rows = read_csv(out / "sweep.csv");
+  const auto rows = read_csv_rows(out / "sweep.csv");
   REQUIRE(rows.size() == 4);
   std::map<std::string, std::string> by_seed;
   for (const auto& r : rows) {
