@@ -30,15 +30,16 @@ Simulation::Simulation(Body body, std::vector<std::unique_ptr<Effect>> effects, 
     if (!motions_[m].constant_velocity()) ramped_.push_back(m);
 }
 
-void Simulation::set_ramp_velocities() {
+void Simulation::set_ramp_velocities(bool record_previous) {
   State& s = state_;
-  ramp_previous_.clear();
+  if (record_previous) ramp_previous_.clear();
   for (std::size_t m : ramped_) {
     const PrescribedMotion& pm = motions_[m];
-    for (std::uint32_t k : pm.particles()) {
-      if (pm.holds_x()) ramp_previous_.push_back(s.vx[k]);
-      if (pm.holds_y()) ramp_previous_.push_back(s.vy[k]);
-    }
+    if (record_previous)
+      for (std::uint32_t k : pm.particles()) {
+        if (pm.holds_x()) ramp_previous_.push_back(s.vx[k]);
+        if (pm.holds_y()) ramp_previous_.push_back(s.vy[k]);
+      }
     pm.set_step_velocity(s, s.time, dt_);
   }
 }
@@ -124,7 +125,7 @@ void Simulation::step(bool measure) {
   breaks_.clear();
   // A ramped motion's particles take their half-step velocity now, before the forces: the pass
   // that steps alone drifts them with it too.
-  if (!ramped_.empty()) set_ramp_velocities();
+  if (!ramped_.empty()) set_ramp_velocities(true);
   ForceContext ctx{s, breaks_, dt_};
   double dissipated = 0;
   // One effect that steps alone (a plate's bonds), serially: forces, kick and drift in one pass
@@ -163,11 +164,8 @@ void Simulation::step(bool measure) {
   apply_breaks();
 
   const bool step_changed = guard_compression();
-  if (step_changed && !ramped_.empty()) {
-    const std::vector<double> before = ramp_previous_;
-    set_ramp_velocities();
-    ramp_previous_ = before;
-  }
+  // The shortened step's half-step velocity; the velocities before this step stay recorded.
+  if (step_changed && !ramped_.empty()) set_ramp_velocities(false);
   const bool advanced = alone && !measure && !step_changed && (effects_.size() == 1 || breaks_.empty());
 
   // Work of the prescribed motions by the trapezoid rule over the steps.

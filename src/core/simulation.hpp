@@ -100,8 +100,9 @@ class Simulation {
   // Every effect after the first adds nothing unless a bond breaks in the evaluation.
   bool others_idle() const;
   // The motions whose velocity changes (RampedVelocity): their constrained components get the
-  // half-step velocity of the coming drift. Keeps the velocities they had in ramp_previous_.
-  void set_ramp_velocities();
+  // half-step velocity of the coming drift; with record_previous, the velocities they had go
+  // into ramp_previous_ first.
+  void set_ramp_velocities(bool record_previous);
   double kinetic_energy() const;
   double potential_energy() const;
 
