@@ -384,8 +384,7 @@ void AxialBonds::append_intact_bonds(std::vector<std::uint32_t>& ends) const {
 std::string AxialBonds::describe_particle(const State& s, std::size_t k) const {
   static const char* const kNames[kDirections] = {"E", "NE", "NW"};
   const int nx = lattice_.nx;
-  const int i = static_cast<int>(k % static_cast<std::size_t>(nx));
-  const int j = static_cast<int>(k / static_cast<std::size_t>(nx));
+  const auto [i, j] = lattice_.column_row(k);
   std::ostringstream out;
   // The bonds k owns and those its neighbours own towards it.
   for (int dj = -1; dj <= 1; ++dj)

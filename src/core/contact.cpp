@@ -32,8 +32,7 @@ double Contact::pair_stiffness(std::size_t a, std::size_t b) const { return std:
 int Contact::lattice_neighbours(std::size_t k, std::array<std::uint32_t, 6>& other,
                                 std::array<std::uint32_t, 6>& slot) const {
   const int nx = lattice_.nx;
-  const int i = static_cast<int>(k % static_cast<std::size_t>(nx));
-  const int j = static_cast<int>(k / static_cast<std::size_t>(nx));
+  const auto [i, j] = lattice_.column_row(k);
   int count = 0;
   const auto add = [&](int pi, int pj, BondDirection d, bool k_owns) {
     if (pi < 0 || pi >= nx || pj < 0 || pj >= lattice_.ny) return;

@@ -1,4 +1,5 @@
 #pragma once
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -75,6 +76,9 @@ class Effect {
   virtual bool can_step_alone() const { return false; }
   // The forces of every particle, alone; with advance, also the kick and drift into its arrays.
   virtual void step_alone(ForceContext& /*ctx*/, Advance* /*advance*/) {}
+  // The force this effect's fixed external tools (one-sided supports) exerted on the body at
+  // the last evaluation, added to reaction, dyn; effects without such tools add nothing.
+  virtual void add_support_reaction(std::array<double, 2>& /*reaction*/) const {}
   // Appends the two particle indices of each intact bond this effect holds (for drawing them).
   virtual void append_intact_bonds(std::vector<std::uint32_t>& /*ends*/) const {}
   // This effect's bonds at particle k, for a failure report ("" when it has none there).

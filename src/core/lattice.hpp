@@ -36,6 +36,14 @@ struct TriangularLattice {
   std::size_t index(int i, int j) const {
     return static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(i);
   }
+  // Column i and row j of particle index k (index's inverse), and its reference position.
+  std::array<int, 2> column_row(std::size_t k) const {
+    return {static_cast<int>(k % static_cast<std::size_t>(nx)), static_cast<int>(k / static_cast<std::size_t>(nx))};
+  }
+  std::array<double, 2> position(std::size_t k) const {
+    const auto [i, j] = column_row(k);
+    return {x(i, j), y(j)};
+  }
 
   // Index offset from a particle in row j to its partner in direction d.
   std::ptrdiff_t partner_offset(BondDirection d, int j) const;

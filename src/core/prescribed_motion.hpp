@@ -84,7 +84,6 @@ struct LoadSetup {
   std::array<double, 2> direction{0, -1};  // unit vector of the prescribed motion
   std::uint32_t bottom_particle = 0;       // bottom-surface particle nearest the load's mean x
   std::vector<std::size_t> support_motions;  // the supports that hold particles (kind "hold")
-  bool rigid_supports = false;               // the scene's rigid tools (Effect "rigid_tools") are supports
   // The bottom-surface particle over each support's centre, for the deflection relative to them.
   std::vector<std::uint32_t> support_particles;
   double filter_window = 0;  // s, of the trailing mean in load_filtered_N (0: none, the raw load)

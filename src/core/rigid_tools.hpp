@@ -39,6 +39,12 @@ class RigidTools final : public Effect {
   const std::vector<RigidTool>& tools() const { return tools_; }
   // The force tool i exerted on the body at the last evaluation, dyn.
   std::array<double, 2> reaction(std::size_t i) const { return reactions_[i]; }
+  void add_support_reaction(std::array<double, 2>& reaction) const override {
+    for (const auto& r : reactions_) {
+      reaction[0] += r[0];
+      reaction[1] += r[1];
+    }
+  }
   // Particles of tool i in contact at the last evaluation.
   std::size_t contacts(std::size_t i) const { return contacts_[i]; }
 

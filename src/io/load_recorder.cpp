@@ -1,6 +1,5 @@
 #include "io/load_recorder.hpp"
 
-#include "core/rigid_tools.hpp"
 #include "core/units.hpp"
 
 namespace hlpm {
@@ -31,9 +30,6 @@ LoadRecorder::LoadRecorder(const std::filesystem::path& dir, const Simulation& s
   bottom_y0_ = s.y[load_.bottom_particle];
   broken_.assign(names_.size(), 0);
   particle_node_.assign(s.size(), -1);
-  if (load_.rigid_supports)
-    for (const auto& e : sim.effects())
-      if (const auto* t = dynamic_cast<const RigidTools*>(e.get())) tools_ = t;
   for (std::uint32_t p : load_.support_particles) {
     support_x0_.push_back(s.x[p]);
     support_y0_.push_back(s.y[p]);
@@ -96,11 +92,9 @@ double LoadRecorder::support_reaction(const Simulation& sim) const {
     const auto r = sim.reaction(m);
     push -= r[0] * dir[0] + r[1] * dir[1];
   }
-  if (tools_)
-    for (std::size_t i = 0; i < tools_->tools().size(); ++i) {
-      const auto r = tools_->reaction(i);
-      push -= r[0] * dir[0] + r[1] * dir[1];
-    }
+  std::array<double, 2> tools{0.0, 0.0};
+  for (const auto& e : sim.effects()) e->add_support_reaction(tools);
+  push -= tools[0] * dir[0] + tools[1] * dir[1];
   return push;
 }
 
@@ -110,12 +104,7 @@ void LoadRecorder::on_breaks(const std::vector<BreakEvent>& breaks, const Simula
   for (const BreakEvent& e : breaks) {
     const auto [k, kp] = lat.bond_ends(e.slot);
     if (!first_break_) {
-      const int nx = lat.nx;
-      const auto at = [&](std::size_t p) -> std::array<double, 2> {
-        const int i = static_cast<int>(p % static_cast<std::size_t>(nx)), j = static_cast<int>(p / static_cast<std::size_t>(nx));
-        return {lat.x(i, j), lat.y(j)};
-      };
-      const auto a = at(k), b = at(kp);
+      const auto a = lat.position(k), b = lat.position(kp);
       first_break_ = std::array<double, 3>{e.time, 0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])};
     }
     const int ma = body.material[k], mb = body.material[kp];

@@ -65,7 +65,6 @@ class LoadRecorder final : public RunObserver {
   double sampled_area_ = 0;  // erg: trapezoids over the samples, a check on work_
   double last_load_ = 0, last_displacement_ = 0;
   bool has_sample_ = false;
-  const class RigidTools* tools_ = nullptr;
   std::vector<double> support_x0_, support_y0_;
   std::deque<std::array<double, 2>> window_;  // (time s, load dyn) of the samples in the filter window
   double peak_filtered_ = 0, peak_filtered_time_ = 0;

@@ -210,8 +210,7 @@ Assembly assemble(const Scene& scene) {
                              const char* table) {
     std::vector<std::uint32_t> particles;
     for (std::uint32_t k : edge_particles(body, edge)) {
-      const double x = lat.x(static_cast<int>(k % static_cast<std::size_t>(lat.nx)),
-                             static_cast<int>(k / static_cast<std::size_t>(lat.nx)));
+      const double x = lat.position(k)[0];
       const double tol = 1e-6 * lat.spacing;
       if (!x_cm || (x >= (*x_cm)[0] - tol && x <= (*x_cm)[1] + tol)) particles.push_back(k);
     }
@@ -237,7 +236,7 @@ Assembly assemble(const Scene& scene) {
     }
     // A rigid tool under (over) the edge's row, touching its particles' discs (radius r0/2) at rest.
     const std::vector<std::uint32_t> row = edge_particles(body, sp.edge);
-    const double row_y = lat.y(static_cast<int>(row.front() / static_cast<std::size_t>(lat.nx)));
+    const double row_y = lat.position(row.front())[1];
     RigidTool t;
     t.name = name;
     t.radius = sp.kind == SupportKind::Roller ? sp.radius_cm : (sp.radius_cm > 0 ? sp.radius_cm : lat.spacing);
@@ -248,7 +247,7 @@ Assembly assemble(const Scene& scene) {
     t.candidates = tool_candidates(body, t.x_left, t.x_right, t.y, t.radius, 3.0 * lat.spacing);
     bool touches = false;
     for (std::uint32_t k : row) {
-      const double x = lat.x(static_cast<int>(k % static_cast<std::size_t>(lat.nx)), static_cast<int>(k / static_cast<std::size_t>(lat.nx)));
+      const double x = lat.position(k)[0];
       touches = touches || std::abs(x - std::clamp(x, t.x_left, t.x_right)) <= 0.5 * lat.spacing + 1e-9;
     }
     if (!touches) {
@@ -277,15 +276,13 @@ Assembly assemble(const Scene& scene) {
     out.load = LoadSetup{};
     out.load->motion = motions.size();
     out.load->support_motions = support_motions;
-    out.load->rigid_supports = !scene.supports.empty() && support_motions.size() < scene.supports.size();
     out.load->filter_window = scene.output.load_filter_ms * units::s_per_ms;
     const std::vector<std::uint32_t> bottom_row = edge_particles(body, Edge::Bottom);
     auto bottom_nearest = [&](double x) {
       std::uint32_t best_k = bottom_row.front();
       double best_dx = std::numeric_limits<double>::max();
       for (std::uint32_t k : bottom_row) {
-        const double dx = std::abs(lat.x(static_cast<int>(k % static_cast<std::size_t>(lat.nx)),
-                                         static_cast<int>(k / static_cast<std::size_t>(lat.nx))) - x);
+        const double dx = std::abs(lat.position(k)[0] - x);
         if (dx < best_dx) best_dx = dx, best_k = k;
       }
       return best_k;
@@ -293,7 +290,7 @@ Assembly assemble(const Scene& scene) {
     for (std::size_t m : support_motions) {
       double cx = 0;
       for (std::uint32_t k : motions[m].particles())
-        cx += lat.x(static_cast<int>(k % static_cast<std::size_t>(lat.nx)), static_cast<int>(k / static_cast<std::size_t>(lat.nx)));
+        cx += lat.position(k)[0];
       out.load->support_particles.push_back(bottom_nearest(cx / static_cast<double>(motions[m].particles().size())));
     }
     for (const SupportSpec& sp : scene.supports) {
@@ -304,14 +301,11 @@ Assembly assemble(const Scene& scene) {
     out.load->direction = {ld.velocity_cm_s[0] / speed, ld.velocity_cm_s[1] / speed};
     // The deflection is read at the bottom-surface particle nearest the load's mean x.
     double centre = 0;
-    for (std::uint32_t k : particles) centre += lat.x(static_cast<int>(k % static_cast<std::size_t>(lat.nx)),
-                                                       static_cast<int>(k / static_cast<std::size_t>(lat.nx)));
+    for (std::uint32_t k : particles) centre += lat.position(k)[0];
     centre /= static_cast<double>(particles.size());
     double best = std::numeric_limits<double>::max();
     for (std::uint32_t k : edge_particles(body, Edge::Bottom)) {
-      const double dx = std::abs(lat.x(static_cast<int>(k % static_cast<std::size_t>(lat.nx)),
-                                       static_cast<int>(k / static_cast<std::size_t>(lat.nx))) -
-                                 centre);
+      const double dx = std::abs(lat.position(k)[0] - centre);
       if (dx < best) {
         best = dx;
         out.load->bottom_particle = k;
