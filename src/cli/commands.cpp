@@ -70,6 +70,13 @@ std::array<int, 2> parse_frame_size(const std::string& text) {
     throw CLI::ValidationError("--frame-size", text + ": WxH in pixels, W in [200, 8192], H in [150, 8192]");
   return {w, h};
 }
+
+// --precision double|single.
+Precision parse_precision(const std::string& text) {
+  for (const auto& n : kPrecisionNames)
+    if (text == n.name) return n.value;
+  throw CLI::ValidationError("--precision", text + ": one of double, single");
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -115,6 +122,12 @@ int main(int argc, char** argv) {
                       "(default: the scene's output.checkpoint_every_ms, 1.0)")
       ->type_name("MS")
       ->check(CLI::Range(0.0, 1e6));
+  run_cmd
+      ->add_option_function<std::string>(
+          "--precision", [&run](const std::string& text) { run.precision = parse_precision(text); },
+          "Arithmetic of the bond forces, double or single (default: the scene's time.precision, double; "
+          "docs/model.md 2.4)")
+      ->type_name("P");
   run_cmd->add_option("--resume", run.resume,
                       "Continue the run in DIR from DIR/checkpoint.h5 (refused if the scene changed)")
       ->type_name("DIR");

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "core/precision.hpp"
+
 namespace hlpm::cli {
 
 // Exit codes of every command.
@@ -29,6 +31,7 @@ struct RunOptions {
   std::optional<double> snapshots_every_ms;   // 0: none
   std::optional<double> checkpoint_every_ms;  // 0: only on a signal
   std::string resume;  // --resume DIR: continue the run in DIR from its checkpoint
+  std::optional<Precision> precision;  // --precision: instead of the scene's time.precision
 };
 
 struct RenderOptions {

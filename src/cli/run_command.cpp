@@ -49,6 +49,7 @@ std::string options_json(const RunOptions& o) {
   j["closeup_frames"] = o.closeup_frames;
   j["snapshots_every_ms"] = o.snapshots_every_ms ? nlohmann::ordered_json(*o.snapshots_every_ms) : nullptr;
   j["checkpoint_every_ms"] = o.checkpoint_every_ms ? nlohmann::ordered_json(*o.checkpoint_every_ms) : nullptr;
+  j["precision"] = o.precision ? nlohmann::ordered_json(precision_name(*o.precision)) : nullptr;
   return j.dump();
 }
 
@@ -64,6 +65,10 @@ void apply_options_json(const std::string& text, RunOptions& o) {
   o.closeup_frames = j.value("closeup_frames", false);
   o.snapshots_every_ms = number("snapshots_every_ms");
   o.checkpoint_every_ms = number("checkpoint_every_ms");
+  o.precision.reset();
+  if (j.contains("precision") && !j["precision"].is_null())
+    for (const auto& n : kPrecisionNames)
+      if (j["precision"].get<std::string>() == n.name) o.precision = n.value;
 }
 
 }  // namespace
@@ -98,6 +103,7 @@ int run_command(const RunOptions& given) {
   Assembly assembly;
   if (const int rc = load_scenes(options.scene, [&] {
         scene = load_scene(resolve_scene(options.scene));
+        if (options.precision) scene.time.precision = *options.precision;
         assembly = assemble(scene);
       }))
     return rc;

@@ -40,19 +40,61 @@ void bond_row(const Law& law, const Limit& limit, const double* __restrict x, co
   compressed += too_short;
 }
 
+// The same loop in single precision (docs/model.md 2.4). The bond's displacement from its rest
+// vector (ex, ey) is taken in double and rounded: it is small, so float keeps its digits, and
+// the extension follows from it without cancellation: r^2 - r0^2 = mismatch + 2 e.u + u.u and
+// e/r = (r^2 - r0^2) / (r (r + r0)). Positions stay double, and so does the sum of a
+// particle's forces (gather_row).
+template <class Law, class Limit>
+void bond_row_single(const Law& law, const Limit& limit, const double* __restrict x, const double* __restrict y,
+                     std::ptrdiff_t off, double ex, double ey, float r0, float mismatch, std::uint8_t* __restrict alive,
+                     float* __restrict fbx, float* __restrict fby, int n, float guard2, float floor2, int& broke,
+                     int& compressed) {
+  int newly_broken = 0;
+  int too_short = 0;
+  const float exf = static_cast<float>(ex), eyf = static_cast<float>(ey), r02 = r0 * r0;
+  for (int i = 0; i < n; ++i) {
+    const auto ux = static_cast<float>(x[i + off] - x[i] - ex);
+    const auto uy = static_cast<float>(y[i + off] - y[i] - ey);
+    const float dx = exf + ux;
+    const float dy = eyf + uy;
+    const float c = mismatch + 2.0f * (exf * ux + eyf * uy) + (ux * ux + uy * uy);
+    const float r2 = r02 + c;
+    // The floor keeps e/r finite for two unbonded points that coincide; an intact bond never
+    // comes near it.
+    const float r2f = std::max(r2, floor2);
+    const float inv = 1.0f / std::sqrt(r2f);
+    const float e_over_r = c / (r2f + r0 * r2f * inv);
+    const int was = alive[i];
+    const int keep = was & static_cast<int>(limit(law, r2, i));
+    // 1/r goes in as 0 for a slot without a bond: the repulsive powers of a close unbonded
+    // pair would overflow float, and inf times keep = 0 is not 0.
+    const auto kept = static_cast<float>(keep);
+    const float f_over_r = law.force_over_r(inv * kept, e_over_r) * kept;
+    fbx[i] = f_over_r * dx;
+    fby[i] = f_over_r * dy;
+    alive[i] = static_cast<std::uint8_t>(keep);
+    newly_broken += was - keep;
+    too_short += keep & static_cast<int>(r2 < guard2);
+  }
+  broke += newly_broken;
+  compressed += too_short;
+}
+
 // Every bond breaks at the law's length: the loop of a material without scatter.
 struct LawLimit {
-  template <class Kernel>
-  bool operator()(const Kernel& k, double r2, int) const {
+  template <class Kernel, class T>
+  bool operator()(const Kernel& k, T r2, int) const {
     return k.intact(r2);
   }
 };
 
-// Each bond at its own length (docs/model.md 3.6).
+// Each bond at its own length (docs/model.md 3.6), in the loop's precision.
+template <class T>
 struct BondLimit {
-  const double* __restrict break2;
+  const T* __restrict break2;
   template <class Kernel>
-  bool operator()(const Kernel& k, double r2, int i) const {
+  bool operator()(const Kernel& k, T r2, int i) const {
     return k.intact_within(r2, break2[i]);
   }
 };
@@ -61,8 +103,13 @@ struct BondLimit {
 
 AxialBonds::AxialBonds(std::string name, const TriangularLattice& lattice, const BondLaw& law,
                        const std::array<std::vector<std::uint8_t>, kDirections>& members, double min_mass,
-                       double max_compression, const BondScatter* scatter)
-    : name_(std::move(name)), lattice_(lattice), law_(law), min_mass_(min_mass), max_compression_(max_compression) {
+                       double max_compression, const BondScatter* scatter, Precision precision)
+    : name_(std::move(name)),
+      lattice_(lattice),
+      law_(law),
+      precision_(precision),
+      min_mass_(min_mass),
+      max_compression_(max_compression) {
   // Own only the rows that hold this group's bonds, so a thin layer costs only its rows.
   int first = lattice.ny, last = -1;
   for (int d = 0; d < kDirections; ++d)
@@ -86,9 +133,16 @@ AxialBonds::AxialBonds(std::string name, const TriangularLattice& lattice, const
   }
   row_breaks_.assign(static_cast<std::size_t>(row_end_ - row_begin_), 0);
   row_compressed_.assign(row_breaks_.size(), 0);
+  const double r0 = law_.rest_length();
+  for (int d = 0; d < kDirections; ++d) {
+    const auto p = lattice.partner(static_cast<BondDirection>(d), 0, 0);
+    rest_vector_[d] = {lattice.x(p[0], p[1]) - lattice.x(0, 0), lattice.y(p[1]) - lattice.y(0)};
+    const double e2 = rest_vector_[d][0] * rest_vector_[d][0] + rest_vector_[d][1] * rest_vector_[d][1];
+    rest_mismatch_[d] = static_cast<float>(e2 - r0 * r0);
+  }
   if (!scatter) return;
   // Each bond's break length from its own failure strain; a slot without a bond keeps the law's.
-  const double r0 = law_.rest_length(), strain = law_.failure_strain(), rb = law_.break_length();
+  const double strain = law_.failure_strain(), rb = law_.break_length();
   for (int d = 0; d < kDirections; ++d) {
     break2_[d].assign(alive_[d].size(), rb * rb);
     for (std::size_t l = 0; l < alive_[d].size(); ++l) {
@@ -96,6 +150,7 @@ AxialBonds::AxialBonds(std::string name, const TriangularLattice& lattice, const
       const double r = r0 * (1.0 + strain * scatter_factor(*scatter, d, base_ + l));
       break2_[d][l] = r * r;
     }
+    if (precision_ == Precision::Single) break2_single_[d].assign(break2_[d].begin(), break2_[d].end());
   }
 }
 
@@ -119,9 +174,7 @@ template <bool Scattered, class Kernel, class Rows>
 void AxialBonds::sweep_row(const Kernel& kernel, const State& s, int j, Rows&& rows) {
   const double guard = law_.rest_length() * (1.0 - max_compression_);
   const double guard2 = guard * guard;
-  // floor2 is far below r2's last bit for any real bond; it only keeps 1/r finite for two
-  // unbonded points that coincide, so that the product with keep = 0 stays 0.
-  const double floor2 = 1e-20 * law_.rest_length() * law_.rest_length();
+  const double r0 = law_.rest_length();
   int broke = 0;
   int compressed = 0;
   for (int d = 0; d < kDirections; ++d) {
@@ -131,19 +184,49 @@ void AxialBonds::sweep_row(const Kernel& kernel, const State& s, int j, Rows&& r
     const std::size_t k = lattice_.index(first, j);
     const std::ptrdiff_t off = lattice_.partner_offset(dir, j);
     const auto [bx, by] = rows(d, j);
-    if constexpr (Scattered)
-      bond_row(kernel, BondLimit{break2_[d].data() + local(k)}, s.x.data() + k, s.y.data() + k, off,
-               alive_[d].data() + local(k), bx + first, by + first, last - first, guard2, floor2, broke, compressed);
-    else
-      bond_row(kernel, LawLimit{}, s.x.data() + k, s.y.data() + k, off, alive_[d].data() + local(k), bx + first,
-               by + first, last - first, guard2, floor2, broke, compressed);
+    std::uint8_t* alive = alive_[d].data() + local(k);
+    if constexpr (std::is_same_v<std::remove_pointer_t<decltype(bx)>, float>) {
+      const auto g2 = static_cast<float>(guard2), floor2 = static_cast<float>(1e-4 * r0 * r0);
+      const auto [ex, ey] = rest_vector_[d];
+      if constexpr (Scattered)
+        bond_row_single(kernel, BondLimit<float>{break2_single_[d].data() + local(k)}, s.x.data() + k, s.y.data() + k,
+                        off, ex, ey, static_cast<float>(r0), rest_mismatch_[d], alive, bx + first, by + first,
+                        last - first, g2, floor2, broke, compressed);
+      else
+        bond_row_single(kernel, LawLimit{}, s.x.data() + k, s.y.data() + k, off, ex, ey, static_cast<float>(r0),
+                        rest_mismatch_[d], alive, bx + first, by + first, last - first, g2, floor2, broke, compressed);
+    } else {
+      // floor2 is far below r2's last bit for any real bond; it only keeps 1/r finite for two
+      // unbonded points that coincide, so that the product with keep = 0 stays 0.
+      const double floor2 = 1e-20 * r0 * r0;
+      if constexpr (Scattered)
+        bond_row(kernel, BondLimit<double>{break2_[d].data() + local(k)}, s.x.data() + k, s.y.data() + k, off, alive,
+                 bx + first, by + first, last - first, guard2, floor2, broke, compressed);
+      else
+        bond_row(kernel, LawLimit{}, s.x.data() + k, s.y.data() + k, off, alive, bx + first, by + first, last - first,
+                 guard2, floor2, broke, compressed);
+    }
   }
   row_breaks_[static_cast<std::size_t>(j - row_begin_)] = broke;
   row_compressed_[static_cast<std::size_t>(j - row_begin_)] = compressed;
 }
 
+template <class F>
+void AxialBonds::with_kernel(F&& f) {
+  // The kernel, the break test and the precision are chosen once per evaluation.
+  with_limit([&](auto scattered) {
+    law_.visit([&](const auto& law) {
+      if (precision_ == Precision::Single)
+        law.with_single_kernel([&](const auto& kernel) { f(scattered, kernel, rows_single_); });
+      else
+        law.with_kernel([&](const auto& kernel) { f(scattered, kernel, rows_double_); });
+    });
+  });
+}
+
 // Each particle's force is summed in one fixed order (outgoing bonds of E, NE, NW, then
 // incoming E, NE, NW), whatever the thread count or the path.
+// A float bond force is widened to double before it is added.
 template <class Rows>
 void AxialBonds::gather_row(int t, double* fx, double* fy, Rows&& rows) const {
   const bool owner = t >= row_begin_ && t < row_end_;
@@ -181,31 +264,26 @@ void AxialBonds::gather_row(int t, double* fx, double* fy, Rows&& rows) const {
 void AxialBonds::add_forces(ForceContext& ctx) {
   State& s = ctx.state;
   const int rows = row_end_ - row_begin_;
-  // The bond forces of every row at once, so that rows can be swept and gathered by any thread.
-  if (fbx_[0].empty())
-    for (int d = 0; d < kDirections; ++d) {
-      fbx_[d].assign(alive_[d].size(), 0.0);
-      fby_[d].assign(alive_[d].size(), 0.0);
-    }
-  auto full = [this](int d, int j) {
-    const std::size_t l = local(lattice_.index(0, j));
-    return std::pair<double*, double*>{fbx_[d].data() + l, fby_[d].data() + l};
-  };
-  // The kernel and the break test are chosen once per evaluation; the loops below are
-  // compiled for each pair.
-  with_limit([&](auto scattered) {
-    law_.visit([&](const auto& law) {
-      law.with_kernel([&](const auto& kernel) {
+  with_kernel([&](auto scattered, const auto& kernel, auto& force_rows) {
+    using T = typename std::remove_reference_t<decltype(force_rows.all_x[0])>::value_type;
+    // The bond forces of every row at once, so that rows can be swept and gathered by any thread.
+    if (force_rows.all_x[0].empty())
+      for (int d = 0; d < kDirections; ++d) {
+        force_rows.all_x[d].assign(alive_[d].size(), T(0));
+        force_rows.all_y[d].assign(alive_[d].size(), T(0));
+      }
+    auto full = [this, &force_rows](int d, int j) {
+      const std::size_t l = local(lattice_.index(0, j));
+      return std::pair<T*, T*>{force_rows.all_x[d].data() + l, force_rows.all_y[d].data() + l};
+    };
 #pragma omp parallel if (parallel_worthwhile(lattice_.size()))
-        {
+    {
 #pragma omp for schedule(static)
-          for (int r = 0; r < rows; ++r) sweep_row<decltype(scattered)::value>(kernel, s, row_begin_ + r, full);
-          const int target_end = std::min(row_end_ + 1, lattice_.ny);
+      for (int r = 0; r < rows; ++r) sweep_row<decltype(scattered)::value>(kernel, s, row_begin_ + r, full);
+      const int target_end = std::min(row_end_ + 1, lattice_.ny);
 #pragma omp for schedule(static)
-          for (int t = row_begin_; t < target_end; ++t) gather_row(t, s.fx.data(), s.fy.data(), full);
-        }
-      });
-    });
+      for (int t = row_begin_; t < target_end; ++t) gather_row(t, s.fx.data(), s.fy.data(), full);
+    }
   });
   finish_evaluation(ctx);
 }
@@ -213,33 +291,30 @@ void AxialBonds::add_forces(ForceContext& ctx) {
 void AxialBonds::step_alone(ForceContext& ctx, Advance* advance) {
   State& s = ctx.state;
   const int nx = lattice_.nx;
-  for (auto* ring : {&ring_x_, &ring_y_})
-    for (auto& row : *ring)
-      for (auto& d : row)
-        if (d.size() != static_cast<std::size_t>(nx)) d.assign(static_cast<std::size_t>(nx), 0.0);
-  // Row t's bond forces and row t-1's, the only ones row t's total needs.
-  auto ring = [this](int d, int j) {
-    const std::size_t r = static_cast<std::size_t>(j & 1);
-    return std::pair<double*, double*>{ring_x_[r][static_cast<std::size_t>(d)].data(),
-                                       ring_y_[r][static_cast<std::size_t>(d)].data()};
-  };
-  with_limit([&](auto scattered) {
-    law_.visit([&](const auto& law) {
-      law.with_kernel([&](const auto& kernel) {
-        for (int t = 0; t < lattice_.ny; ++t) {
-          const std::size_t k0 = lattice_.index(0, t);
-          double* fx = s.fx.data();
-          double* fy = s.fy.data();
-          std::fill(fx + k0, fx + k0 + nx, 0.0);
-          std::fill(fy + k0, fy + k0 + nx, 0.0);
-          if (t >= row_begin_ && t < row_end_) sweep_row<decltype(scattered)::value>(kernel, s, t, ring);
-          gather_row(t, fx, fy, ring);
-          // Row t's force is final: no later row's bonds add to it. Its kick and drift go to the
-          // next state's arrays, so the bonds of row t+1 still see the positions of this step.
-          if (advance) advance_row(s, *advance, k0, static_cast<std::size_t>(nx));
-        }
-      });
-    });
+  with_kernel([&](auto scattered, const auto& kernel, auto& force_rows) {
+    using T = typename std::remove_reference_t<decltype(force_rows.all_x[0])>::value_type;
+    for (auto* ring : {&force_rows.ring_x, &force_rows.ring_y})
+      for (auto& row : *ring)
+        for (auto& d : row)
+          if (d.size() != static_cast<std::size_t>(nx)) d.assign(static_cast<std::size_t>(nx), T(0));
+    // Row t's bond forces and row t-1's, the only ones row t's total needs.
+    auto ring = [&force_rows](int d, int j) {
+      const std::size_t r = static_cast<std::size_t>(j & 1);
+      return std::pair<T*, T*>{force_rows.ring_x[r][static_cast<std::size_t>(d)].data(),
+                               force_rows.ring_y[r][static_cast<std::size_t>(d)].data()};
+    };
+    for (int t = 0; t < lattice_.ny; ++t) {
+      const std::size_t k0 = lattice_.index(0, t);
+      double* fx = s.fx.data();
+      double* fy = s.fy.data();
+      std::fill(fx + k0, fx + k0 + nx, 0.0);
+      std::fill(fy + k0, fy + k0 + nx, 0.0);
+      if (t >= row_begin_ && t < row_end_) sweep_row<decltype(scattered)::value>(kernel, s, t, ring);
+      gather_row(t, fx, fy, ring);
+      // Row t's force is final: no later row's bonds add to it. Its kick and drift go to the
+      // next state's arrays, so the bonds of row t+1 still see the positions of this step.
+      if (advance) advance_row(s, *advance, k0, static_cast<std::size_t>(nx));
+    }
   });
   finish_evaluation(ctx);
 }

@@ -10,6 +10,7 @@
 #include "core/bond_scatter.hpp"
 #include "core/effect.hpp"
 #include "core/lattice.hpp"
+#include "core/precision.hpp"
 
 namespace hlpm {
 
@@ -20,10 +21,12 @@ class AxialBonds final : public Effect {
  public:
   // members[d][k] = 1 for each bond slot of this group. max_compression bounds the
   // compression (1 - r/r0) the stable step is computed for. With scatter, each bond breaks at
-  // its own length (docs/model.md 3.6); without, no per-bond array exists.
+  // its own length (docs/model.md 3.6); without, no per-bond array exists. With single precision
+  // the loop computes in float (docs/model.md 2.4); only that precision's arrays exist.
   AxialBonds(std::string name, const TriangularLattice& lattice, const BondLaw& law,
              const std::array<std::vector<std::uint8_t>, kDirections>& members, double min_mass,
-             double max_compression, const BondScatter* scatter = nullptr);
+             double max_compression, const BondScatter* scatter = nullptr,
+             Precision precision = Precision::Double);
 
   std::string name() const override { return name_; }
   EffectPhase phase() const override { return EffectPhase::Bonds; }
@@ -43,6 +46,7 @@ class AxialBonds final : public Effect {
   void restore(const Archive& a, const std::string& prefix) override;
 
   const BondLaw& law() const { return law_; }
+  Precision precision() const { return precision_; }
   std::size_t bond_count() const { return bond_count_; }
   // 1 while the bond in slot (d, k) is intact; for readers of the state (tracker, output).
   bool intact(int d, std::size_t k) const;
@@ -53,8 +57,21 @@ class AxialBonds final : public Effect {
   double break_length(int d, std::size_t k) const;
 
  private:
+  // The bond forces on the partners, of every row (add_forces, which may split rows between
+  // threads; allocated on its first use) and of the last two rows (step_alone, serial), in the
+  // precision the loop computes in.
+  template <class T>
+  struct ForceRows {
+    std::array<std::vector<T>, kDirections> all_x, all_y;
+    std::array<std::array<std::vector<T>, kDirections>, 2> ring_x, ring_y;
+  };
+
   std::size_t local(std::size_t k) const { return k - base_; }
   void record_breaks(const State& s, std::vector<BreakEvent>& out, double time);
+  // Calls f(kernel, rows) with the law's kernel and force rows of the simulation's precision,
+  // each with and without per-bond break lengths: the loops are compiled for each combination.
+  template <class F>
+  void with_kernel(F&& f);
   // The bonds of owner row j through the law's kernel; rows(d, j) gives the row's force arrays.
   template <bool Scattered, class Kernel, class Rows>
   void sweep_row(const Kernel& kernel, const State& s, int j, Rows&& rows);
@@ -80,6 +97,7 @@ class AxialBonds final : public Effect {
   std::string name_;
   TriangularLattice lattice_;
   BondLaw law_;
+  Precision precision_ = Precision::Double;
   double min_mass_ = 0;
   double max_compression_ = 0;
   int row_begin_ = 0, row_end_ = 0;  // owner rows [begin, end)
@@ -87,12 +105,16 @@ class AxialBonds final : public Effect {
   std::size_t bond_count_ = 0;
   std::array<std::vector<std::uint8_t>, kDirections> alive_;   // the hot loop's mask
   std::array<std::vector<std::uint8_t>, kDirections> status_;  // 0 no bond, 1 intact, 2 broken
-  // Each bond's own break length squared, cm^2; empty without scatter.
+  // Each bond's own break length squared, cm^2; empty without scatter (and its float copy,
+  // empty unless single precision).
   std::array<std::vector<double>, kDirections> break2_;
-  // Force on the partner, dyn: every row's (add_forces, which may split rows between threads;
-  // allocated on its first use), or the last two rows' (step_alone, serial).
-  std::array<std::vector<double>, kDirections> fbx_, fby_;
-  std::array<std::array<std::vector<double>, kDirections>, 2> ring_x_, ring_y_;
+  std::array<std::vector<float>, kDirections> break2_single_;
+  // The rest vector of each direction, cm, from which the single-precision loop measures a
+  // bond's displacement, and |rest vector|^2 - r0^2 (0 but for rounding).
+  std::array<std::array<double, 2>, kDirections> rest_vector_{};
+  std::array<float, kDirections> rest_mismatch_{};
+  ForceRows<double> rows_double_;
+  ForceRows<float> rows_single_;
   std::vector<int> row_breaks_;
   std::vector<int> row_compressed_;
   bool over_compressed_ = false;

@@ -12,12 +12,12 @@ namespace hlpm {
 
 namespace detail {
 // x^N by repeated squaring, unrolled at compile time: the paper's exponents are small integers.
-template <int N>
-inline double ipow(double x) {
-  if constexpr (N == 0) return 1.0;
+template <int N, class T = double>
+inline T ipow(T x) {
+  if constexpr (N == 0) return T(1);
   else if constexpr (N == 1) return x;
   else {
-    const double h = ipow<N / 2>(x);
+    const T h = ipow<N / 2, T>(x);
     if constexpr (N % 2 == 0) return h * h;
     else return h * h * x;
   }
@@ -53,6 +53,41 @@ struct LinearBrittleKernel {
   bool intact(double r2) const { return (r2 <= break2) & (r2 >= compress2); }
   // Scatter moves the tensile limit only; the compressive one stays the material's.
   bool intact_within(double r2, double bond_break2) const { return (r2 <= bond_break2) & (r2 >= compress2); }
+};
+
+// The single-precision kernels (docs/model.md 2.4) take F/r from 1/r and e/r, e = r - r0, which
+// the bond loop computes from the bond's displacement relative to its rest vector: a strain of
+// 1e-4 keeps its digits there, where r - r0 from float lengths would keep about three.
+template <int P, int Q>
+struct LennardJonesFixedSingleKernel {
+  float G, r0, break2;
+  // With H = G r0^m, m = q - p: F = G/r^p (s^m - 1), s = r0/r, and s^m - 1 = (s - 1)(1 + s + ...
+  // + s^(m-1)) with s - 1 = -e/r: no difference of two nearly equal terms.
+  float force_over_r(float inv, float e_over_r) const {
+    const float s = r0 * inv;
+    float sum = 1.0f;
+    for (int k = 1; k < Q - P; ++k) sum = sum * s + 1.0f;
+    return -G * detail::ipow<P, float>(inv) * e_over_r * sum * inv;
+  }
+  bool intact(float r2) const { return r2 <= break2; }
+  bool intact_within(float r2, float bond_break2) const { return r2 <= bond_break2; }
+};
+
+struct LennardJonesAnySingleKernel {
+  float G, p, m, break2;
+  // s^m - 1 = expm1(m log1p(s - 1)), for exponents that are not integers (scalar, not vectorised).
+  float force_over_r(float inv, float e_over_r) const {
+    return G * std::exp(p * std::log(inv)) * std::expm1(m * std::log1p(-e_over_r)) * inv;
+  }
+  bool intact(float r2) const { return r2 <= break2; }
+  bool intact_within(float r2, float bond_break2) const { return r2 <= bond_break2; }
+};
+
+struct LinearBrittleSingleKernel {
+  float S0, break2, compress2;
+  float force_over_r(float, float e_over_r) const { return -S0 * e_over_r; }
+  bool intact(float r2) const { return (r2 <= break2) & (r2 >= compress2); }
+  bool intact_within(float r2, float bond_break2) const { return (r2 <= bond_break2) & (r2 >= compress2); }
 };
 
 // Lennard-Jones-type law (Eq. 1): F(r) = -G/r^p + H/r^q, F > 0 pushes apart; CGS throughout.
@@ -102,12 +137,29 @@ struct LennardJonesLaw {
           fixed<1, 2>(visit, break2) || fixed<3, 6>(visit, break2)))
       visit(LennardJonesAnyKernel{G, H, p, q, break2});
   }
+  // The same for the single-precision loop (with H taken as G r0^(q-p), the law's own relation).
+  template <class Visit>
+  void with_single_kernel(Visit&& visit) const {
+    const double rd = necking_length();
+    const auto break2 = static_cast<float>(rd * rd);
+    if (!(fixed_single<3, 5>(visit, break2) || fixed_single<5, 10>(visit, break2) ||
+          fixed_single<7, 14>(visit, break2) || fixed_single<6, 12>(visit, break2) ||
+          fixed_single<4, 8>(visit, break2) || fixed_single<2, 4>(visit, break2) ||
+          fixed_single<1, 2>(visit, break2) || fixed_single<3, 6>(visit, break2)))
+      visit(LennardJonesAnySingleKernel{static_cast<float>(G), static_cast<float>(p), static_cast<float>(q - p), break2});
+  }
 
  private:
   template <int P, int Q, class Visit>
   bool fixed(Visit& visit, double break2) const {
     if (p != P || q != Q) return false;
     visit(LennardJonesFixedKernel<P, Q>{G, H, break2});
+    return true;
+  }
+  template <int P, int Q, class Visit>
+  bool fixed_single(Visit& visit, float break2) const {
+    if (p != P || q != Q) return false;
+    visit(LennardJonesFixedSingleKernel<P, Q>{static_cast<float>(G), static_cast<float>(r0), break2});
     return true;
   }
 };
@@ -142,6 +194,10 @@ struct LinearBrittleLaw {
   template <class Visit>
   void with_kernel(Visit&& visit) const {
     visit(LinearBrittleKernel{S0, r0, rt * rt, rc * rc});
+  }
+  template <class Visit>
+  void with_single_kernel(Visit&& visit) const {
+    visit(LinearBrittleSingleKernel{static_cast<float>(S0), static_cast<float>(rt * rt), static_cast<float>(rc * rc)});
   }
 };
 

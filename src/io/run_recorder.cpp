@@ -99,6 +99,7 @@ nlohmann::ordered_json summary_json(const RunSummary& r, const RunFacts& f, cons
   j["dt_final_s"] = r.final_dt;
   j["step_changes"] = r.step_changes;
   j["step_fraction"] = f.step_fraction;
+  if (!f.precision.empty()) j["precision"] = f.precision;
   j["threads"] = f.threads;
   j["effects"] = f.effects;
   j["wall_time_s"] = f.wall_time_s;

@@ -41,6 +41,7 @@ struct RunFacts {
   std::string failure;  // the message when failed
   std::size_t particles = 0, bonds = 0;
   double dt = 0, stable_dt = 0, step_fraction = 0;
+  std::string precision;  // of the bond forces: "double" or "single"
   int threads = 1;
   std::vector<std::string> effects;
   double wall_time_s = 0;

@@ -70,6 +70,7 @@ RunFacts facts_of(const Scene& scene, const Assembly& assembly, int threads) {
   f.dt = sim.time_step();
   f.stable_dt = assembly.stable_time_step;
   f.step_fraction = scene.time.step_fraction;
+  f.precision = precision_name(scene.time.precision);
   // What the loops ran on, not what was asked for: a small lattice runs on one thread.
   f.threads = runs_in_parallel(sim.state().size()) ? threads : 1;
   f.effects = assembly.effect_names;

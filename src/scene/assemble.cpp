@@ -172,7 +172,8 @@ Assembly assemble(const Scene& scene) {
     // Scatter belongs to a material's own bonds; interface bonds keep their rule's strain.
     const BondScatter* scatter = same && a.scatter ? &*a.scatter : nullptr;
     effects.push_back(
-        std::make_unique<AxialBonds>(name, lat, law, members, min_mass, scene.time.max_compression, scatter));
+        std::make_unique<AxialBonds>(name, lat, law, members, min_mass, scene.time.max_compression, scatter,
+                                     scene.time.precision));
     particle_sets.push_back(same ? pair.first : -1);
   }
 

@@ -10,6 +10,7 @@
 
 #include "core/crack_join.hpp"
 #include "core/option_names.hpp"
+#include "core/precision.hpp"
 
 namespace hlpm {
 
@@ -145,6 +146,8 @@ struct TimeSpec {
   // A sample whose energy balance error exceeds this (a fraction) stops the run as failed: the
   // result would be numerically meaningless, not a physical outcome.
   double max_energy_error = 0.5;
+  // The arithmetic of the axial bond forces (docs/model.md 2.4).
+  Precision precision = Precision::Double;
   double end_ms = 12.0;  // required
 };
 

@@ -232,6 +232,7 @@ TimeSpec read_time(TableReader t) {
   s.max_compression = t.number("max_compression", s.max_compression, {0.0, 0.5, false, true});
   s.adaptive = t.boolean("adaptive", s.adaptive);
   s.max_energy_error = t.number("max_energy_error", s.max_energy_error, open_closed(0, kBig));
+  s.precision = t.choice("precision", s.precision, kPrecisionNames);
   s.end_ms = t.required_number("end_ms", open_closed(0, kBig));
   t.finish();
   return s;
