@@ -37,6 +37,7 @@ hlpm_test(test_core SOURCES
   core/test_step_alone.cpp
   core/test_energy.cpp
   core/test_scatter.cpp
+  core/test_precision.cpp
   LIBS hlpm_scene)
 hlpm_test(test_scene SOURCES scene/test_validation.cpp LIBS hlpm_scene)
 hlpm_test(test_cli SOURCES cli/test_run.cpp cli/test_bad_input.cpp cli/test_faults.cpp cli/test_crack_record.cpp LIBS hlpm_scene nlohmann_json::nlohmann_json)

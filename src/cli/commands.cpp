@@ -210,6 +210,12 @@ int main(int argc, char** argv) {
   for (const auto& j : kCrackJoinNames) joins.emplace_back(j.name);
   study_cmd->add_option("--crack-join", study.crack_join, "Override the scene's crack.join (default: the scene's)")
       ->check(CLI::IsMember(joins));
+  study_cmd->add_option("--precision", study.precisions,
+                        "Precisions of the bond forces: double (the dt and r0 axes, always) and single (the precision "
+                        "axis: single at each dt fraction and the scene's own) (default double,single)")
+      ->delimiter(',')
+      ->type_name("P,P")
+      ->check(CLI::IsMember({"double", "single"}));
   study_cmd->footer("Exit codes: 0 every run completed; 1 a run failed or an output could not be written; 2 bad\n"
                     "input; 130/143 stopped by SIGINT/SIGTERM (the runs so far are kept).");
 

@@ -68,6 +68,7 @@ struct StudyOptions {
   std::optional<double> end_ms;
   std::vector<double> tip_times_ms;
   std::string crack_join;  // empty: the scene's
+  std::vector<std::string> precisions;  // empty: double and single
 };
 
 // hlpm sweep: the scene over values of its keys, each point a run directory (src/sweep).

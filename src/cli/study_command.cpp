@@ -1,5 +1,6 @@
 #include <omp.h>
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -28,6 +29,16 @@ int study_command(const StudyOptions& options) {
   so.tip_times_ms = options.tip_times_ms;
   for (const auto& join : kCrackJoinNames)
     if (options.crack_join == join.name) so.crack_join = join.value;
+  if (!options.precisions.empty()) {
+    const auto has = [&](const char* p) {
+      return std::find(options.precisions.begin(), options.precisions.end(), p) != options.precisions.end();
+    };
+    if (!has("double")) {
+      std::cerr << "hlpm: --precision: double must be in the list: it is the reference of every axis\n";
+      return kExitBadInput;
+    }
+    so.single_precision = has("single");
+  }
 
   std::vector<study::Case> cases;
   std::vector<std::string> notes;
@@ -72,8 +83,8 @@ int study_command(const StudyOptions& options) {
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const study::Case& c = cases[i];
     if (!options.quiet) {
-      std::fprintf(stderr, "hlpm: [%zu/%zu] %s: %s axis, step fraction %g, r0 = %g cm, %zu particles, %.3g particle-steps%s\n",
-                   i + 1, cases.size(), c.id.c_str(), c.axis.c_str(), c.step_fraction, c.spacing_cm, particles[i],
+      std::fprintf(stderr, "hlpm: [%zu/%zu] %s: %s axis, step fraction %g, %s precision, r0 = %g cm, %zu particles, %.3g particle-steps%s\n",
+                   i + 1, cases.size(), c.id.c_str(), c.axis.c_str(), c.step_fraction, precision_name(c.precision), c.spacing_cm, particles[i],
                    predicted[i], c.reference ? " (reference)" : "");
       if (wall > 0 && done > 0)
         std::fprintf(stderr, "hlpm: study ETA %.0f s at the %.3g particle-steps/s so far\n",

@@ -152,6 +152,25 @@ std::vector<Case> plan(const Scene& scene, const StudyOptions& options, std::vec
     if (std::any_of(cases.begin(), cases.end(), [&](const Case& d) { return d.id == c.id; })) c.id += "_r0axis";
     cases.push_back(std::move(c));
   }
+  if (!options.single_precision) return cases;
+  // Single precision at each step of the dt axis and at the scene's own, so that its error can
+  // be set beside the time step's at the step the scene runs with.
+  std::vector<double> single = fractions;
+  if (std::find(single.begin(), single.end(), base.time.step_fraction) == single.end()) single.push_back(base.time.step_fraction);
+  std::sort(single.begin(), single.end(), std::greater<>());
+  for (double f : single) {
+    Case c;
+    c.axis = "precision";
+    c.precision = Precision::Single;
+    c.step_fraction = f;
+    c.refinement = 1;
+    c.spacing_cm = base.lattice.spacing_cm;
+    c.scene = refine_scene(base, 1, nullptr);
+    c.scene.time.step_fraction = f;
+    c.scene.time.precision = Precision::Single;
+    c.id = "dt" + fraction_text(f) + "_r0x1_single";
+    cases.push_back(std::move(c));
+  }
   return cases;
 }
 
@@ -261,6 +280,20 @@ double distance(const std::vector<double>& a, const std::vector<double>& b) {
   return std::sqrt(s);
 }
 
+// The error of a value against another: NotApplicable when neither has the event, Missing when one does.
+Error error_between(const Value& v, const Value& ref, bool relative) {
+  Error e;
+  if (!v && !ref) return e;
+  if (!v || !ref) {
+    e.kind = Error::Missing;
+    return e;
+  }
+  e.kind = Error::Number;
+  e.abs = distance(*v, *ref);
+  if (relative && ref->size() == 1 && (*ref)[0] != 0) e.rel = e.abs / std::abs((*ref)[0]);
+  return e;
+}
+
 struct Analysis {
   std::vector<Metric> metrics;
   std::vector<std::vector<Value>> values;   // [metric][case]
@@ -273,9 +306,11 @@ Analysis analyse(const Scene& scene, const StudyOptions& options, const std::vec
   Analysis an;
   const std::size_t n = cases.size();
   an.reference_of.resize(n);
+  // The precision axis is measured against the dt axis's (double-precision) reference.
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < n; ++j)
-      if (cases[j].reference && cases[j].axis == cases[i].axis) an.reference_of[i] = j;
+      if (cases[j].reference && cases[j].axis == (cases[i].axis == "precision" ? "dt" : cases[i].axis))
+        an.reference_of[i] = j;
 
   // Tip times: given, or four evenly spaced from the dt reference's initiation to the window's end.
   std::vector<double> tip_times = options.tip_times_ms;
@@ -336,14 +371,7 @@ Analysis analyse(const Scene& scene, const StudyOptions& options, const std::vec
         continue;
       }
       if (i == ref) continue;
-      if (!vals[i] && !vals[ref]) continue;
-      if (!vals[i] || !vals[ref]) {
-        e.kind = Error::Missing;
-        continue;
-      }
-      e.kind = Error::Number;
-      e.abs = distance(*vals[i], *vals[ref]);
-      if (m.relative && vals[ref]->size() == 1 && (*vals[ref])[0] != 0) e.rel = e.abs / std::abs((*vals[ref])[0]);
+      e = error_between(vals[i], vals[ref], m.relative);
     }
     an.values.push_back(std::move(vals));
     an.errors.push_back(std::move(errs));
@@ -351,7 +379,7 @@ Analysis analyse(const Scene& scene, const StudyOptions& options, const std::vec
   return an;
 }
 
-double axis_h(const Case& c) { return c.axis == "dt" ? c.step_fraction : c.spacing_cm; }
+double axis_h(const Case& c) { return c.axis == "r0" ? c.spacing_cm : c.step_fraction; }
 
 // Observed orders along one axis: from the errors against the reference of successive runs,
 // p = log(e1/e2)/log(h1/h2), and from successive differences of three runs with one ratio,
@@ -429,7 +457,17 @@ std::string md_value(const Value& v, int digits = 5) {
 }
 
 std::string case_label(const Case& c) {
+  if (c.axis == "precision") return "dt " + fraction_text(c.step_fraction) + " single";
   return c.axis == "dt" ? "dt " + fraction_text(c.step_fraction) : "r0/" + std::to_string(c.refinement);
+}
+
+// The double-precision run at the same step and r0 as a precision-axis case (dt or r0 axis).
+std::optional<std::size_t> double_twin(const std::vector<Case>& cases, std::size_t i) {
+  for (std::size_t j = 0; j < cases.size(); ++j)
+    if (cases[j].precision == Precision::Double && cases[j].refinement == 1 &&
+        cases[j].step_fraction == cases[i].step_fraction)
+      return j;
+  return std::nullopt;
 }
 
 // The runs on the Pareto front of (wall time, error) among those with a positive error.
@@ -466,7 +504,7 @@ std::string write_study(const fs::path& dir, const Scene& scene, const StudyOpti
   csv << ",mean_crack_speed_m_per_s,mean_crack_speed_error_m_per_s,mean_crack_speed_error_rel,broken_bonds,"
          "broken_bonds_scaled,broken_bonds_error,broken_bonds_error_rel,peak_force_N,peak_force_N_per_cm,"
          "peak_force_error_N_per_cm,peak_force_error_rel,energy_balance_error,max_energy_balance_error,"
-         "energy_balance_error_before_break,wall_s\n";
+         "energy_balance_error_before_break,precision,wall_s\n";
   auto metric = [&](const std::string& key) {
     for (std::size_t m = 0; m < an.metrics.size(); ++m)
       if (an.metrics[m].key == key) return m;
@@ -491,7 +529,8 @@ std::string write_study(const fs::path& dir, const Scene& scene, const StudyOpti
         << format_number(r.peak_force_N) << ',' << format_number((*an.values[m_peak][i])[0]) << ','
         << cell(an.errors[m_peak][i], false) << ',' << cell(an.errors[m_peak][i], true) << ','
         << format_number(r.balance_error) << ',' << format_number(r.max_balance_error) << ','
-        << format_number(r.pre_fracture_balance_error) << ',' << format_number(r.wall_s) << '\n';
+        << format_number(r.pre_fracture_balance_error) << ',' << precision_name(c.precision) << ','
+        << format_number(r.wall_s) << '\n';
   }
   write_file_atomically(dir / "study.csv", csv.str());
 
@@ -507,7 +546,7 @@ std::string write_study(const fs::path& dir, const Scene& scene, const StudyOpti
     const Metric& mt = an.metrics[m];
     std::vector<std::size_t> shown;
     std::size_t zero = 0;
-    for (const std::string axis : {"dt", "r0"}) {
+    for (const std::string axis : {"dt", "r0", "precision"}) {
       std::ostringstream dat;
       dat << "# wall_s error label (" << mt.title << ", " << axis << " axis)\n";
       for (std::size_t i = 0; i < n; ++i) {
@@ -542,8 +581,8 @@ std::string write_study(const fs::path& dir, const Scene& scene, const StudyOpti
        << gnuplot_quoted(scene.name + ": " + mt.title +
                  (zero ? " (" + std::to_string(zero) + " run(s) with error 0 not shown)" : std::string()))
        << "\n";
-    bool any_dt = false, any_r0 = false;
-    for (std::size_t i : shown) (cases[i].axis == "dt" ? any_dt : any_r0) = true;
+    bool any_dt = false, any_r0 = false, any_single = false;
+    for (std::size_t i : shown) (cases[i].axis == "dt" ? any_dt : cases[i].axis == "r0" ? any_r0 : any_single) = true;
     if (shown.empty()) {
       gp << "unset logscale\nset xrange [0:1]\nset yrange [0:1]\nunset key\n"
             "set label 1 'no run with a positive error to plot (see study.md)' at 0.5,0.5 center\n"
@@ -565,6 +604,13 @@ std::string write_study(const fs::path& dir, const Scene& scene, const StudyOpti
                       gnuplot_quoted(r0_title));
       parts.push_back(gnuplot_quoted("plots/" + mt.key + "_r0.dat") +
                       " using 1:2:3 with labels offset char 0,-1 tc rgb '#d62728' notitle");
+    }
+    if (any_single) {
+      parts.push_back(gnuplot_quoted("plots/" + mt.key + "_precision.dat") +
+                      " using 1:2 with points pt 9 ps 1.6 lc rgb '#2ca02c' title " +
+                      gnuplot_quoted("single precision, time step fractions at r0 = " + fmt(scene.lattice.spacing_cm) + " cm"));
+      parts.push_back(gnuplot_quoted("plots/" + mt.key + "_precision.dat") +
+                      " using 1:2:3 with labels offset char 0,1 tc rgb '#2ca02c' notitle");
     }
     const bool front_drawn = std::any_of(fronts[m].begin(), fronts[m].end(),
                                          [&](std::size_t i) { return an.errors[m][i].abs > 0; });
@@ -591,7 +637,14 @@ std::string write_study(const fs::path& dir, const Scene& scene, const StudyOpti
     if (c.axis == "r0") md << " r0/" << c.refinement << " (" << fmt(c.spacing_cm) << " cm)";
   md << " at the scene's step fraction (so dt falls with r0); the reference is the finest. The geometry keeps its"
         " cm, materials keep E and (p, q) (G, H recalibrated for each r0), the thickness is r0.\n";
-  md << "- **Precision** is not an axis: the solver is double precision only.\n\n";
+  if (std::any_of(cases.begin(), cases.end(), [](const Case& c) { return c.axis == "precision"; })) {
+    md << "- **precision axis**: single-precision bond forces (docs/model.md 2.4) at step fractions";
+    for (const Case& c : cases)
+      if (c.axis == "precision") md << ' ' << fraction_text(c.step_fraction);
+    md << " at the scene's r0, against the dt axis's double-precision reference (section Precision below).\n\n";
+  } else {
+    md << "- **Precision** is not an axis here (`--precision double`): every run is double precision.\n\n";
+  }
   md << "Errors are against the reference of the run's own axis: initiation time (first broken bond of the main"
         " crack), the main crack's tip position (distance between the tips, interpolated between samples) at fixed"
         " times, the mean crack speed (initiation to cut-through or the end), the final broken-bond count scaled by"
@@ -646,8 +699,52 @@ std::string write_study(const fs::path& dir, const Scene& scene, const StudyOpti
        << join(r0.from_reference) << " | " << join(r0.from_differences) << " |\n";
   }
 
-  md << "\n## Pareto fronts\n\nFor each quantity, the runs no other run beats in both wall time and error (over both"
-        " axes, each against its own reference; wall times are this machine's, so the fronts are too):\n\n";
+  if (std::any_of(cases.begin(), cases.end(), [](const Case& c) { return c.axis == "precision"; })) {
+    md << "\n## Precision\n\nEach single-precision run beside the double-precision run of the same step: their errors"
+          " against the dt reference, the difference between the two (what single precision itself costs in"
+          " accuracy), and the wall times. Single precision is worth having where its difference is below the"
+          " double run's error, the time step's own.\n\n"
+          "| step | quantity | double: error | single: error | single - double | double wall s | single wall s | speed-up |\n"
+          "|---|---|---|---|---|---|---|---|\n";
+    for (std::size_t i = 0; i < n; ++i) {
+      if (cases[i].axis != "precision") continue;
+      const std::optional<std::size_t> twin = double_twin(cases, i);
+      std::vector<std::size_t> shown{metric("initiation_time")};
+      for (std::size_t m = an.metrics.size(); m-- > 0;)
+        if (an.metrics[m].tip_time_ms) {
+          shown.push_back(m);  // the last tip time: the longest crack
+          break;
+        }
+      shown.push_back(metric("peak_force"));
+      shown.push_back(metric("broken_bonds"));
+      for (const std::size_t m : shown) {
+        // The double twin may sit on the r0 axis: its error here is against the dt reference too.
+        const std::size_t ref = an.reference_of[i];
+        const Metric& mt = an.metrics[m];
+        const auto both_completed = [&](std::size_t a, std::size_t b) {
+          return results[a].status == "completed" && results[b].status == "completed";
+        };
+        const std::string twin_error =
+            !twin ? "-" : *twin == ref ? "- (the reference)"
+                  : md_error(both_completed(*twin, ref) ? error_between(an.values[m][*twin], an.values[m][ref], mt.relative)
+                                                        : Error{Error::Failed},
+                             mt.unit);
+        const std::string diff =
+            !twin ? "-"
+                  : md_error(both_completed(i, *twin) ? error_between(an.values[m][i], an.values[m][*twin], false)
+                                                      : Error{Error::Failed},
+                             mt.unit);
+        md << "| " << fraction_text(cases[i].step_fraction) << " | " << mt.title << " | " << twin_error << " | "
+           << md_error(an.errors[m][i], mt.unit) << " | " << diff << " | "
+           << (twin ? fmt(results[*twin].wall_s, 3) : std::string("-")) << " | " << fmt(results[i].wall_s, 3) << " | "
+           << (twin && results[i].wall_s > 0 ? fmt(results[*twin].wall_s / results[i].wall_s, 3) : std::string("-"))
+           << " |\n";
+      }
+    }
+  }
+
+  md << "\n## Pareto fronts\n\nFor each quantity, the runs no other run beats in both wall time and error (over every"
+        " axis, each against its own reference; wall times are this machine's, so the fronts are too):\n\n";
   for (std::size_t m = 0; m < an.metrics.size(); ++m) {
     md << "- " << an.metrics[m].title << ": ";
     if (fronts[m].empty()) md << "(no run with a positive error)";

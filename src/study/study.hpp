@@ -1,7 +1,8 @@
 #pragma once
 // The accuracy/cost study of a scene: the same scene over a grid of time-step fractions and
 // lattice spacings, each run's results against the finest run of its axis, and what each run
-// cost. The solver is double precision only, so precision is not an axis of the grid.
+// cost; and, as a third axis, the dt axis's steps (and the scene's own) with single-precision
+// bond forces, against the same double-precision reference.
 #include <atomic>
 #include <cstdint>
 #include <filesystem>
@@ -22,6 +23,7 @@ struct StudyOptions {
   std::optional<double> end_ms;        // the simulated window; default the scene's time.end_ms
   std::vector<double> tip_times_ms;    // where tips are compared; empty: from the dt reference
   std::optional<CrackJoin> crack_join;  // crack.join override; empty: the scene's
+  bool single_precision = true;          // the precision axis
 };
 
 // The scene on a lattice n times finer with the same geometry in cm: spacing r0/n; regions,
@@ -34,8 +36,9 @@ struct StudyOptions {
 Scene refine_scene(const Scene& scene, int n, std::vector<std::string>* notes);
 
 struct Case {
-  std::string id;       // names its run directory: dt0.8_r0x1
-  std::string axis;     // "dt" or "r0"
+  std::string id;       // names its run directory: dt0.8_r0x1, dt0.8_r0x1_single
+  std::string axis;     // "dt", "r0" or "precision" (single precision at r0x1, against the dt reference)
+  Precision precision = Precision::Double;
   double step_fraction = 0;
   int refinement = 1;
   double spacing_cm = 0;
@@ -43,8 +46,8 @@ struct Case {
   Scene scene;          // ready to assemble: window set, [stop] and frames off
 };
 
-// The runs of the grid, dt axis first (coarse to fine), then the r0 axis (coarse to fine). The
-// run at (scene fraction, r0) is in the r0 axis only. Throws std::invalid_argument on a bad grid.
+// The runs of the grid, dt axis first (coarse to fine), then the r0 axis (coarse to fine), then
+// the precision axis (coarse to fine). The run at (scene fraction, r0) is in the r0 axis only. Throws std::invalid_argument on a bad grid.
 std::vector<Case> plan(const Scene& scene, const StudyOptions& options, std::vector<std::string>* notes);
 
 struct TipPoint {

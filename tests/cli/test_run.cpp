@@ -111,11 +111,14 @@ TEST_CASE("an existing run directory is never overwritten without --force", "[cl
 TEST_CASE("1 and 2 threads write byte-identical CSVs", "[cli][determinism]") {
   // The small plate is far below the size at which loops split between threads: the forced
   // split makes its second run really share the rows between two threads.
+  // In either precision of the bond forces.
+  const std::string precision = GENERATE(as<std::string>{}, "double", "single");
+  INFO("--precision " << precision);
   TempDir tmp("threads");
   const fs::path one = tmp.path / "one", two = tmp.path / "two";
-  REQUIRE(hlpm_cmd("run " + kScene + " --out " + one.string() + " --threads 1 --quiet") == 0);
+  REQUIRE(hlpm_cmd("run " + kScene + " --out " + one.string() + " --threads 1 --quiet --precision " + precision) == 0);
   REQUIRE(run_shell(split_threads() + hlpm_binary() + " run " + kScene + " --out " + two.string() +
-                    " --threads 2 --quiet >/dev/null 2>&1") == 0);
+                    " --threads 2 --quiet --precision " + precision + " >/dev/null 2>&1") == 0);
   for (const char* f : {"crack_tip.csv", "energy.csv"}) {
     INFO(f);
     const std::string a = read_file(one / f), b = read_file(two / f);
@@ -129,6 +132,7 @@ TEST_CASE("1 and 2 threads write byte-identical CSVs", "[cli][determinism]") {
   CHECK(s1["broken_bonds"].get<int>() > 20);
   CHECK(s1["broken_bonds"] == s2["broken_bonds"]);
   CHECK(s1["crack_initiation_time_ms"] == s2["crack_initiation_time_ms"]);
+  CHECK(s1["precision"] == precision);
 }
 
 TEST_CASE("summary.json reports the threads the loops ran on, not the threads asked for", "[cli]") {

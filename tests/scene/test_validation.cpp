@@ -70,6 +70,14 @@ TEST_CASE("crack.join accepts its three rules, the loose chain by default", "[sc
   expect(bad, "crack.join", "\"bridges\"", "loose_chain", "join = \"bridges\"");
 }
 
+TEST_CASE("time.precision is double by default, single on request, nothing else", "[scene][precision]") {
+  CHECK(parse_scene(kPlate, "plate.toml").time.precision == Precision::Double);
+  CHECK(parse_scene(with("step_fraction = 0.9", "step_fraction = 0.9\nprecision = \"single\""), "plate.toml")
+            .time.precision == Precision::Single);
+  const std::string bad = with("step_fraction = 0.9", "step_fraction = 0.9\nprecision = \"half\"");
+  expect(bad, "time.precision", "\"half\"", "double", "precision = \"half\"");
+}
+
 TEST_CASE("an unknown key names the nearest valid one", "[scene]") {
   const std::string t = with("step_fraction = 0.9", "step_fractoin = 0.9");
   expect(t, "time.step_fractoin", "0.9", "unknown key (did you mean \"step_fraction\"?)", "step_fractoin");

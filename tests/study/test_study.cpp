@@ -31,20 +31,37 @@ TEST_CASE("study writes every file, and its dt errors fall as the step falls", "
                         "error_peak_force.png", "error_energy_balance.png", "plots/initiation_time_dt.dat",
                         "plots/initiation_time_pareto.dat"})
     CHECK(fs::exists(dir / f));
-  for (const char* run : {"dt0.8_r0x1", "dt0.1_r0x1", "dt0.9_r0x1", "dt0.9_r0x2"})
+  for (const char* run : {"dt0.8_r0x1", "dt0.1_r0x1", "dt0.9_r0x1", "dt0.9_r0x2", "dt0.8_r0x1_single", "dt0.9_r0x1_single"})
     for (const char* f : {"crack_tip.csv", "energy.csv", "summary.json"}) CHECK(fs::exists(dir / "runs" / run / f));
   // A PNG, not an empty file.
   CHECK(read_file(dir / "error_initiation_time.png").rfind("\x89PNG", 0) == 0);
 
   const auto rows = read_csv_rows(dir / "study.csv");
-  REQUIRE(rows.size() == 6);
+  // 4 on the dt axis, 2 on the r0 axis, single precision at the dt axis's 4 steps and the scene's 0.9.
+  REQUIRE(rows.size() == 11);
   CHECK(rows.back().rbegin()->first != "");  // wall_s is a column of its own
-  std::vector<std::map<std::string, std::string>> dt;
+  std::vector<std::map<std::string, std::string>> dt, single;
   for (const auto& r : rows) {
     CHECK(r.at("status") == "completed");
     if (r.at("axis") == "dt") dt.push_back(r);
+    if (r.at("axis") == "precision") single.push_back(r);
+    CHECK(r.at("precision") == (r.at("axis") == "precision" ? "single" : "double"));
   }
   REQUIRE(dt.size() == 4);
+  REQUIRE(single.size() == 5);
+  // Single precision's own error is below the time step's: at each coarse step, the single run's
+  // initiation time lies within the double run's error against the reference from the double
+  // run's, and its error against the reference is no larger than the double run's plus that.
+  for (const auto& s : single) {
+    for (std::size_t i = 0; i + 1 < dt.size(); ++i) {
+      if (dt[i].at("step_fraction") != s.at("step_fraction")) continue;
+      INFO(s.at("case"));
+      const double err = std::stod(dt[i].at("initiation_error_ms"));
+      REQUIRE(err > 0);
+      CHECK(std::abs(std::stod(s.at("initiation_time_ms")) - std::stod(dt[i].at("initiation_time_ms"))) < err);
+      CHECK(std::stod(s.at("initiation_error_ms")) <= 2 * err);
+    }
+  }
   CHECK(dt.back().at("reference") == "1");
   CHECK(dt.back().at("initiation_error_ms").empty());  // the reference has no error against itself
   // Coarse to fine: the initiation time's error against the finest step falls with every halving.
@@ -73,7 +90,10 @@ TEST_CASE("study writes every file, and its dt errors fall as the step falls", "
 
   const std::string md = read_file(dir / "study.md");
   CHECK(md.find("Observed orders") != std::string::npos);
-  CHECK(md.find("double precision only") != std::string::npos);
+  CHECK(md.find("## Precision") != std::string::npos);
+  // Double precision is every axis's reference: a study without it is refused.
+  CHECK(hlpm_cmd("study " + kScene + " --out " + (tmp.path / "single").string() + " --precision single --quiet") == 2);
+  CHECK_FALSE(fs::exists(tmp.path / "single"));
   // Never over an existing study without --force.
   CHECK(hlpm_cmd("study " + kScene + " --out " + dir.string() + " --quiet") == 2);
 }
@@ -84,6 +104,7 @@ TEST_CASE("study: a missing event shows as missing, not as an error of 0", "[stu
   hlpm::study::StudyOptions o;
   o.dt_fractions = {0.8, 0.4};
   o.refinements = {1, 2};
+  o.single_precision = false;
   const auto cases = hlpm::study::plan(scene, o, nullptr);
   REQUIRE(cases.size() == 4);
   // Results as the runs could give them: the coarse step never initiates, its reference does;

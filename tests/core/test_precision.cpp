@@ -1,0 +1,137 @@
+// Single-precision bond forces (docs/model.md 2.4): the digits of small strains kept, every
+// law's kernel against the double one, and the same bits on the fused and split paths.
+#include <catch2/catch.hpp>
+
+#include <cstring>
+
+#include "support.hpp"
+
+using namespace hlpm;
+using namespace hlpm::test;
+
+namespace {
+
+Scene with_precision(Scene s, Precision p) {
+  s.time.precision = p;
+  return s;
+}
+
+// A displacement field of amplitude a * r0, the same in every call (a hash of the index).
+void displace(State& s, double r0, double amplitude) {
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    if (s.mass[k] == 0) continue;
+    const double u = std::sin(12.9898 * static_cast<double>(k) + 1.0), w = std::cos(78.233 * static_cast<double>(k));
+    s.x[k] += amplitude * r0 * u;
+    s.y[k] += amplitude * r0 * w;
+  }
+}
+
+// The largest difference of the first effect's forces between single and double precision, as
+// a fraction of the largest double force, at displacements of amplitude a * r0.
+double force_difference(const Scene& scene, double amplitude) {
+  Assembly d = assemble(with_precision(scene, Precision::Double));
+  Assembly f = assemble(with_precision(scene, Precision::Single));
+  const double r0 = scene.lattice.spacing_cm;
+  displace(d.simulation->state(), r0, amplitude);
+  displace(f.simulation->state(), r0, amplitude);
+  double worst = 0, scale = 0;
+  for (Assembly* a : {&d, &f}) {
+    State& s = a->simulation->state();
+    std::fill(s.fx.begin(), s.fx.end(), 0.0);
+    std::fill(s.fy.begin(), s.fy.end(), 0.0);
+    std::vector<BreakEvent> breaks;
+    ForceContext ctx{s, breaks};
+    a->simulation->effects().front()->add_forces(ctx);
+    REQUIRE(breaks.empty());
+  }
+  const State& sd = d.simulation->state();
+  const State& sf = f.simulation->state();
+  for (std::size_t k = 0; k < sd.size(); ++k) {
+    scale = std::max({scale, std::abs(sd.fx[k]), std::abs(sd.fy[k])});
+    worst = std::max({worst, std::abs(sf.fx[k] - sd.fx[k]), std::abs(sf.fy[k] - sd.fy[k])});
+  }
+  REQUIRE(scale > 0);
+  return worst / scale;
+}
+
+std::string tiny_plate_text() { return read_file(source_dir() + "/tests/data/tiny_plate.toml"); }
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, from.size(), to);
+}
+
+}  // namespace
+
+TEST_CASE("single precision keeps the digits of small strains in every law", "[core][precision]") {
+  const Scene lj = load_scene(source_dir() + "/tests/data/tiny_plate.toml");
+  // Exponents that are not integers take the exp/log kernel.
+  const Scene lj_any = parse_scene(replaced(replaced(tiny_plate_text(), "p = 7", "p = 2.5"), "q = 14", "q = 4.5"),
+                                   "tiny_any.toml");
+  const Scene linear = load_scene(source_dir() + "/experiments/ci/ci_beam_bare.toml");
+  REQUIRE(assemble(linear).simulation->effects().front()->name().rfind("linear_bonds", 0) == 0);
+  // Displacements of 1e-6 r0 give bond strains of about 1e-6: a float r - r0 keeps none of
+  // their digits (its last bit is 6e-8 r0) and a float G/r^p - H/r^q cancels the same way; the
+  // extension from the displacement keeps float's 1e-7 of the force itself.
+  for (const Scene* s : {&lj, &lj_any, &linear}) {
+    INFO(s->name);
+    for (double a : {1e-6, 1e-4, 1e-3}) {
+      INFO("displacements of " << a << " r0");
+      CHECK(force_difference(*s, a) < 2e-6);
+    }
+  }
+}
+
+TEST_CASE("a float length would not keep them: the test above can tell", "[core][precision]") {
+  // The naive single-precision force of one LJ (7,14) bond at strain 1e-6, from float r.
+  const LennardJonesLaw law = lennard_jones_from_modulus(7, 14, 0.2, 1.5e12);
+  const double r = 0.2 * (1 + 1e-6);
+  const auto rf = static_cast<float>(r);
+  const float inv = 1.0f / rf, i7 = inv * inv * inv * inv * inv * inv * inv;
+  const float naive = -static_cast<float>(law.G) * i7 + static_cast<float>(law.H) * i7 * i7;
+  const double exact = law.force(r);
+  CHECK(std::abs(naive - exact) > 1e-2 * std::abs(exact));
+}
+
+TEST_CASE("single precision: the fused pass gives the bits of the separate passes", "[core][precision][step]") {
+  Scene scene = with_precision(load_scene(source_dir() + "/experiments/ci/ci_plate_brittle.toml"), Precision::Single);
+  Assembly fused = assemble(scene), split = assemble(scene);
+  split.simulation->allow_step_alone(false);
+  REQUIRE(fused.simulation->steps_alone());
+  Simulation& a = *fused.simulation;
+  Simulation& b = *split.simulation;
+  std::size_t breaks = 0;
+  for (int k = 0; a.state().time < scene.time.end_ms * 1e-3; ++k) {
+    a.step(k % 50 == 0);
+    b.step(k % 50 == 0);
+    REQUIRE(a.last_breaks().size() == b.last_breaks().size());
+    breaks += a.last_breaks().size();
+  }
+  const auto same = [](const std::vector<double>& u, const std::vector<double>& v) {
+    return u.size() == v.size() && std::memcmp(u.data(), v.data(), u.size() * sizeof(double)) == 0;
+  };
+  CHECK(same(a.state().x, b.state().x));
+  CHECK(same(a.state().vy, b.state().vy));
+  CHECK(same(a.state().fx, b.state().fx));
+  CHECK(breaks > 100);
+}
+
+TEST_CASE("single precision follows the double-precision run of the same scene", "[core][precision]") {
+  // The CI plate to its end: the crack starts at the same step and the tip's path agrees.
+  const Scene scene = load_scene(source_dir() + "/experiments/ci/ci_plate_brittle.toml");
+  Assembly d = assemble(with_precision(scene, Precision::Double));
+  Assembly f = assemble(with_precision(scene, Precision::Single));
+  std::int64_t first_d = -1, first_f = -1;
+  for (std::int64_t k = 0; d.simulation->state().time < scene.time.end_ms * 1e-3; ++k) {
+    d.simulation->step(false);
+    f.simulation->step(false);
+    if (first_d < 0 && !d.simulation->last_breaks().empty()) first_d = k;
+    if (first_f < 0 && !f.simulation->last_breaks().empty()) first_f = k;
+  }
+  REQUIRE(first_d > 0);
+  CHECK(first_f == first_d);
+  const double broken_d = static_cast<double>(d.simulation->broken_bonds());
+  const double broken_f = static_cast<double>(f.simulation->broken_bonds());
+  CHECK(std::abs(broken_f - broken_d) <= 0.05 * broken_d);
+}
