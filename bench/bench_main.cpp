@@ -138,16 +138,20 @@ Result bond_kernel(const std::string& name, const Scene& scene, int threads, int
 // intact mask, no break or compression test, no fixed summation order, no integrator. What
 // the machine gives for the arithmetic and the memory traffic of the bond forces alone: the
 // yardstick the plate's kernel, step and run are quoted against.
+// With T = float, the same arithmetic in single precision on the same double positions: the
+// yardstick of the single-precision runs.
+template <class T = double>
 Result bare_kernel(const std::string& name, const Scene& scene, int steps) {
   Assembly a = assemble(scene);
   const Simulation& sim = *a.simulation;
   const TriangularLattice& lat = sim.body().lattice;
   const auto& lj = sim.body().materials.front().law.get<LennardJonesLaw>();
-  const double G = lj.G, H = lj.H;
-  std::vector<double> x = sim.state().x, y = sim.state().y, fx(x.size()), fy(x.size());
+  const T G = static_cast<T>(lj.G), H = static_cast<T>(lj.H);
+  std::vector<double> x = sim.state().x, y = sim.state().y;
+  std::vector<T> fx(x.size()), fy(x.size());
   auto sweep = [&] {
-    std::fill(fx.begin(), fx.end(), 0.0);
-    std::fill(fy.begin(), fy.end(), 0.0);
+    std::fill(fx.begin(), fx.end(), T(0));
+    std::fill(fy.begin(), fy.end(), T(0));
     for (int j = 0; j < lat.ny; ++j)
       for (int d = 0; d < kDirections; ++d) {
         const auto dir = static_cast<BondDirection>(d);
@@ -156,13 +160,13 @@ Result bare_kernel(const std::string& name, const Scene& scene, int steps) {
         const std::ptrdiff_t off = lat.partner_offset(dir, j);
         const double* __restrict px = x.data() + k0;
         const double* __restrict py = y.data() + k0;
-        double* __restrict gx = fx.data() + k0;
-        double* __restrict gy = fy.data() + k0;
+        T* __restrict gx = fx.data() + k0;
+        T* __restrict gy = fy.data() + k0;
         for (int i = 0; i < last - first; ++i) {
-          const double dx = px[i + off] - px[i], dy = py[i + off] - py[i];
-          const double inv = 1.0 / std::sqrt(dx * dx + dy * dy);
-          const double i2 = inv * inv, i7 = i2 * i2 * i2 * inv;
-          const double f = (-G * i7 + H * i7 * i7) * inv;
+          const T dx = static_cast<T>(px[i + off] - px[i]), dy = static_cast<T>(py[i + off] - py[i]);
+          const T inv = T(1) / std::sqrt(dx * dx + dy * dy);
+          const T i2 = inv * inv, i7 = i2 * i2 * i2 * inv;
+          const T f = (-G * i7 + H * i7 * i7) * inv;
           gx[i] -= f * dx;
           gy[i] -= f * dy;
           gx[i + off] += f * dx;
@@ -442,6 +446,11 @@ int main(int argc, char** argv) {
     if (wanted(name)) report(best_of_3(measure));
   };
   maybe("plate_brittle_bare_kernel", [&] { return bare_kernel("plate_brittle_bare_kernel", plate, 20000); });
+  maybe("plate_brittle_bare_kernel_single",
+        [&] { return bare_kernel<float>("plate_brittle_bare_kernel_single", plate, 20000); });
+  // The plate with single-precision bond forces (docs/model.md 2.4).
+  Scene plate_single = plate;
+  plate_single.time.precision = Precision::Single;
   // HLPM_BENCH_THREADS=1 (or 2) runs the whole-run cases on that many threads only.
   const char* only_threads = std::getenv("HLPM_BENCH_THREADS");
   for (int threads : {1, 2}) {
@@ -452,7 +461,10 @@ int main(int argc, char** argv) {
     maybe("plate_brittle_run_snapshots", [&] {
       return whole_run("plate_brittle_run_snapshots", plate, threads, 3.0, plate.output.snapshots_every_ms);
     });
+    maybe("plate_brittle_run_single", [&] { return whole_run("plate_brittle_run_single", plate_single, threads, 3.0); });
     maybe("plate_brittle_bond_kernel", [&] { return bond_kernel("plate_brittle_bond_kernel", plate, threads, 20000); });
+    maybe("plate_brittle_bond_kernel_single",
+          [&] { return bond_kernel("plate_brittle_bond_kernel_single", plate_single, threads, 20000); });
     maybe("plate_brittle_bond_kernel_scatter",
           [&] { return bond_kernel("plate_brittle_bond_kernel_scatter", plate_scatter, threads, 20000); });
     // The bare beam with its contact on, to 1.0 ms: loaded, before its first break (checked).
@@ -463,6 +475,11 @@ int main(int argc, char** argv) {
     });
     maybe("lattice_1e5_run", [&] { return whole_run("lattice_1e5_run", lattice_scene(1e5), threads, 0.05); });
     maybe("lattice_1e6_run", [&] { return whole_run("lattice_1e6_run", lattice_scene(1e6), threads, 0.01); });
+    maybe("lattice_1e6_run_single", [&] {
+      Scene s = lattice_scene(1e6);
+      s.time.precision = Precision::Single;
+      return whole_run("lattice_1e6_run_single", s, threads, 0.01);
+    });
   }
   std::FILE* f = std::fopen(out.c_str(), "w");
   if (!f) {

@@ -261,6 +261,141 @@ void AxialBonds::gather_row(int t, double* fx, double* fy, Rows&& rows) const {
   }
 }
 
+namespace {
+
+// One of the six bond-force rows a particle row's total is made of: column c of the target row
+// reads row[c - shift] for c in [first, last); sign -1 for a bond the particle owns (its
+// force on the partner, subtracted), +1 for a bond it is the partner of.
+template <class T>
+struct Contribution {
+  const T* x = nullptr;
+  const T* y = nullptr;
+  int shift = 0, first = 0, last = 0;
+};
+
+// The interior of a row, where every contribution is in range: fx = (((((0 - o0) - o1) - o2) +
+// i0) + i1) + i2, the order gather_row adds them in; with next, also the kick and drift of
+// advance_row (the same expressions). Parameters, not struct members, so that the vectoriser
+// sees every stream's restrict.
+template <bool Advancing, class T>
+std::int64_t gather_advance_loop(int n, const T* __restrict o0x, const T* __restrict o1x, const T* __restrict o2x,
+                                 const T* __restrict i0x, const T* __restrict i1x, const T* __restrict i2x,
+                                 const T* __restrict o0y, const T* __restrict o1y, const T* __restrict o2y,
+                                 const T* __restrict i0y, const T* __restrict i1y, const T* __restrict i2y,
+                                 double* __restrict gx, double* __restrict gy, const double* __restrict x,
+                                 const double* __restrict y, const double* __restrict vx, const double* __restrict vy,
+                                 const double* __restrict imx, const double* __restrict imy, double* __restrict xn,
+                                 double* __restrict yn, double* __restrict vxn, double* __restrict vyn, double h,
+                                 double dt, double vmax) {
+  std::int64_t runaway = 0;
+  for (int i = 0; i < n; ++i) {
+    double u = 0.0, w = 0.0;
+    u -= o0x[i]; u -= o1x[i]; u -= o2x[i]; u += i0x[i]; u += i1x[i]; u += i2x[i];
+    w -= o0y[i]; w -= o1y[i]; w -= o2y[i]; w += i0y[i]; w += i1y[i]; w += i2y[i];
+    gx[i] = u;
+    gy[i] = w;
+    if constexpr (Advancing) {
+      const double p = vx[i] + h * u * imx[i];
+      const double q = vy[i] + h * w * imy[i];
+      vxn[i] = p;
+      vyn[i] = q;
+      xn[i] = x[i] + dt * p;
+      yn[i] = y[i] + dt * q;
+      runaway += static_cast<std::int64_t>(!(std::abs(p) <= vmax) | !(std::abs(q) <= vmax));
+    }
+  }
+  return runaway;
+}
+
+template <class T>
+void gather_advance_interior(const std::array<Contribution<T>, 6>& c, int c0, int c1, double* fx, double* fy,
+                             const State& s, std::size_t k0, Advance* a) {
+  auto at = [&](std::size_t m, bool y) { return (y ? c[m].y : c[m].x) + (c0 - c[m].shift); };
+  const std::size_t k = k0 + static_cast<std::size_t>(c0);
+  const int n = c1 - c0;
+  if (!a) {
+    gather_advance_loop<false, T>(n, at(0, false), at(1, false), at(2, false), at(3, false), at(4, false),
+                                  at(5, false), at(0, true), at(1, true), at(2, true), at(3, true), at(4, true),
+                                  at(5, true), fx + k, fy + k, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr,
+                                  nullptr, nullptr, nullptr, nullptr, 0, 0, 0);
+    return;
+  }
+  a->runaway += gather_advance_loop<true, T>(
+      n, at(0, false), at(1, false), at(2, false), at(3, false), at(4, false), at(5, false), at(0, true), at(1, true),
+      at(2, true), at(3, true), at(4, true), at(5, true), fx + k, fy + k, s.x.data() + k, s.y.data() + k,
+      s.vx.data() + k, s.vy.data() + k, s.inv_mass_x.data() + k, s.inv_mass_y.data() + k, a->x_next + k,
+      a->y_next + k, a->vx_next + k, a->vy_next + k, a->kick, a->drift, a->vmax);
+}
+
+}  // namespace
+
+template <class T, class Rows>
+void AxialBonds::gather_advance_row(int t, State& s, Advance* advance, ForceRows<T>& force_rows, Rows&& rows) const {
+  const int nx = lattice_.nx;
+  const bool owner = t >= row_begin_ && t < row_end_;
+  const bool below_owner = t - 1 >= row_begin_ && t - 1 < row_end_;
+  if (force_rows.plus_zero.size() != static_cast<std::size_t>(nx)) {
+    force_rows.plus_zero.assign(static_cast<std::size_t>(nx), T(0));
+    force_rows.minus_zero.assign(static_cast<std::size_t>(nx), -T(0));
+  }
+  // The same contributions, ranges and order as gather_row; a missing one reads a zero row.
+  std::array<Contribution<T>, 6> c;
+  for (int d = 0; d < kDirections; ++d) {
+    const auto dir = static_cast<BondDirection>(d);
+    Contribution<T>& out = c[static_cast<std::size_t>(d)];
+    const auto [first, last] = lattice_.valid_columns(dir, t);
+    if (owner && last > first) {
+      const auto [bx, by] = rows(d, t);
+      out = {bx, by, 0, first, last};
+    } else {
+      out = {force_rows.plus_zero.data(), force_rows.plus_zero.data(), 0, 0, nx};
+    }
+    Contribution<T>& in = c[static_cast<std::size_t>(3 + d)];
+    const int src = dir == BondDirection::East ? t : t - 1;
+    const auto [sfirst, slast] = lattice_.valid_columns(dir, src);
+    if ((dir == BondDirection::East ? owner : below_owner) && slast > sfirst) {
+      const auto [bx, by] = rows(d, src);
+      const int shift = static_cast<int>(lattice_.partner_offset(dir, src) - static_cast<std::ptrdiff_t>(nx) * (t - src));
+      in = {bx, by, shift, sfirst + shift, slast + shift};
+    } else {
+      in = {force_rows.minus_zero.data(), force_rows.minus_zero.data(), 0, 0, nx};
+    }
+  }
+  int c0 = 0, c1 = nx;
+  for (const Contribution<T>& k : c) {
+    c0 = std::max(c0, k.first);
+    c1 = std::min(c1, k.last);
+  }
+  const std::size_t k0 = lattice_.index(0, t);
+  double* fx = s.fx.data();
+  double* fy = s.fy.data();
+  // The columns some contribution does not reach (a row's ends), one by one.
+  auto edge_column = [&](int col) {
+    double u = 0.0, w = 0.0;
+    for (std::size_t m = 0; m < c.size(); ++m) {
+      const Contribution<T>& k = c[m];
+      if (col < k.first || col >= k.last) continue;
+      if (m < 3) {
+        u -= k.x[col - k.shift];
+        w -= k.y[col - k.shift];
+      } else {
+        u += k.x[col - k.shift];
+        w += k.y[col - k.shift];
+      }
+    }
+    fx[k0 + static_cast<std::size_t>(col)] = u;
+    fy[k0 + static_cast<std::size_t>(col)] = w;
+    if (advance) advance_row(s, *advance, k0 + static_cast<std::size_t>(col), 1);
+  };
+  if (c1 <= c0) {
+    for (int col = 0; col < nx; ++col) edge_column(col);
+    return;
+  }
+  for (int col = 0; col < c0; ++col) edge_column(col);
+  gather_advance_interior(c, c0, c1, fx, fy, s, k0, advance);
+  for (int col = c1; col < nx; ++col) edge_column(col);
+}
+
 void AxialBonds::add_forces(ForceContext& ctx) {
   State& s = ctx.state;
   const int rows = row_end_ - row_begin_;
@@ -304,16 +439,10 @@ void AxialBonds::step_alone(ForceContext& ctx, Advance* advance) {
                                force_rows.ring_y[r][static_cast<std::size_t>(d)].data()};
     };
     for (int t = 0; t < lattice_.ny; ++t) {
-      const std::size_t k0 = lattice_.index(0, t);
-      double* fx = s.fx.data();
-      double* fy = s.fy.data();
-      std::fill(fx + k0, fx + k0 + nx, 0.0);
-      std::fill(fy + k0, fy + k0 + nx, 0.0);
       if (t >= row_begin_ && t < row_end_) sweep_row<decltype(scattered)::value>(kernel, s, t, ring);
-      gather_row(t, fx, fy, ring);
       // Row t's force is final: no later row's bonds add to it. Its kick and drift go to the
       // next state's arrays, so the bonds of row t+1 still see the positions of this step.
-      if (advance) advance_row(s, *advance, k0, static_cast<std::size_t>(nx));
+      gather_advance_row(t, s, advance, force_rows, ring);
     }
   });
   finish_evaluation(ctx);

@@ -64,6 +64,9 @@ class AxialBonds final : public Effect {
   struct ForceRows {
     std::array<std::vector<T>, kDirections> all_x, all_y;
     std::array<std::array<std::vector<T>, kDirections>, 2> ring_x, ring_y;
+    // A row of +0 and one of -0: x - (+0) and x + (-0) are x, bit for bit (-0 included), so a
+    // contribution a row lacks reads from these and the fused pass needs no branch.
+    std::vector<T> plus_zero, minus_zero;
   };
 
   std::size_t local(std::size_t k) const { return k - base_; }
@@ -85,6 +88,10 @@ class AxialBonds final : public Effect {
   template <class Rows>
   void gather_row(int t, double* fx, double* fy, Rows&& rows) const;
   static void advance_row(const State& s, Advance& a, std::size_t k0, std::size_t n);
+  // gather_row and advance_row of row t in one pass (step_alone), the same bits; advance may be
+  // null (forces only).
+  template <class T, class Rows>
+  void gather_advance_row(int t, State& s, Advance* advance, ForceRows<T>& force_rows, Rows&& rows) const;
   // Break events and the compression flag of the evaluation just swept.
   void finish_evaluation(ForceContext& ctx);
   // Calls visit(direction, owner, partner, local slot) for every bond slot of owner row j.
