@@ -224,43 +224,6 @@ void AxialBonds::with_kernel(F&& f) {
   });
 }
 
-// Each particle's force is summed in one fixed order (outgoing bonds of E, NE, NW, then
-// incoming E, NE, NW), whatever the thread count or the path.
-// A float bond force is widened to double before it is added.
-template <class Rows>
-void AxialBonds::gather_row(int t, double* fx, double* fy, Rows&& rows) const {
-  const bool owner = t >= row_begin_ && t < row_end_;
-  const bool below_owner = t - 1 >= row_begin_ && t - 1 < row_end_;
-  if (owner) {
-    for (int d = 0; d < kDirections; ++d) {
-      const auto [first, last] = lattice_.valid_columns(static_cast<BondDirection>(d), t);
-      const std::size_t k0 = lattice_.index(first, t);
-      const auto [bx, by] = rows(d, t);
-      double* gx = fx + k0;
-      double* gy = fy + k0;
-      for (int i = 0; i < last - first; ++i) {
-        gx[i] -= bx[first + i];
-        gy[i] -= by[first + i];
-      }
-    }
-  }
-  for (int d = 0; d < kDirections; ++d) {
-    const auto dir = static_cast<BondDirection>(d);
-    const int src = dir == BondDirection::East ? t : t - 1;
-    if (dir == BondDirection::East ? !owner : !below_owner) continue;
-    const auto [first, last] = lattice_.valid_columns(dir, src);
-    const std::size_t k0 = lattice_.index(first, src);
-    const std::ptrdiff_t off = lattice_.partner_offset(dir, src);
-    const auto [bx, by] = rows(d, src);
-    double* gx = fx + static_cast<std::ptrdiff_t>(k0) + off;
-    double* gy = fy + static_cast<std::ptrdiff_t>(k0) + off;
-    for (int i = 0; i < last - first; ++i) {
-      gx[i] += bx[first + i];
-      gy[i] += by[first + i];
-    }
-  }
-}
-
 namespace {
 
 // One of the six bond-force rows a particle row's total is made of: column c of the target row
@@ -277,7 +240,7 @@ struct Contribution {
 // i0) + i1) + i2, the order gather_row adds them in; with next, also the kick and drift of
 // advance_row (the same expressions). Parameters, not struct members, so that the vectoriser
 // sees every stream's restrict.
-template <bool Advancing, class T>
+template <bool Advancing, bool Accumulate, class T>
 std::int64_t gather_advance_loop(int n, const T* __restrict o0x, const T* __restrict o1x, const T* __restrict o2x,
                                  const T* __restrict i0x, const T* __restrict i1x, const T* __restrict i2x,
                                  const T* __restrict o0y, const T* __restrict o1y, const T* __restrict o2y,
@@ -289,7 +252,7 @@ std::int64_t gather_advance_loop(int n, const T* __restrict o0x, const T* __rest
                                  double dt, double vmax) {
   std::int64_t runaway = 0;
   for (int i = 0; i < n; ++i) {
-    double u = 0.0, w = 0.0;
+    double u = Accumulate ? gx[i] : 0.0, w = Accumulate ? gy[i] : 0.0;
     u -= o0x[i]; u -= o1x[i]; u -= o2x[i]; u += i0x[i]; u += i1x[i]; u += i2x[i];
     w -= o0y[i]; w -= o1y[i]; w -= o2y[i]; w += i0y[i]; w += i1y[i]; w += i2y[i];
     gx[i] = u;
@@ -309,18 +272,25 @@ std::int64_t gather_advance_loop(int n, const T* __restrict o0x, const T* __rest
 
 template <class T>
 void gather_advance_interior(const std::array<Contribution<T>, 6>& c, int c0, int c1, double* fx, double* fy,
-                             const State& s, std::size_t k0, Advance* a) {
+                             const State& s, std::size_t k0, Advance* a, bool accumulate) {
   auto at = [&](std::size_t m, bool y) { return (y ? c[m].y : c[m].x) + (c0 - c[m].shift); };
   const std::size_t k = k0 + static_cast<std::size_t>(c0);
   const int n = c1 - c0;
+  if (accumulate) {
+    gather_advance_loop<false, true, T>(n, at(0, false), at(1, false), at(2, false), at(3, false), at(4, false),
+                                        at(5, false), at(0, true), at(1, true), at(2, true), at(3, true), at(4, true),
+                                        at(5, true), fx + k, fy + k, nullptr, nullptr, nullptr, nullptr, nullptr,
+                                        nullptr, nullptr, nullptr, nullptr, nullptr, 0, 0, 0);
+    return;
+  }
   if (!a) {
-    gather_advance_loop<false, T>(n, at(0, false), at(1, false), at(2, false), at(3, false), at(4, false),
+    gather_advance_loop<false, false, T>(n, at(0, false), at(1, false), at(2, false), at(3, false), at(4, false),
                                   at(5, false), at(0, true), at(1, true), at(2, true), at(3, true), at(4, true),
                                   at(5, true), fx + k, fy + k, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr,
                                   nullptr, nullptr, nullptr, nullptr, 0, 0, 0);
     return;
   }
-  a->runaway += gather_advance_loop<true, T>(
+  a->runaway += gather_advance_loop<true, false, T>(
       n, at(0, false), at(1, false), at(2, false), at(3, false), at(4, false), at(5, false), at(0, true), at(1, true),
       at(2, true), at(3, true), at(4, true), at(5, true), fx + k, fy + k, s.x.data() + k, s.y.data() + k,
       s.vx.data() + k, s.vy.data() + k, s.inv_mass_x.data() + k, s.inv_mass_y.data() + k, a->x_next + k,
@@ -329,16 +299,24 @@ void gather_advance_interior(const std::array<Contribution<T>, 6>& c, int c0, in
 
 }  // namespace
 
+template <class T>
+void AxialBonds::ensure_zero_rows(ForceRows<T>& force_rows) const {
+  const auto nx = static_cast<std::size_t>(lattice_.nx);
+  if (force_rows.plus_zero.size() == nx) return;
+  force_rows.plus_zero.assign(nx, T(0));
+  force_rows.minus_zero.assign(nx, -T(0));
+}
+
+// Each particle's force is summed in one fixed order (outgoing bonds of E, NE, NW, then
+// incoming E, NE, NW), whatever the thread count or the path; a float bond force is widened
+// to double before it is added.
 template <class T, class Rows>
-void AxialBonds::gather_advance_row(int t, State& s, Advance* advance, ForceRows<T>& force_rows, Rows&& rows) const {
+void AxialBonds::gather_row(int t, State& s, Advance* advance, bool accumulate, const ForceRows<T>& force_rows,
+                            Rows&& rows) const {
   const int nx = lattice_.nx;
   const bool owner = t >= row_begin_ && t < row_end_;
   const bool below_owner = t - 1 >= row_begin_ && t - 1 < row_end_;
-  if (force_rows.plus_zero.size() != static_cast<std::size_t>(nx)) {
-    force_rows.plus_zero.assign(static_cast<std::size_t>(nx), T(0));
-    force_rows.minus_zero.assign(static_cast<std::size_t>(nx), -T(0));
-  }
-  // The same contributions, ranges and order as gather_row; a missing one reads a zero row.
+  // The six contributions and the columns each reaches; a missing one reads a zero row.
   std::array<Contribution<T>, 6> c;
   for (int d = 0; d < kDirections; ++d) {
     const auto dir = static_cast<BondDirection>(d);
@@ -371,28 +349,29 @@ void AxialBonds::gather_advance_row(int t, State& s, Advance* advance, ForceRows
   double* fy = s.fy.data();
   // The columns some contribution does not reach (a row's ends), one by one.
   auto edge_column = [&](int col) {
-    double u = 0.0, w = 0.0;
+    const std::size_t k = k0 + static_cast<std::size_t>(col);
+    double u = accumulate ? fx[k] : 0.0, w = accumulate ? fy[k] : 0.0;
     for (std::size_t m = 0; m < c.size(); ++m) {
-      const Contribution<T>& k = c[m];
-      if (col < k.first || col >= k.last) continue;
+      const Contribution<T>& from = c[m];
+      if (col < from.first || col >= from.last) continue;
       if (m < 3) {
-        u -= k.x[col - k.shift];
-        w -= k.y[col - k.shift];
+        u -= from.x[col - from.shift];
+        w -= from.y[col - from.shift];
       } else {
-        u += k.x[col - k.shift];
-        w += k.y[col - k.shift];
+        u += from.x[col - from.shift];
+        w += from.y[col - from.shift];
       }
     }
-    fx[k0 + static_cast<std::size_t>(col)] = u;
-    fy[k0 + static_cast<std::size_t>(col)] = w;
-    if (advance) advance_row(s, *advance, k0 + static_cast<std::size_t>(col), 1);
+    fx[k] = u;
+    fy[k] = w;
+    if (advance) advance_row(s, *advance, k, 1);
   };
   if (c1 <= c0) {
     for (int col = 0; col < nx; ++col) edge_column(col);
     return;
   }
   for (int col = 0; col < c0; ++col) edge_column(col);
-  gather_advance_interior(c, c0, c1, fx, fy, s, k0, advance);
+  gather_advance_interior(c, c0, c1, fx, fy, s, k0, advance, accumulate);
   for (int col = c1; col < nx; ++col) edge_column(col);
 }
 
@@ -411,13 +390,15 @@ void AxialBonds::add_forces(ForceContext& ctx) {
       const std::size_t l = local(lattice_.index(0, j));
       return std::pair<T*, T*>{force_rows.all_x[d].data() + l, force_rows.all_y[d].data() + l};
     };
+    ensure_zero_rows(force_rows);
 #pragma omp parallel if (parallel_worthwhile(lattice_.size()))
     {
 #pragma omp for schedule(static)
       for (int r = 0; r < rows; ++r) sweep_row<decltype(scattered)::value>(kernel, s, row_begin_ + r, full);
       const int target_end = std::min(row_end_ + 1, lattice_.ny);
 #pragma omp for schedule(static)
-      for (int t = row_begin_; t < target_end; ++t) gather_row(t, s.fx.data(), s.fy.data(), full);
+      // Onto what the effects before this one added (another material's bonds).
+      for (int t = row_begin_; t < target_end; ++t) gather_row(t, s, nullptr, true, force_rows, full);
     }
   });
   finish_evaluation(ctx);
@@ -432,6 +413,7 @@ void AxialBonds::step_alone(ForceContext& ctx, Advance* advance) {
       for (auto& row : *ring)
         for (auto& d : row)
           if (d.size() != static_cast<std::size_t>(nx)) d.assign(static_cast<std::size_t>(nx), T(0));
+    ensure_zero_rows(force_rows);
     // Row t's bond forces and row t-1's, the only ones row t's total needs.
     auto ring = [&force_rows](int d, int j) {
       const std::size_t r = static_cast<std::size_t>(j & 1);
@@ -442,7 +424,7 @@ void AxialBonds::step_alone(ForceContext& ctx, Advance* advance) {
       if (t >= row_begin_ && t < row_end_) sweep_row<decltype(scattered)::value>(kernel, s, t, ring);
       // Row t's force is final: no later row's bonds add to it. Its kick and drift go to the
       // next state's arrays, so the bonds of row t+1 still see the positions of this step.
-      gather_advance_row(t, s, advance, force_rows, ring);
+      gather_row(t, s, advance, false, force_rows, ring);
     }
   });
   finish_evaluation(ctx);

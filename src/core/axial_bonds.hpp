@@ -84,14 +84,16 @@ class AxialBonds final : public Effect {
     if (scattered()) f(std::true_type{});
     else f(std::false_type{});
   }
-  // The total force on the particles of row t from the swept rows t and t-1.
-  template <class Rows>
-  void gather_row(int t, double* fx, double* fy, Rows&& rows) const;
-  static void advance_row(const State& s, Advance& a, std::size_t k0, std::size_t n);
-  // gather_row and advance_row of row t in one pass (step_alone), the same bits; advance may be
-  // null (forces only).
+  // The total force on the particles of row t from the swept rows t and t-1 (rows(d, j) gives
+  // them), into fx, fy (onto what they hold, with accumulate) in one pass; with advance, also
+  // the row's kick and drift (step_alone).
   template <class T, class Rows>
-  void gather_advance_row(int t, State& s, Advance* advance, ForceRows<T>& force_rows, Rows&& rows) const;
+  void gather_row(int t, State& s, Advance* advance, bool accumulate, const ForceRows<T>& force_rows,
+                  Rows&& rows) const;
+  template <class T>
+  void ensure_zero_rows(ForceRows<T>& force_rows) const;
+  static void advance_row(const State& s, Advance& a, std::size_t k0, std::size_t n);
+
   // Break events and the compression flag of the evaluation just swept.
   void finish_evaluation(ForceContext& ctx);
   // Calls visit(direction, owner, partner, local slot) for every bond slot of owner row j.

@@ -183,6 +183,12 @@ void compare_summary(const fs::path& run, const fs::path& ref, const CompareTole
   std::map<std::string, json> fa, fb;
   flatten(a, "", fa);
   flatten(b, "", fb);
+  // Keys that summary.json gained later, with the value every run had before: a reference
+  // written by an earlier hlpm compares as what it was.
+  const std::pair<const char*, const char*> added_later[] = {{"precision", "double"}};
+  for (const auto& [key, value] : added_later)
+    for (auto* f : {&fa, &fb})
+      if (!f->count(key)) (*f)[key] = value;
   std::vector<std::string> keys;
   for (const auto& [k, v] : fa) keys.push_back(k);
   for (const auto& [k, v] : fb)
