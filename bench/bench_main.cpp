@@ -448,7 +448,7 @@ int main(int argc, char** argv) {
   maybe("plate_brittle_bare_kernel", [&] { return bare_kernel("plate_brittle_bare_kernel", plate, 20000); });
   maybe("plate_brittle_bare_kernel_single",
         [&] { return bare_kernel<float>("plate_brittle_bare_kernel_single", plate, 20000); });
-  // The plate with single-precision bond forces (docs/model.md 2.4).
+  // The plate with single-precision bond forces (docs/model.md 2.1).
   Scene plate_single = plate;
   plate_single.time.precision = Precision::Single;
   // HLPM_BENCH_THREADS=1 (or 2) runs the whole-run cases on that many threads only.

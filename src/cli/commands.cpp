@@ -126,7 +126,7 @@ int main(int argc, char** argv) {
       ->add_option_function<std::string>(
           "--precision", [&run](const std::string& text) { run.precision = parse_precision(text); },
           "Arithmetic of the bond forces, double or single (default: the scene's time.precision, double; "
-          "docs/model.md 2.4)")
+          "docs/model.md 2.1)")
       ->type_name("P");
   run_cmd->add_option("--resume", run.resume,
                       "Continue the run in DIR from DIR/checkpoint.h5 (refused if the scene changed)")

@@ -40,7 +40,7 @@ void bond_row(const Law& law, const Limit& limit, const double* __restrict x, co
   compressed += too_short;
 }
 
-// The same loop in single precision (docs/model.md 2.4). The bond's displacement from its rest
+// The same loop in single precision (docs/model.md 2.1). The bond's displacement from its rest
 // vector (ex, ey) is taken in double and rounded: it is small, so float keeps its digits, and
 // the extension follows from it without cancellation: r^2 - r0^2 = mismatch + 2 e.u + u.u and
 // e/r = (r^2 - r0^2) / (r (r + r0)). Positions stay double, and so does the sum of a
@@ -237,9 +237,9 @@ struct Contribution {
 };
 
 // The interior of a row, where every contribution is in range: fx = (((((0 - o0) - o1) - o2) +
-// i0) + i1) + i2, the order gather_row adds them in; with next, also the kick and drift of
-// advance_row (the same expressions). Parameters, not struct members, so that the vectoriser
-// sees every stream's restrict.
+// i0) + i1) + i2, the order gather_row adds them in (onto fx with Accumulate); with Advancing,
+// also the kick and drift of advance_row (the same expressions). Parameters, not struct
+// members, so that the vectoriser sees every stream's restrict.
 template <bool Advancing, bool Accumulate, class T>
 std::int64_t gather_advance_loop(int n, const T* __restrict o0x, const T* __restrict o1x, const T* __restrict o2x,
                                  const T* __restrict i0x, const T* __restrict i1x, const T* __restrict i2x,

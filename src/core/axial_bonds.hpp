@@ -22,7 +22,7 @@ class AxialBonds final : public Effect {
   // members[d][k] = 1 for each bond slot of this group. max_compression bounds the
   // compression (1 - r/r0) the stable step is computed for. With scatter, each bond breaks at
   // its own length (docs/model.md 3.6); without, no per-bond array exists. With single precision
-  // the loop computes in float (docs/model.md 2.4); only that precision's arrays exist.
+  // the loop computes in float (docs/model.md 2.1); only that precision's arrays exist.
   AxialBonds(std::string name, const TriangularLattice& lattice, const BondLaw& law,
              const std::array<std::vector<std::uint8_t>, kDirections>& members, double min_mass,
              double max_compression, const BondScatter* scatter = nullptr,

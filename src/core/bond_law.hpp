@@ -55,7 +55,7 @@ struct LinearBrittleKernel {
   bool intact_within(double r2, double bond_break2) const { return (r2 <= bond_break2) & (r2 >= compress2); }
 };
 
-// The single-precision kernels (docs/model.md 2.4) take F/r from 1/r and e/r, e = r - r0, which
+// The single-precision kernels (docs/model.md 2.1) take F/r from 1/r and e/r, e = r - r0, which
 // the bond loop computes from the bond's displacement relative to its rest vector: a strain of
 // 1e-4 keeps its digits there, where r - r0 from float lengths would keep about three.
 template <int P, int Q>

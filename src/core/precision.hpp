@@ -5,7 +5,7 @@
 
 namespace hlpm {
 
-// The arithmetic of the axial bond forces (docs/model.md 2.4). Positions, velocities, the
+// The arithmetic of the axial bond forces (docs/model.md 2.1). Positions, velocities, the
 // leapfrog, the energy books and every other effect stay double in both.
 enum class Precision : std::uint8_t { Double, Single };
 

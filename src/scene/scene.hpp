@@ -146,7 +146,7 @@ struct TimeSpec {
   // A sample whose energy balance error exceeds this (a fraction) stops the run as failed: the
   // result would be numerically meaningless, not a physical outcome.
   double max_energy_error = 0.5;
-  // The arithmetic of the axial bond forces (docs/model.md 2.4).
+  // The arithmetic of the axial bond forces (docs/model.md 2.1).
   Precision precision = Precision::Double;
   double end_ms = 12.0;  // required
 };

@@ -638,7 +638,7 @@ std::string write_study(const fs::path& dir, const Scene& scene, const StudyOpti
   md << " at the scene's step fraction (so dt falls with r0); the reference is the finest. The geometry keeps its"
         " cm, materials keep E and (p, q) (G, H recalibrated for each r0), the thickness is r0.\n";
   if (std::any_of(cases.begin(), cases.end(), [](const Case& c) { return c.axis == "precision"; })) {
-    md << "- **precision axis**: single-precision bond forces (docs/model.md 2.4) at step fractions";
+    md << "- **precision axis**: single-precision bond forces (docs/model.md 2.1) at step fractions";
     for (const Case& c : cases)
       if (c.axis == "precision") md << ' ' << fraction_text(c.step_fraction);
     md << " at the scene's r0, against the dt axis's double-precision reference (section Precision below).\n\n";

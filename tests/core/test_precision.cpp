@@ -1,4 +1,4 @@
-// Single-precision bond forces (docs/model.md 2.4): the digits of small strains kept, every
+// Single-precision bond forces (docs/model.md 2.1): the digits of small strains kept, every
 // law's kernel against the double one, and the same bits on the fused and split paths.
 #include <catch2/catch.hpp>
 
