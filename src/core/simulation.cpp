@@ -128,12 +128,12 @@ void Simulation::step(bool measure) {
   if (!ramped_.empty()) set_ramp_velocities(true);
   ForceContext ctx{s, breaks_, dt_};
   double dissipated = 0;
-  // One effect that steps alone (a plate's bonds), serially: forces, kick and drift in one pass
+  // One effect that steps alone (a plate's bonds): forces, kick and drift in one pass
   // into the next arrays; a sample's step, or a step the guard shortens, takes the usual
   // kick and drift below instead, from the state the pass left untouched.
   // The other effects (contact on an intact lattice) add nothing unless a bond breaks; when one
   // does, they add their forces to the pass's and the step takes the usual kick and drift.
-  const bool alone = stepping_alone_ && !runs_in_parallel(n) && others_idle();
+  const bool alone = stepping_alone_ && others_idle();
   Advance advance;
   if (alone) {
     for (auto* a : {&next_x_, &next_y_, &next_vx_, &next_vy_})

@@ -43,8 +43,8 @@ struct SimulationOptions {
   double step_fraction = 1.0;
   double compression_limit = 0.5;
   std::vector<int> particle_sets;  // per effect, for stable_time_step(effects, sets)
-  // A simulation whose first effect can step alone (Effect::can_step_alone) does, when its
-  // loops run serially and its other effects are idle (Effect::idle_without_breaks); off, every
+  // A simulation whose first effect can step alone (Effect::can_step_alone) does, while its
+  // other effects are idle (Effect::idle_without_breaks); off, every
   // step takes the separate force, kick and drift passes. Both give the same bits (tested).
   bool step_alone = true;
 };

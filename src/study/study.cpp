@@ -721,18 +721,20 @@ std::string write_study(const fs::path& dir, const Scene& scene, const StudyOpti
         // The double twin may sit on the r0 axis: its error here is against the dt reference too.
         const std::size_t ref = an.reference_of[i];
         const Metric& mt = an.metrics[m];
+        Error failed;
+        failed.kind = Error::Failed;
         const auto both_completed = [&](std::size_t a, std::size_t b) {
           return results[a].status == "completed" && results[b].status == "completed";
         };
         const std::string twin_error =
             !twin ? "-" : *twin == ref ? "- (the reference)"
                   : md_error(both_completed(*twin, ref) ? error_between(an.values[m][*twin], an.values[m][ref], mt.relative)
-                                                        : Error{Error::Failed},
+                                                        : failed,
                              mt.unit);
         const std::string diff =
             !twin ? "-"
                   : md_error(both_completed(i, *twin) ? error_between(an.values[m][i], an.values[m][*twin], false)
-                                                      : Error{Error::Failed},
+                                                      : failed,
                              mt.unit);
         md << "| " << fraction_text(cases[i].step_fraction) << " | " << mt.title << " | " << twin_error << " | "
            << md_error(an.errors[m][i], mt.unit) << " | " << diff << " | "
