@@ -273,28 +273,31 @@ std::int64_t gather_advance_loop(int n, const T* __restrict o0x, const T* __rest
 template <class T>
 void gather_advance_interior(const std::array<Contribution<T>, 6>& c, int c0, int c1, double* fx, double* fy,
                              const State& s, std::size_t k0, Advance* a, bool accumulate) {
-  auto at = [&](std::size_t m, bool y) { return (y ? c[m].y : c[m].x) + (c0 - c[m].shift); };
   const std::size_t k = k0 + static_cast<std::size_t>(c0);
   const int n = c1 - c0;
-  if (accumulate) {
-    gather_advance_loop<false, true, T>(n, at(0, false), at(1, false), at(2, false), at(3, false), at(4, false),
-                                        at(5, false), at(0, true), at(1, true), at(2, true), at(3, true), at(4, true),
-                                        at(5, true), fx + k, fy + k, nullptr, nullptr, nullptr, nullptr, nullptr,
-                                        nullptr, nullptr, nullptr, nullptr, nullptr, 0, 0, 0);
-    return;
+  auto run = [&](auto advancing, auto onto) {
+    auto at = [&](std::size_t m, bool y) { return (y ? c[m].y : c[m].x) + (c0 - c[m].shift); };
+    if constexpr (decltype(advancing)::value)
+      a->runaway += gather_advance_loop<true, decltype(onto)::value, T>(
+          n, at(0, false), at(1, false), at(2, false), at(3, false), at(4, false), at(5, false), at(0, true),
+          at(1, true), at(2, true), at(3, true), at(4, true), at(5, true), fx + k, fy + k, s.x.data() + k,
+          s.y.data() + k, s.vx.data() + k, s.vy.data() + k, s.inv_mass_x.data() + k, s.inv_mass_y.data() + k,
+          a->x_next + k, a->y_next + k, a->vx_next + k, a->vy_next + k, a->kick, a->drift, a->vmax);
+    else
+      gather_advance_loop<false, decltype(onto)::value, T>(
+          n, at(0, false), at(1, false), at(2, false), at(3, false), at(4, false), at(5, false), at(0, true),
+          at(1, true), at(2, true), at(3, true), at(4, true), at(5, true), fx + k, fy + k, nullptr, nullptr,
+          nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, 0, 0, 0);
+  };
+  using yes = std::true_type;
+  using no = std::false_type;
+  if (a) {
+    if (accumulate) run(yes{}, yes{});
+    else run(yes{}, no{});
+  } else {
+    if (accumulate) run(no{}, yes{});
+    else run(no{}, no{});
   }
-  if (!a) {
-    gather_advance_loop<false, false, T>(n, at(0, false), at(1, false), at(2, false), at(3, false), at(4, false),
-                                  at(5, false), at(0, true), at(1, true), at(2, true), at(3, true), at(4, true),
-                                  at(5, true), fx + k, fy + k, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr,
-                                  nullptr, nullptr, nullptr, nullptr, 0, 0, 0);
-    return;
-  }
-  a->runaway += gather_advance_loop<true, false, T>(
-      n, at(0, false), at(1, false), at(2, false), at(3, false), at(4, false), at(5, false), at(0, true), at(1, true),
-      at(2, true), at(3, true), at(4, true), at(5, true), fx + k, fy + k, s.x.data() + k, s.y.data() + k,
-      s.vx.data() + k, s.vy.data() + k, s.inv_mass_x.data() + k, s.inv_mass_y.data() + k, a->x_next + k,
-      a->y_next + k, a->vx_next + k, a->vy_next + k, a->kick, a->drift, a->vmax);
 }
 
 }  // namespace
@@ -404,16 +407,48 @@ void AxialBonds::add_forces(ForceContext& ctx) {
   finish_evaluation(ctx);
 }
 
-void AxialBonds::step_alone(ForceContext& ctx, Advance* advance) {
+void AxialBonds::step_alone(ForceContext& ctx, Advance* advance, bool onto) {
   State& s = ctx.state;
   const int nx = lattice_.nx;
   with_kernel([&](auto scattered, const auto& kernel, auto& force_rows) {
     using T = typename std::remove_reference_t<decltype(force_rows.all_x[0])>::value_type;
+    ensure_zero_rows(force_rows);
+    if (runs_in_parallel(lattice_.size())) {
+      // Every row swept first, then each row summed, kicked and drifted by whichever thread:
+      // the drift writes the next arrays, so no row's sweep sees a moved particle.
+      if (force_rows.all_x[0].empty())
+        for (int d = 0; d < kDirections; ++d) {
+          force_rows.all_x[d].assign(alive_[d].size(), T(0));
+          force_rows.all_y[d].assign(alive_[d].size(), T(0));
+        }
+      auto full = [this, &force_rows](int d, int j) {
+        const std::size_t l = local(lattice_.index(0, j));
+        return std::pair<T*, T*>{force_rows.all_x[d].data() + l, force_rows.all_y[d].data() + l};
+      };
+      const int rows = row_end_ - row_begin_;
+#pragma omp parallel
+      {
+#pragma omp for schedule(static)
+        for (int r = 0; r < rows; ++r) sweep_row<decltype(scattered)::value>(kernel, s, row_begin_ + r, full);
+        // Each thread counts its runaways apart; the integer total is the same for any split.
+        Advance mine;
+        if (advance) {
+          mine = *advance;
+          mine.runaway = 0;
+        }
+#pragma omp for schedule(static)
+        for (int t = 0; t < lattice_.ny; ++t) gather_row(t, s, advance ? &mine : nullptr, onto, force_rows, full);
+        if (advance) {
+#pragma omp atomic
+          advance->runaway += mine.runaway;
+        }
+      }
+      return;
+    }
     for (auto* ring : {&force_rows.ring_x, &force_rows.ring_y})
       for (auto& row : *ring)
         for (auto& d : row)
           if (d.size() != static_cast<std::size_t>(nx)) d.assign(static_cast<std::size_t>(nx), T(0));
-    ensure_zero_rows(force_rows);
     // Row t's bond forces and row t-1's, the only ones row t's total needs.
     auto ring = [&force_rows](int d, int j) {
       const std::size_t r = static_cast<std::size_t>(j & 1);
@@ -424,7 +459,7 @@ void AxialBonds::step_alone(ForceContext& ctx, Advance* advance) {
       if (t >= row_begin_ && t < row_end_) sweep_row<decltype(scattered)::value>(kernel, s, t, ring);
       // Row t's force is final: no later row's bonds add to it. Its kick and drift go to the
       // next state's arrays, so the bonds of row t+1 still see the positions of this step.
-      gather_row(t, s, advance, false, force_rows, ring);
+      gather_row(t, s, advance, onto, force_rows, ring);
     }
   });
   finish_evaluation(ctx);

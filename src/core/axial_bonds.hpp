@@ -31,9 +31,10 @@ class AxialBonds final : public Effect {
   std::string name() const override { return name_; }
   EffectPhase phase() const override { return EffectPhase::Bonds; }
   void add_forces(ForceContext& ctx) override;
-  // Row by row, serially: the forces of row t are final once rows t-1 and t are swept.
+  // On one thread row by row (the forces of row t are final once rows t-1 and t are swept);
+  // on several, every row swept and then each summed and advanced.
   bool can_step_alone() const override { return true; }
-  void step_alone(ForceContext& ctx, Advance* advance) override;
+  void step_alone(ForceContext& ctx, Advance* advance, bool onto) override;
   double potential_energy(const State& s) const override;
   double max_frequency_squared() const override;
   bool over_compressed() const override { return over_compressed_; }
@@ -58,7 +59,7 @@ class AxialBonds final : public Effect {
 
  private:
   // The bond forces on the partners, of every row (add_forces, which may split rows between
-  // threads; allocated on its first use) and of the last two rows (step_alone, serial), in the
+  // threads; allocated on its first use) and of the last two rows (step_alone on one thread), in the
   // precision the loop computes in.
   template <class T>
   struct ForceRows {

@@ -21,10 +21,23 @@ Contact::Contact(const Body& body, double stiffness_override, double skin_fracti
                                            : body.materials[static_cast<std::size_t>(body.material[k])].law.stiffness_at_rest();
     max_stiffness_ = std::max(max_stiffness_, stiffness_[k]);
     const int count = lattice_neighbours(k, other, slot);
-    if (count < 6) edge_.push_back(static_cast<std::uint32_t>(k));
-    for (int q = 0; q < count; ++q)
-      if (!bonded(slot[static_cast<std::size_t>(q)])) mark_open(k);
+    bool edge = count < 6;
+    for (int q = 0; q < count; ++q) {
+      if (bonded(slot[static_cast<std::size_t>(q)])) continue;
+      // A missing point at a row's end (the odd rows' last point, half a spacing past a body's
+      // end) is outside, as a point beyond the grid is: k faces it as an edge particle does.
+      // A missing point between two present ones in its row is a gap something can close.
+      const std::uint32_t o = other[static_cast<std::size_t>(q)];
+      if (!body.present(o) && at_row_end(o)) edge = true;
+      else mark_open(k);
+    }
+    if (edge) edge_.push_back(static_cast<std::uint32_t>(k));
   }
+}
+
+bool Contact::at_row_end(std::size_t k) const {
+  const int i = lattice_.column_row(k)[0];
+  return i == 0 || i == lattice_.nx - 1;
 }
 
 double Contact::pair_stiffness(std::size_t a, std::size_t b) const { return std::min(stiffness_[a], stiffness_[b]); }

@@ -17,7 +17,7 @@ namespace hlpm {
 // (their bonds repel), so no unbonded particle comes within r0 of it; a contact pair is two
 // particles that each lack a bond. Those that lack one inside the grid (a bond broken, cut by a
 // notch, or towards a hole or an unbonded material) are open; the others that lack one lie on
-// the grid's edge and face outside. Two edge particles that were never open would meet only if an
+// the grid's edge, or next to an absent point at a row's end, and face outside. Two edge particles that were never open would meet only if an
 // intact body folded onto itself, so a pair needs an open particle or one of its lattice
 // neighbours (kept as a margin): the active particles. The candidates are the active particles
 // and the edge; a body with no open particle (an intact beam) pays nothing, and once one breaks,
@@ -52,6 +52,7 @@ class Contact final : public Effect {
  private:
   void rebuild(const State& s);
   bool needs_rebuild(const State& s) const;
+  bool at_row_end(std::size_t k) const;
   // Marks k as lacking a bond; true when it was not marked yet.
   bool mark_open(std::size_t k);
   // The grid points adjacent to k inside the grid (up to six) and the packed slot of the bond

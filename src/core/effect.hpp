@@ -32,11 +32,13 @@ struct ForceContext {
   double dt = 0;                    // s, the step that follows this evaluation
 };
 
-// When an effect's forces are evaluated within a step. Bonds come first; the effects that read
-// the break events of the same evaluation (angular springs die with their bonds, contact acts
-// between particles that just lost one) come after them; damping, which reads only velocities,
-// comes last. Effects of one phase keep the order they were assembled in.
-enum class EffectPhase : std::uint8_t { Bonds = 0, AfterBreaks = 1, Velocities = 2 };
+// When an effect's forces are evaluated within a step. Effects whose forces depend on the
+// positions alone and on no break (fixed rigid tools) come first, so that the bonds' single
+// pass (step_alone) can add onto them and advance each row at once; then the bonds; then the
+// effects that read the break events of the same evaluation (angular springs die with their
+// bonds, contact acts between particles that just lost one); damping, which reads only
+// velocities, comes last. Effects of one phase keep the order they were assembled in.
+enum class EffectPhase : std::uint8_t { Positions = 0, Bonds = 1, AfterBreaks = 2, Velocities = 3 };
 
 // One physical effect (axial bonds of one law, damping, ...). A simulation holds only the
 // effects its scene needs; an absent effect allocates nothing and is never called.
@@ -70,12 +72,14 @@ class Effect {
   // True while this effect adds no force unless a bond breaks in the evaluation (contact on an
   // intact lattice): the bonds may then step alone, the step redone as usual if one breaks.
   virtual bool idle_without_breaks() const { return false; }
-  // True when, as a simulation's only effect, it can compute all the forces itself (zeroing
-  // them) and advance each particle as soon as its force is final: one pass over memory
-  // instead of four (docs/model.md 2). The bits are those of add_forces and the leapfrog.
+  // True when, as a simulation's bonds, it can compute every particle's force (from zero, or
+  // onto what the Positions effects put there) and advance each particle as soon as its force
+  // is final: one pass over memory instead of four (docs/model.md 2). The bits are those of
+  // add_forces and the leapfrog.
   virtual bool can_step_alone() const { return false; }
-  // The forces of every particle, alone; with advance, also the kick and drift into its arrays.
-  virtual void step_alone(ForceContext& /*ctx*/, Advance* /*advance*/) {}
+  // The forces of every particle, onto fx, fy with onto (else from zero); with advance, also
+  // the kick and drift into its arrays.
+  virtual void step_alone(ForceContext& /*ctx*/, Advance* /*advance*/, bool /*onto*/) {}
   // The force this effect's fixed external tools (one-sided supports) exerted on the body at
   // the last evaluation, added to reaction, dyn; effects without such tools add nothing.
   virtual void add_support_reaction(std::array<double, 2>& /*reaction*/) const {}

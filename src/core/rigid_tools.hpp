@@ -30,7 +30,8 @@ class RigidTools final : public Effect {
  public:
   RigidTools(std::vector<RigidTool> tools, double particle_radius, double min_mass);
   std::string name() const override { return "rigid_tools"; }
-  EffectPhase phase() const override { return EffectPhase::AfterBreaks; }
+  // Its forces depend on the positions alone: evaluated before the bonds.
+  EffectPhase phase() const override { return EffectPhase::Positions; }
   void add_forces(ForceContext& ctx) override;
   double potential_energy(const State& s) const override;
   // A particle touches one tool at a time: its penalty spring adds stiffness/m to omega^2.

@@ -46,13 +46,18 @@ void Simulation::set_ramp_velocities(bool record_previous) {
 
 void Simulation::allow_step_alone(bool on) {
   options_.step_alone = on;
-  stepping_alone_ = on && !effects_.empty() && effects_.front()->can_step_alone();
-  for (std::size_t i = 1; i < effects_.size(); ++i)
+  // One bonds effect that can step alone, only Positions effects before it (their forces go
+  // first, the pass adds onto them) and only AfterBreaks effects after it.
+  bonds_ = 0;
+  while (bonds_ < effects_.size() && effects_[bonds_]->phase() == EffectPhase::Positions) ++bonds_;
+  stepping_alone_ = on && bonds_ < effects_.size() && effects_[bonds_]->phase() == EffectPhase::Bonds &&
+                    effects_[bonds_]->can_step_alone();
+  for (std::size_t i = bonds_ + 1; i < effects_.size(); ++i)
     stepping_alone_ = stepping_alone_ && effects_[i]->phase() == EffectPhase::AfterBreaks;
 }
 
 bool Simulation::others_idle() const {
-  for (std::size_t i = 1; i < effects_.size(); ++i)
+  for (std::size_t i = bonds_ + 1; i < effects_.size(); ++i)
     if (!effects_[i]->idle_without_breaks()) return false;
   return true;
 }
@@ -128,11 +133,13 @@ void Simulation::step(bool measure) {
   if (!ramped_.empty()) set_ramp_velocities(true);
   ForceContext ctx{s, breaks_, dt_};
   double dissipated = 0;
-  // One effect that steps alone (a plate's bonds): forces, kick and drift in one pass
-  // into the next arrays; a sample's step, or a step the guard shortens, takes the usual
-  // kick and drift below instead, from the state the pass left untouched.
-  // The other effects (contact on an intact lattice) add nothing unless a bond breaks; when one
-  // does, they add their forces to the pass's and the step takes the usual kick and drift.
+  // The bonds step alone (a plate's, a beam's until it breaks): forces, kick and drift in one
+  // pass into the next arrays, onto the forces of the Positions effects (a beam's rollers)
+  // evaluated first; a sample's step, or a step the guard shortens, takes the usual kick and
+  // drift below instead, from the state the pass left untouched.
+  // The effects after the bonds (contact on an intact lattice) add nothing unless a bond
+  // breaks; when one does, they add their forces to the pass's and the step takes the usual
+  // kick and drift.
   const bool alone = stepping_alone_ && others_idle();
   Advance advance;
   if (alone) {
@@ -145,10 +152,18 @@ void Simulation::step(bool measure) {
     advance.y_next = next_y_.data();
     advance.vx_next = next_vx_.data();
     advance.vy_next = next_vy_.data();
-    effects_.front()->step_alone(ctx, measure ? nullptr : &advance);
-    dissipated += effects_.front()->dissipated_last_step();
+    if (bonds_ > 0) {
+      std::fill(s.fx.begin(), s.fx.end(), 0.0);
+      std::fill(s.fy.begin(), s.fy.end(), 0.0);
+      for (std::size_t i = 0; i < bonds_; ++i) {
+        effects_[i]->add_forces(ctx);
+        dissipated += effects_[i]->dissipated_last_step();
+      }
+    }
+    effects_[bonds_]->step_alone(ctx, measure ? nullptr : &advance, bonds_ > 0);
+    dissipated += effects_[bonds_]->dissipated_last_step();
     if (!breaks_.empty())
-      for (std::size_t i = 1; i < effects_.size(); ++i) {
+      for (std::size_t i = bonds_ + 1; i < effects_.size(); ++i) {
         effects_[i]->add_forces(ctx);
         dissipated += effects_[i]->dissipated_last_step();
       }
@@ -166,7 +181,7 @@ void Simulation::step(bool measure) {
   const bool step_changed = guard_compression();
   // The shortened step's half-step velocity; the velocities before this step stay recorded.
   if (step_changed && !ramped_.empty()) set_ramp_velocities(false);
-  const bool advanced = alone && !measure && !step_changed && (effects_.size() == 1 || breaks_.empty());
+  const bool advanced = alone && !measure && !step_changed && (bonds_ + 1 == effects_.size() || breaks_.empty());
 
   // Work of the prescribed motions by the trapezoid rule over the steps.
   double power = 0;

@@ -97,7 +97,7 @@ class Simulation {
   bool guard_compression();
   [[noreturn]] void report_runaway(double vmax) const;
   void apply_breaks();
-  // Every effect after the first adds nothing unless a bond breaks in the evaluation.
+  // Every effect after the bonds adds nothing unless a bond breaks in the evaluation.
   bool others_idle() const;
   // The motions whose velocity changes (RampedVelocity): their constrained components get the
   // half-step velocity of the coming drift; with record_previous, the velocities they had go
@@ -117,6 +117,7 @@ class Simulation {
   State state_;
   std::vector<BreakEvent> breaks_;
   bool stepping_alone_ = false;
+  std::size_t bonds_ = 0;  // the effect that steps alone (after the Positions effects)
   std::vector<std::size_t> ramped_;     // indices of the motions that are not constant
   std::vector<double> ramp_previous_;  // their held components' velocities before this step
   std::vector<double> next_x_, next_y_, next_vx_, next_vy_;  // the step_alone pass writes here

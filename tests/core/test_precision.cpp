@@ -26,8 +26,15 @@ void displace(State& s, double r0, double amplitude) {
   }
 }
 
-// The largest difference of the first effect's forces between single and double precision, as
-// a fraction of the largest double force, at displacements of amplitude a * r0.
+// The bonds of a simulation: the effect that steps alone (after a beam's rollers).
+Effect& bonds_of(Simulation& sim) {
+  for (const auto& e : sim.effects())
+    if (e->phase() == EffectPhase::Bonds) return *e;
+  throw std::logic_error("no bonds");
+}
+
+// The largest difference of the bonds' forces between single and double precision, as a
+// fraction of the largest double force, at displacements of amplitude a * r0.
 double force_difference(const Scene& scene, double amplitude) {
   Assembly d = assemble(with_precision(scene, Precision::Double));
   Assembly f = assemble(with_precision(scene, Precision::Single));
@@ -41,7 +48,7 @@ double force_difference(const Scene& scene, double amplitude) {
     std::fill(s.fy.begin(), s.fy.end(), 0.0);
     std::vector<BreakEvent> breaks;
     ForceContext ctx{s, breaks};
-    a->simulation->effects().front()->add_forces(ctx);
+    bonds_of(*a->simulation).add_forces(ctx);
     REQUIRE(breaks.empty());
   }
   const State& sd = d.simulation->state();
@@ -70,7 +77,7 @@ TEST_CASE("single precision keeps the digits of small strains in every law", "[c
   const Scene lj_any = parse_scene(replaced(replaced(tiny_plate_text(), "p = 7", "p = 2.5"), "q = 14", "q = 4.5"),
                                    "tiny_any.toml");
   const Scene linear = load_scene(source_dir() + "/experiments/ci/ci_beam_bare.toml");
-  REQUIRE(assemble(linear).simulation->effects().front()->name().rfind("linear_bonds", 0) == 0);
+  REQUIRE(bonds_of(*assemble(linear).simulation).name().rfind("linear_bonds", 0) == 0);
   // Displacements of 1e-6 r0 give bond strains of about 1e-6: a float r - r0 keeps none of
   // their digits (its last bit is 6e-8 r0) and a float G/r^p - H/r^q cancels the same way; the
   // extension from the displacement keeps float's 1e-7 of the force itself.

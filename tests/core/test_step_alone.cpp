@@ -72,8 +72,7 @@ TEST_CASE("stepping alone gives the bits of the separate force, kick and drift p
 
 TEST_CASE("the beam's bonds step alone while its contact is idle, and the same bits through its breaks", "[core][step]") {
   Scene scene = load_scene(source_dir() + "/experiments/ci/ci_beam_bare.toml");
-  // On supports that hold, so the bonds and the contact are its only effects (rollers are an
-  // effect that acts every step, and a beam on them takes the separate passes).
+  // On supports that hold, so the bonds and the contact are its only effects.
   scene.supports[0].kind = scene.supports[1].kind = SupportKind::Hold;
   scene.supports[0].x_cm = std::array<double, 2>{0.0, 0.2};
   scene.supports[1].x_cm = std::array<double, 2>{12.5, 12.7};
@@ -96,6 +95,35 @@ TEST_CASE("the beam's bonds step alone while its contact is idle, and the same b
   CHECK(same_bits(a.state().vy, b.state().vy));
   CHECK(breaks > 10);
   CHECK_FALSE(a.effects().back()->idle_without_breaks());  // the contact woke with the first break
+}
+
+TEST_CASE("the beam on its rollers steps alone, onto the rollers' forces, with the same bits", "[core][step]") {
+  // The rollers' forces depend on the positions alone: they are evaluated first, and the bonds'
+  // pass adds onto them, as the separate passes do.
+  const Scene scene = load_scene(source_dir() + "/experiments/ci/ci_beam_bare.toml");
+  FusedAndSplit pair(scene);
+  Simulation& a = *pair.fused.simulation;
+  Simulation& b = *pair.split.simulation;
+  REQUIRE(a.steps_alone());
+  REQUIRE(a.effects().front()->name() == "rigid_tools");
+  std::size_t breaks = 0;
+  double reaction = 0;
+  for (int k = 0; a.state().time < scene.time.end_ms * 1e-3; ++k) {
+    const bool measure = k % 50 == 0;
+    breaks += step_both(a, b, measure);
+    if (measure) REQUIRE(a.energy().potential == b.energy().potential);
+    std::array<double, 2> ra{0, 0}, rb{0, 0};
+    a.effects().front()->add_support_reaction(ra);
+    b.effects().front()->add_support_reaction(rb);
+    REQUIRE(ra[1] == rb[1]);
+    reaction = std::max(reaction, ra[1]);
+  }
+  CHECK(same_bits(a.state().x, b.state().x));
+  CHECK(same_bits(a.state().y, b.state().y));
+  CHECK(same_bits(a.state().vx, b.state().vx));
+  CHECK(same_bits(a.state().fy, b.state().fy));
+  CHECK(reaction > 0);  // the rollers carried the beam
+  CHECK(breaks > 10);
 }
 
 TEST_CASE("a ramped load moves the same bits stepping alone, along its profile", "[core][step]") {
