@@ -100,6 +100,23 @@ TEST_CASE("a metric past its tolerance fails and a tolerance file can allow it",
         0);
 }
 
+TEST_CASE("a reference from before summary.json had precision reads as double", "[compare][precision]") {
+  TempDir tmp("cmp-precision");
+  const fs::path old_ref = copy_reference(tmp, "ci_plate_brittle");
+  std::string s = read_file(old_ref / "summary.json");
+  const std::string key = "  \"precision\": \"double\",\n";
+  const auto at = s.find(key);
+  REQUIRE(at != std::string::npos);
+  write_file(old_ref / "summary.json", s.substr(0, at) + s.substr(at + key.size()));
+  CHECK(compare(reference("ci_plate_brittle"), old_ref, tmp.path) == 0);
+  // A single-precision run against a double reference is another run, and says so.
+  std::string single = s;
+  single.replace(at, key.size(), "  \"precision\": \"single\",\n");
+  write_file(old_ref / "summary.json", single);
+  CHECK(compare(reference("ci_plate_brittle"), old_ref, tmp.path) == 1);
+  CHECK(read_file(tmp.path / "stdout").find("summary.json precision") != std::string::npos);
+}
+
 TEST_CASE("a missing frame is a mismatched run: exit 2 naming it", "[compare]") {
   TempDir tmp("cmp-frame");
   const fs::path run = copy_reference(tmp, "ci_plate_brittle");
