@@ -17,6 +17,7 @@ times differ (docs/results_plates.md).
 """
 import csv
 import json
+import os
 import shutil
 import subprocess
 import sys
@@ -26,10 +27,11 @@ ROOT = Path(__file__).resolve().parent.parent
 
 PLATES = ["notched_plate_ductile", "notched_plate_intermediate", "notched_plate_brittle"]
 BEAMS = ["beam_bare", "beam_retrofit_top", "beam_retrofit_bottom", "beam_bare_nu020"]
-# The flags make reproduce uses; the plates' frames every 0.02 ms hold the paper's times.
-RUN_FLAGS = {p: ["--frames-every", "0.02"] for p in PLATES}
+# The flags make reproduce uses; the plates' frames every 0.06 ms hold the paper's times and
+# STAGE_B_DELAY after any frame, the beams' every 0.28 ms hold BEAM_TIME.
+RUN_FLAGS = {p: ["--frames-every", "0.06"] for p in PLATES}
 RUN_FLAGS["notched_plate_brittle"] += ["--closeup-frames"]
-RUN_FLAGS.update({b: ["--frames-every", "0.1"] for b in BEAMS})
+RUN_FLAGS.update({b: ["--frames-every", "0.28"] for b in BEAMS})
 
 # The paper's figure times, ms (docs/model.md 7): stage (a) of Figs. 7-9, the brittle close-up
 # of Fig. 10, and the beams of Figs. 11-13.
@@ -95,6 +97,16 @@ def picks(out, name):
     return [("t5.6ms", BEAM_TIME, "frame", f"{BEAM_TIME:g} ms")]
 
 
+def place(src, target):
+    """target as a second name of src's bytes where the file system allows (a figure then takes
+    no disk of its own), else a copy."""
+    target.unlink(missing_ok=True)
+    try:
+        os.link(src, target)
+    except OSError:
+        shutil.copyfile(src, target)
+
+
 def copy_figures(out, names):
     """Copies the picked frames to OUT/figures/; returns {name: [(label, png, frame time, caption)]}."""
     dest = out / "figures"
@@ -116,7 +128,7 @@ def copy_figures(out, names):
                 print(f"figures: {name}: {src} missing", file=sys.stderr)
                 continue
             target = dest / f"{name}_{label}.png"
-            shutil.copyfile(src, target)
+            place(src, target)
             made.setdefault(name, []).append((label, target, float(row["time_ms"]), caption))
             print(f"{target}  (t = {float(row['time_ms']):.3f} ms, {row['broken_bonds']} broken bonds)")
     return made
@@ -330,7 +342,7 @@ small copies in `docs/figures/` and this page) with one command:
 The plates are shown at the paper's times and at the same crack length (the tip past 10 cm),
 because hlpm's times are earlier than the paper's ([results_plates.md](results_plates.md));
 the beams at the paper's 5.6 ms, with the scenes' supports as they stand
-([model.md 6.2](model.md#6-the-papers-experiments)). Frames are drawn every 0.02 ms (plates) and 0.1 ms (beams), so
+([model.md 6.2](model.md#6-the-papers-experiments)). Frames are drawn every 0.06 ms (plates) and 0.28 ms (beams), so
 a frame's time is the nearest frame's, written under it. Cracks in the beams are those of
 `cracks.csv` that had started by 5.6 ms ([outputs.md](outputs.md#crackscsv)); their bond
 counts are at the end of the run. Each image is a {width}-pixel copy of the full frame in

@@ -4,23 +4,53 @@ set -euo pipefail
 hlpm=${1:-build/hlpm}
 start=$(date +%s.%N)
 experiments=(notched_plate_ductile notched_plate_intermediate notched_plate_brittle)
-# Frames every 0.02 ms of simulated time (the paper's figure times, 7.08, 3.66, 2.58 ms and
-# 0.06 ms later, fall on them) and a video of each run; the brittle plate also gets the
-# crack-tip close-up alone for its figure. Frames at the MP4's size (docs/performance.md:
-# 1080p frames take 1.7 times the time and disk).
-size=(--frame-size 1280x720)
-frames=(--frames-every 0.02 --video "${size[@]}")
-for e in "${experiments[@]}"; do
-  extra=()
-  [ "$e" = notched_plate_brittle ] && extra=(--closeup-frames)
-  "$hlpm" run "$e" --out "out/$e" --force "${frames[@]}" "${extra[@]}"
-done
-python3 scripts/summary_table.py "${experiments[@]/#/out/}"
 # The beams (docs/model.md 6.2-6.3): bare, retrofitted on top and at the bottom, and the nu = 0.2 variant.
 beams=(beam_bare beam_retrofit_top beam_retrofit_bottom beam_bare_nu020)
-for e in "${beams[@]}"; do
-  "$hlpm" run "$e" --out "out/$e" --force --frames-every 0.1 --video "${size[@]}"
+# Frames at the MP4's size (docs/performance.md: 1080p frames take 1.7 times the time and disk)
+# and a video of each run. The plates' frames every 0.06 ms: the paper's figure times (7.08,
+# 3.66, 2.58 ms) and 0.06 ms after them fall on frames, and so does the frame 0.06 ms after
+# any other, which scripts/figures.py shows beside the paper's. The beams' every 0.28 ms hold
+# the paper's 5.6 ms. The brittle plate also gets the crack-tip close-up alone for its figure.
+size=(--frame-size 1280x720)
+declare -A flags=()
+for e in "${experiments[@]}"; do flags[$e]="--frames-every 0.06"; done
+flags[notched_plate_brittle]+=" --closeup-frames"
+for e in "${beams[@]}"; do flags[$e]="--frames-every 0.28"; done
+
+# Each run uses one core (lattices this small run on one thread, docs/performance.md), so they
+# run $jobs at a time, the longest first so that the short ones fill in at the end. Each run's
+# messages go to out/<run>.log and are printed whole when it ends, so runs never interleave.
+jobs=${REPRODUCE_JOBS:-2}
+order=(beam_bare_nu020 beam_retrofit_top beam_retrofit_bottom beam_bare notched_plate_ductile
+       notched_plate_brittle notched_plate_intermediate)
+mkdir -p out
+declare -A pid_of=()
+failed=()
+finish_one() {  # waits for any run, prints its log, records a failure
+  local done_pid rc=0 e
+  wait -n -p done_pid || rc=$?
+  for e in "${!pid_of[@]}"; do
+    if [ "${pid_of[$e]}" = "$done_pid" ]; then
+      cat "out/$e.log"
+      [ "$rc" -eq 0 ] || { echo "reproduce: $e failed (exit $rc), see out/$e.log" >&2; failed+=("$e"); }
+      unset "pid_of[$e]"
+      return
+    fi
+  done
+}
+for e in "${order[@]}"; do
+  while [ "${#pid_of[@]}" -ge "$jobs" ]; do finish_one; done
+  # shellcheck disable=SC2086  # flags[$e] is a list of options
+  "$hlpm" run "$e" --out "out/$e" --force ${flags[$e]} --video "${size[@]}" >"out/$e.log" 2>&1 &
+  pid_of[$e]=$!
 done
+while [ "${#pid_of[@]}" -gt 0 ]; do finish_one; done
+if [ "${#failed[@]}" -gt 0 ]; then
+  echo "reproduce: failed: ${failed[*]}" >&2
+  exit 1
+fi
+
+python3 scripts/summary_table.py "${experiments[@]/#/out/}"
 python3 scripts/beam_table.py "${beams[@]/#/out/}"
 # Paper-figure frames into out/figures/ (scripts/figures.py says which frame is which;
 # `python3 scripts/figures.py --docs` also rewrites docs/figures/ and docs/figures.md).
