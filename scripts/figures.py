@@ -15,6 +15,7 @@ did, never by frame number, so the choice survives a change of frame interval. T
 shown at the paper's times and at the same crack length (the tip past 10 cm), since the
 times differ (docs/results_plates.md).
 """
+import bisect
 import csv
 import json
 import os
@@ -65,9 +66,26 @@ def first_tip_past(rows, x):
     return next((r for r in rows if (num(r, "tip_x_cm") or -1) >= x), None)
 
 
+def framed(out, name, tip_rows):
+    """The samples of tip_rows that frames show (each frame shows the crack reading of the last
+    sample at or before its time), so that what a figure says of a sample is what its frame
+    shows; all of them when the run has no frames."""
+    index = out / name / "frames" / "frames.csv"
+    if not index.exists():
+        return tip_rows
+    times = [float(r["time_ms"]) for r in tip_rows]
+    shown = set()
+    for f in read_csv(index):
+        i = bisect.bisect_right(times, float(f["time_ms"]) + 1e-9) - 1
+        if i >= 0:
+            shown.add(i)
+    return [tip_rows[i] for i in sorted(shown)]
+
+
 def closeup_sample(tip_rows):
     """Propagation with microcracks ahead: the first sample with the most microcracks ahead while
-    the tip is between the visible stage and the far-edge link-up; None if there is none."""
+    the tip is between the visible stage and the far-edge link-up; None if there is none.
+    Given framed() rows, the sample of a frame."""
     during = [r for r in tip_rows if VISIBLE_TIP_X <= (num(r, "tip_x_cm") or -1) < CLOSEUP_TIP_MAX]
     if not during:
         return None
@@ -90,7 +108,7 @@ def picks(out, name):
                   ("length_b", t + STAGE_B_DELAY, "frame", f"0.06 ms later, {t + STAGE_B_DELAY:.2f} ms")]
         p.append(("final", "last", "frame", "final"))
         if name == "notched_plate_brittle":
-            c = closeup_sample(tip)
+            c = closeup_sample(framed(out, name, tip))
             if c:
                 p.append(("closeup", float(c["time_ms"]), "closeup", f"tip close-up, {float(c['time_ms']):.2f} ms"))
         return p
@@ -244,7 +262,7 @@ def plate_rows(out, made):
                  "no: the ductile path is as rough or rougher than the brittle one"))
 
     b = "notched_plate_brittle"
-    c = closeup_sample(tips[b])
+    c = closeup_sample(framed(out, b, tips[b]))
     end = s[b]["end_time_ms"]
     if c:
         shows = (f"the run ends at {end:.2f} ms, before the paper's {PAPER_CLOSEUP:g} ms; the matching stage is "
