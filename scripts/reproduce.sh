@@ -38,6 +38,8 @@ finish_one() {  # waits for any run, prints its log, records a failure
     fi
   done
 }
+# Stopped (Ctrl-C, SIGTERM): the runs still going stop too, each after its checkpoint.
+trap 'for p in "${pid_of[@]}"; do kill -TERM "$p" 2>/dev/null || true; done; wait; exit 130' INT TERM
 for e in "${order[@]}"; do
   while [ "${#pid_of[@]}" -ge "$jobs" ]; do finish_one; done
   # shellcheck disable=SC2086  # flags[$e] is a list of options
