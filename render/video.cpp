@@ -108,12 +108,14 @@ VideoResult assemble_video(const fs::path& run_dir, int fps) {
   // odd. The rate cap holds the file under its budget whatever the frames hold; crf decides
   // below it.
   // GIF: every gif_step-th frame at fps / gif_step, so it lasts as long as the MP4; a palette
-  // made from the frames themselves keeps viridis' steps.
+  // made from the frames themselves keeps viridis' steps. Shrunk by averaging (area): lanczos'
+  // ringing around the discs' edges adds colours, which on the plates' frames made the GIF a
+  // third larger and took a fifth more of ffmpeg's time (docs/performance.md).
   const std::string graph =
       "[0:v]split[m][g];"
       "[m]scale='min(" + std::to_string(kMp4Width) + ",iw)':-2:flags=lanczos,pad=ceil(iw/2)*2:ceil(ih/2)*2:color=white[mp4];"
       "[g]select='not(mod(n\\," + step + "))',scale='min(" + std::to_string(kGifWidth) +
-      ",iw)':-1:flags=lanczos,split[a][b];[a]palettegen=stats_mode=diff[p];[b][p]paletteuse=dither=none[gif]";
+      ",iw)':-1:flags=area,split[a][b];[a]palettegen=stats_mode=diff[p];[b][p]paletteuse=dither=none[gif]";
   const std::vector<std::string> args = {
       "-nostdin", "-y", "-loglevel", "error", "-framerate", rate, "-i", input, "-filter_complex", graph,
       "-map", "[mp4]", "-c:v", "libx264", "-preset", "veryfast", "-crf", "23", "-maxrate", cap, "-bufsize", cap,
