@@ -15,8 +15,10 @@ did, never by frame number, so the choice survives a change of frame interval. T
 shown at the paper's times and at the same crack length (the tip past 10 cm), since the
 times differ (docs/results_plates.md).
 """
+import bisect
 import csv
 import json
+import os
 import shutil
 import subprocess
 import sys
@@ -26,10 +28,11 @@ ROOT = Path(__file__).resolve().parent.parent
 
 PLATES = ["notched_plate_ductile", "notched_plate_intermediate", "notched_plate_brittle"]
 BEAMS = ["beam_bare", "beam_retrofit_top", "beam_retrofit_bottom", "beam_bare_nu020"]
-# The flags make reproduce uses; the plates' frames every 0.02 ms hold the paper's times.
-RUN_FLAGS = {p: ["--frames-every", "0.02"] for p in PLATES}
+# The flags make reproduce uses; the plates' frames every 0.06 ms hold the paper's times and
+# STAGE_B_DELAY after any frame, the beams' every 0.28 ms hold BEAM_TIME.
+RUN_FLAGS = {p: ["--frames-every", "0.06"] for p in PLATES}
 RUN_FLAGS["notched_plate_brittle"] += ["--closeup-frames"]
-RUN_FLAGS.update({b: ["--frames-every", "0.1"] for b in BEAMS})
+RUN_FLAGS.update({b: ["--frames-every", "0.28"] for b in BEAMS})
 
 # The paper's figure times, ms (docs/model.md 7): stage (a) of Figs. 7-9, the brittle close-up
 # of Fig. 10, and the beams of Figs. 11-13.
@@ -63,9 +66,26 @@ def first_tip_past(rows, x):
     return next((r for r in rows if (num(r, "tip_x_cm") or -1) >= x), None)
 
 
+def framed(out, name, tip_rows):
+    """The samples of tip_rows that frames show (each frame shows the crack reading of the last
+    sample at or before its time), so that what a figure says of a sample is what its frame
+    shows; all of them when the run has no frames."""
+    index = out / name / "frames" / "frames.csv"
+    if not index.exists():
+        return tip_rows
+    times = [float(r["time_ms"]) for r in tip_rows]
+    shown = set()
+    for f in read_csv(index):
+        i = bisect.bisect_right(times, float(f["time_ms"]) + 1e-9) - 1
+        if i >= 0:
+            shown.add(i)
+    return [tip_rows[i] for i in sorted(shown)]
+
+
 def closeup_sample(tip_rows):
     """Propagation with microcracks ahead: the first sample with the most microcracks ahead while
-    the tip is between the visible stage and the far-edge link-up; None if there is none."""
+    the tip is between the visible stage and the far-edge link-up; None if there is none.
+    Given framed() rows, the sample of a frame."""
     during = [r for r in tip_rows if VISIBLE_TIP_X <= (num(r, "tip_x_cm") or -1) < CLOSEUP_TIP_MAX]
     if not during:
         return None
@@ -88,11 +108,21 @@ def picks(out, name):
                   ("length_b", t + STAGE_B_DELAY, "frame", f"0.06 ms later, {t + STAGE_B_DELAY:.2f} ms")]
         p.append(("final", "last", "frame", "final"))
         if name == "notched_plate_brittle":
-            c = closeup_sample(tip)
+            c = closeup_sample(framed(out, name, tip))
             if c:
                 p.append(("closeup", float(c["time_ms"]), "closeup", f"tip close-up, {float(c['time_ms']):.2f} ms"))
         return p
     return [("t5.6ms", BEAM_TIME, "frame", f"{BEAM_TIME:g} ms")]
+
+
+def place(src, target):
+    """target as a second name of src's bytes where the file system allows (a figure then takes
+    no disk of its own), else a copy."""
+    target.unlink(missing_ok=True)
+    try:
+        os.link(src, target)
+    except OSError:
+        shutil.copyfile(src, target)
 
 
 def copy_figures(out, names):
@@ -116,7 +146,7 @@ def copy_figures(out, names):
                 print(f"figures: {name}: {src} missing", file=sys.stderr)
                 continue
             target = dest / f"{name}_{label}.png"
-            shutil.copyfile(src, target)
+            place(src, target)
             made.setdefault(name, []).append((label, target, float(row["time_ms"]), caption))
             print(f"{target}  (t = {float(row['time_ms']):.3f} ms, {row['broken_bonds']} broken bonds)")
     return made
@@ -232,7 +262,7 @@ def plate_rows(out, made):
                  "no: the ductile path is as rough or rougher than the brittle one"))
 
     b = "notched_plate_brittle"
-    c = closeup_sample(tips[b])
+    c = closeup_sample(framed(out, b, tips[b]))
     end = s[b]["end_time_ms"]
     if c:
         shows = (f"the run ends at {end:.2f} ms, before the paper's {PAPER_CLOSEUP:g} ms; the matching stage is "
@@ -330,7 +360,7 @@ small copies in `docs/figures/` and this page) with one command:
 The plates are shown at the paper's times and at the same crack length (the tip past 10 cm),
 because hlpm's times are earlier than the paper's ([results_plates.md](results_plates.md));
 the beams at the paper's 5.6 ms, with the scenes' supports as they stand
-([model.md 6.2](model.md#6-the-papers-experiments)). Frames are drawn every 0.02 ms (plates) and 0.1 ms (beams), so
+([model.md 6.2](model.md#6-the-papers-experiments)). Frames are drawn every 0.06 ms (plates) and 0.28 ms (beams), so
 a frame's time is the nearest frame's, written under it. Cracks in the beams are those of
 `cracks.csv` that had started by 5.6 ms ([outputs.md](outputs.md#crackscsv)); their bond
 counts are at the end of the run. Each image is a {width}-pixel copy of the full frame in
