@@ -378,21 +378,25 @@ void AxialBonds::gather_row(int t, State& s, Advance* advance, bool accumulate, 
   for (int col = c1; col < nx; ++col) edge_column(col);
 }
 
+template <class T>
+auto AxialBonds::every_row(ForceRows<T>& force_rows) {
+  // The bond forces of every row at once, so that rows can be swept and gathered by any thread.
+  if (force_rows.all_x[0].empty())
+    for (int d = 0; d < kDirections; ++d) {
+      force_rows.all_x[d].assign(alive_[d].size(), T(0));
+      force_rows.all_y[d].assign(alive_[d].size(), T(0));
+    }
+  return [this, &force_rows](int d, int j) {
+    const std::size_t l = local(lattice_.index(0, j));
+    return std::pair<T*, T*>{force_rows.all_x[d].data() + l, force_rows.all_y[d].data() + l};
+  };
+}
+
 void AxialBonds::add_forces(ForceContext& ctx) {
   State& s = ctx.state;
   const int rows = row_end_ - row_begin_;
   with_kernel([&](auto scattered, const auto& kernel, auto& force_rows) {
-    using T = typename std::remove_reference_t<decltype(force_rows.all_x[0])>::value_type;
-    // The bond forces of every row at once, so that rows can be swept and gathered by any thread.
-    if (force_rows.all_x[0].empty())
-      for (int d = 0; d < kDirections; ++d) {
-        force_rows.all_x[d].assign(alive_[d].size(), T(0));
-        force_rows.all_y[d].assign(alive_[d].size(), T(0));
-      }
-    auto full = [this, &force_rows](int d, int j) {
-      const std::size_t l = local(lattice_.index(0, j));
-      return std::pair<T*, T*>{force_rows.all_x[d].data() + l, force_rows.all_y[d].data() + l};
-    };
+    auto full = every_row(force_rows);
     ensure_zero_rows(force_rows);
 #pragma omp parallel if (parallel_worthwhile(lattice_.size()))
     {
@@ -416,15 +420,7 @@ void AxialBonds::step_alone(ForceContext& ctx, Advance* advance, bool onto) {
     if (runs_in_parallel(lattice_.size())) {
       // Every row swept first, then each row summed, kicked and drifted by whichever thread:
       // the drift writes the next arrays, so no row's sweep sees a moved particle.
-      if (force_rows.all_x[0].empty())
-        for (int d = 0; d < kDirections; ++d) {
-          force_rows.all_x[d].assign(alive_[d].size(), T(0));
-          force_rows.all_y[d].assign(alive_[d].size(), T(0));
-        }
-      auto full = [this, &force_rows](int d, int j) {
-        const std::size_t l = local(lattice_.index(0, j));
-        return std::pair<T*, T*>{force_rows.all_x[d].data() + l, force_rows.all_y[d].data() + l};
-      };
+      auto full = every_row(force_rows);
       const int rows = row_end_ - row_begin_;
 #pragma omp parallel
       {
