@@ -6,6 +6,13 @@
 
 namespace hlpm {
 
+std::string gnuplot_preamble(const std::string& script) {
+  const std::string command = script.substr(0, script.find('.'));
+  return "# Written by hlpm " + command + ": run `gnuplot " + script +
+         "` in this directory to redraw the plots.\n"
+         "set terminal pngcairo size 960,640 noenhanced font ',11'\n";
+}
+
 std::string gnuplot_quoted(const std::string& s) {
   std::string q = "'";
   for (char c : s) {

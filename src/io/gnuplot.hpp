@@ -4,6 +4,10 @@
 
 namespace hlpm {
 
+// The first lines of a script that hlpm writes as script (e.g. "study.gp") beside its plots:
+// who wrote it, how to redraw, and the one terminal every hlpm plot is drawn with.
+std::string gnuplot_preamble(const std::string& script);
+
 // s as a gnuplot string literal: single-quoted, a quote doubled.
 std::string gnuplot_quoted(const std::string& s);
 

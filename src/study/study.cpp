@@ -534,12 +534,11 @@ std::string write_study(const fs::path& dir, const Scene& scene, const StudyOpti
   }
   write_file_atomically(dir / "study.csv", csv.str());
 
-  // Plots: each error against wall time, the two axes apart, the Pareto front marked.
+  // Plots: each error against wall time, the axes apart, the Pareto front marked.
   fs::create_directories(dir / "plots");
   std::ostringstream gp;
-  gp << "# Written by hlpm study: run `gnuplot study.gp` in this directory to redraw the plots.\n"
-        "set terminal pngcairo size 960,640 noenhanced font ',11'\n"
-        "set grid\nset key top right box opaque\nset xlabel 'wall time of the run (s)'\n";
+  gp << gnuplot_preamble("study.gp")
+     << "set grid\nset key top right box opaque\nset xlabel 'wall time of the run (s)'\n";
   std::vector<std::string> pngs;
   std::vector<std::vector<std::size_t>> fronts(an.metrics.size());
   for (std::size_t m = 0; m < an.metrics.size(); ++m) {

@@ -444,9 +444,8 @@ std::string collect(const fs::path& dir, const Plan& plan) {
 
   fs::create_directories(dir / "plots");
   std::ostringstream gp;
-  gp << "# Written by hlpm sweep: run `gnuplot sweep.gp` in this directory to redraw the plots.\n"
-        "set terminal pngcairo size 960,640 noenhanced font ',11'\n"
-        "set grid\nset key top left box opaque\nset offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\n";
+  gp << gnuplot_preamble("sweep.gp")
+     << "set grid\nset key top left box opaque\nset offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\n";
   std::vector<std::string> pngs;
   for (std::size_t a = 0; a < plan.axes.size(); ++a) {
     const Axis& axis = plan.axes[a];

@@ -1,8 +1,8 @@
 // Single-precision bond forces (docs/model.md 2.1): the digits of small strains kept, every
-// law's kernel against the double one, and the same bits on the fused and split paths.
+// law's kernel against the double one, a run against the double run (the fused and split
+// paths' bits in single: test_step_alone.cpp).
 #include <catch2/catch.hpp>
 
-#include <cstring>
 
 #include "support.hpp"
 
@@ -99,29 +99,6 @@ TEST_CASE("a float length would not keep them: the test above can tell", "[core]
   const float naive = -static_cast<float>(law.G) * i7 + static_cast<float>(law.H) * i7 * i7;
   const double exact = law.force(r);
   CHECK(std::abs(naive - exact) > 1e-2 * std::abs(exact));
-}
-
-TEST_CASE("single precision: the fused pass gives the bits of the separate passes", "[core][precision][step]") {
-  Scene scene = with_precision(load_scene(source_dir() + "/experiments/ci/ci_plate_brittle.toml"), Precision::Single);
-  Assembly fused = assemble(scene), split = assemble(scene);
-  split.simulation->allow_step_alone(false);
-  REQUIRE(fused.simulation->steps_alone());
-  Simulation& a = *fused.simulation;
-  Simulation& b = *split.simulation;
-  std::size_t breaks = 0;
-  for (int k = 0; a.state().time < scene.time.end_ms * 1e-3; ++k) {
-    a.step(k % 50 == 0);
-    b.step(k % 50 == 0);
-    REQUIRE(a.last_breaks().size() == b.last_breaks().size());
-    breaks += a.last_breaks().size();
-  }
-  const auto same = [](const std::vector<double>& u, const std::vector<double>& v) {
-    return u.size() == v.size() && std::memcmp(u.data(), v.data(), u.size() * sizeof(double)) == 0;
-  };
-  CHECK(same(a.state().x, b.state().x));
-  CHECK(same(a.state().vy, b.state().vy));
-  CHECK(same(a.state().fx, b.state().fx));
-  CHECK(breaks > 100);
 }
 
 TEST_CASE("single precision follows the double-precision run of the same scene", "[core][precision]") {

@@ -1,5 +1,6 @@
 // A plate's bonds stepping alone (forces, kick and drift in one pass) against the separate
-// passes: the same bits at every step, through breaks, samples and a shortened step.
+// passes: the same bits at every step, through breaks, samples and a shortened step, in either
+// precision.
 #include <catch2/catch.hpp>
 
 #include <cstring>
@@ -31,10 +32,26 @@ std::size_t step_both(Simulation& a, Simulation& b, bool measure) {
   return a.last_breaks().size();
 }
 
+// Steps both until a reaches end_s, every 50th step sampled, calling check(measure, breaks so
+// far) after each step. Returns the bonds broken.
+template <class Check>
+std::size_t step_both_until(Simulation& a, Simulation& b, double end_s, Check&& check) {
+  std::size_t breaks = 0;
+  for (int k = 0; a.state().time < end_s; ++k) {
+    const bool measure = k % 50 == 0;
+    breaks += step_both(a, b, measure);
+    check(measure, breaks);
+  }
+  return breaks;
+}
+
 }  // namespace
 
-TEST_CASE("stepping alone gives the bits of the separate force, kick and drift passes", "[core][step]") {
+TEST_CASE("stepping alone gives the bits of the separate force, kick and drift passes", "[core][step][precision]") {
   Scene scene = load_scene(source_dir() + "/experiments/ci/ci_plate_brittle.toml");
+  // In either precision of the bond forces (docs/model.md 2.1).
+  scene.time.precision = GENERATE(Precision::Double, Precision::Single);
+  INFO("precision " << precision_name(scene.time.precision));
   // A small compression allowance, so that the guard shortens the step during the run: that
   // step is redone from the state the fused pass left untouched.
   scene.time.max_compression = 0.02;
@@ -45,16 +62,12 @@ TEST_CASE("stepping alone gives the bits of the separate force, kick and drift p
   REQUIRE_FALSE(split.simulation->steps_alone());
   Simulation& a = *fused.simulation;
   Simulation& b = *split.simulation;
-  std::size_t breaks = 0;
-  for (int k = 0; a.state().time < scene.time.end_ms * 1e-3; ++k) {
-    const bool measure = k % 50 == 0;
-    breaks += step_both(a, b, measure);
-    if (measure) {
-      REQUIRE(a.energy().kinetic == b.energy().kinetic);
-      REQUIRE(a.energy().potential == b.energy().potential);
-      REQUIRE(a.energy().external_work == b.energy().external_work);
-    }
-  }
+  const std::size_t breaks = step_both_until(a, b, scene.time.end_ms * 1e-3, [&](bool measure, std::size_t) {
+    if (!measure) return;
+    REQUIRE(a.energy().kinetic == b.energy().kinetic);
+    REQUIRE(a.energy().potential == b.energy().potential);
+    REQUIRE(a.energy().external_work == b.energy().external_work);
+  });
   const State& sa = a.state();
   const State& sb = b.state();
   CHECK(same_bits(sa.x, sb.x));
@@ -83,12 +96,9 @@ TEST_CASE("the beam's bonds step alone while its contact is idle, and the same b
   REQUIRE(fused.simulation->effects().size() == 2u);  // the bonds and the contact
   Simulation& a = *fused.simulation;
   Simulation& b = *split.simulation;
-  std::size_t breaks = 0;
-  for (int k = 0; a.state().time < scene.time.end_ms * 1e-3; ++k) {
-    const bool measure = k % 50 == 0;
-    breaks += step_both(a, b, measure);
+  const std::size_t breaks = step_both_until(a, b, scene.time.end_ms * 1e-3, [&](bool measure, std::size_t) {
     if (measure) REQUIRE(a.energy().potential == b.energy().potential);
-  }
+  });
   CHECK(same_bits(a.state().x, b.state().x));
   CHECK(same_bits(a.state().y, b.state().y));
   CHECK(same_bits(a.state().vx, b.state().vx));
@@ -106,18 +116,15 @@ TEST_CASE("the beam on its rollers steps alone, onto the rollers' forces, with t
   Simulation& b = *pair.split.simulation;
   REQUIRE(a.steps_alone());
   REQUIRE(a.effects().front()->name() == "rigid_tools");
-  std::size_t breaks = 0;
   double reaction = 0;
-  for (int k = 0; a.state().time < scene.time.end_ms * 1e-3; ++k) {
-    const bool measure = k % 50 == 0;
-    breaks += step_both(a, b, measure);
+  const std::size_t breaks = step_both_until(a, b, scene.time.end_ms * 1e-3, [&](bool measure, std::size_t) {
     if (measure) REQUIRE(a.energy().potential == b.energy().potential);
     std::array<double, 2> ra{0, 0}, rb{0, 0};
     a.effects().front()->add_support_reaction(ra);
     b.effects().front()->add_support_reaction(rb);
     REQUIRE(ra[1] == rb[1]);
     reaction = std::max(reaction, ra[1]);
-  }
+  });
   CHECK(same_bits(a.state().x, b.state().x));
   CHECK(same_bits(a.state().y, b.state().y));
   CHECK(same_bits(a.state().vx, b.state().vx));
@@ -148,19 +155,15 @@ TEST_CASE("a ramped load moves the same bits stepping alone, along its profile",
   Simulation& b = *split.simulation;
   const std::uint32_t k = a.motions()[fused.load->motion].particles().front();
   const double y0 = a.state().y[k];
-  std::size_t breaks = 0;
   double worst_balance = 0;
-  for (int i = 0; a.state().time < 1.5e-3; ++i) {
-    const bool measure = i % 50 == 0;
-    breaks += step_both(a, b, measure);
-    if (measure) {
-      REQUIRE(a.energy().kinetic == b.energy().kinetic);
-      REQUIRE(a.energy().external_work == b.energy().external_work);
-      // Before the first break: a bond breaking far from rest takes an energy the books value
-      // at its own step, which is what moves the balance afterwards, ramp or not.
-      if (a.state().time > 0.2e-3 && breaks == 0) worst_balance = std::max(worst_balance, std::abs(a.energy().balance_error()));
-    }
-  }
+  const std::size_t breaks = step_both_until(a, b, 1.5e-3, [&](bool measure, std::size_t broken) {
+    if (!measure) return;
+    REQUIRE(a.energy().kinetic == b.energy().kinetic);
+    REQUIRE(a.energy().external_work == b.energy().external_work);
+    // Before the first break: a bond breaking far from rest takes an energy the books value
+    // at its own step, which is what moves the balance afterwards, ramp or not.
+    if (a.state().time > 0.2e-3 && broken == 0) worst_balance = std::max(worst_balance, std::abs(a.energy().balance_error()));
+  });
   CHECK(same_bits(a.state().y, b.state().y));
   CHECK(same_bits(a.state().vy, b.state().vy));
   // The load's particles are where the profile puts them: 0.5 t^2 / T for t < T, then t - T/2.
