@@ -15,6 +15,7 @@
 #include <sstream>
 #include <iostream>
 #include <string>
+#include <tuple>
 #include <vector>
 #include <unistd.h>
 
@@ -25,6 +26,7 @@
 #include "io/checkpoint_file.hpp"
 #include "io/run_recorder.hpp"
 #include "io/snapshot_writer.hpp"
+#include "render/atomic_file.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/png_io.hpp"
 #include "scene/assemble.hpp"
@@ -45,6 +47,7 @@ struct Result {
   double wall_s;
   std::size_t broken = 0;  // bonds broken by the end of a whole run
   double cpu_s = 0;        // the process's CPU time over the same span (whole runs)
+  std::size_t bytes = 0;   // the file a case writes (frames)
 };
 
 std::string experiment_text(const std::string& name) {
@@ -297,25 +300,38 @@ render::FrameInput plate_frame(std::vector<double>& x, std::vector<double>& y, s
   return in;
 }
 
-// Rendering one 1920x1080 frame of the plate (GL draw and read-back), and writing it as PNG.
-void render_frame(benchmark::State& state, bool png) {
+// One frame of the plate at WxH, by stage, on the calling thread (the renderer uses no other):
+// drawing it (discs, text, colour bar: palette indices in memory), encoding it as an indexed PNG,
+// writing the file (beside its name, then renamed), or all three. There is no read-back: the
+// frame is drawn where the encoder reads it.
+enum class FrameStage { Draw, Encode, Write, All };
+
+void frame_stage(benchmark::State& state, int width, int height, FrameStage stage) {
   std::vector<double> x, y, f;
   std::vector<std::int16_t> m;
   render::FrameInput in = plate_frame(x, y, f, m);
   render::RenderSettings s;
+  s.width = width;
+  s.height = height;
   auto renderer = render::create_frame_renderer(s);
-  const render::Image& first = renderer->render(in);  // compiles shaders, plans the layout
+  std::vector<std::uint8_t> png;
+  renderer->encode_frame(in, png);  // plans the layout
+  const render::IndexedImage& image = renderer->render(in);
   const fs::path file = fs::temp_directory_path() / ("hlpm-bench-frame-" + std::to_string(::getpid()) + ".png");
   for (auto _ : state) {
-    if (png) {
-      render::write_png(file, first, s.png_compression);
-    } else {
-      in.time += 1e-5;
-      benchmark::DoNotOptimize(renderer->render(in));
+    switch (stage) {
+      case FrameStage::Draw: benchmark::DoNotOptimize(renderer->render(in)); break;
+      case FrameStage::Encode: render::encode_png(image, s.png_compression, png); break;
+      case FrameStage::Write: render::write_file_atomically(file, png.data(), png.size()); break;
+      case FrameStage::All:
+        renderer->encode_frame(in, png);
+        render::write_file_atomically(file, png.data(), png.size());
+        break;
     }
   }
   fs::remove(file);
   state.counters["particles"] = static_cast<double>(in.count);
+  state.counters["bytes"] = static_cast<double>(png.size());
 }
 
 // One snapshot of the cracked plate per iteration into snapshots.h5 (positions, velocities,
@@ -367,8 +383,13 @@ void register_micro_benchmarks() {
   benchmark::RegisterBenchmark("integrator_leapfrog", integrator)->Unit(unit);
   benchmark::RegisterBenchmark("plate_step", plate_step)->Unit(unit);
   benchmark::RegisterBenchmark("tracker_plate_crack", tracker)->Unit(unit);
-  benchmark::RegisterBenchmark("render_frame_1080p", render_frame, false)->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("png_write_frame_1080p", render_frame, true)->Unit(benchmark::kMillisecond);
+  for (const auto& [size, w, h] : {std::tuple{"720p", 1280, 720}, std::tuple{"1080p", 1920, 1080}}) {
+    const std::string at = std::string("_") + size;
+    benchmark::RegisterBenchmark(("frame_draw" + at).c_str(), frame_stage, w, h, FrameStage::Draw)->Unit(unit);
+    benchmark::RegisterBenchmark(("frame_encode" + at).c_str(), frame_stage, w, h, FrameStage::Encode)->Unit(unit);
+    benchmark::RegisterBenchmark(("frame_write" + at).c_str(), frame_stage, w, h, FrameStage::Write)->Unit(unit);
+    benchmark::RegisterBenchmark(("frame" + at).c_str(), frame_stage, w, h, FrameStage::All)->Unit(unit);
+  }
   benchmark::RegisterBenchmark("snapshot_write_plate", snapshot_write)->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("checkpoint_write_plate", checkpoint_write)->Unit(benchmark::kMillisecond);
 }
@@ -381,9 +402,12 @@ class CsvCollector final : public benchmark::ConsoleReporter {
     ConsoleReporter::ReportRuns(runs);
     for (const Run& r : runs) {
       if (r.error_occurred || r.run_type != Run::RT_Iteration) continue;
-      const auto p = r.counters.find("particles");
-      results.push_back({r.benchmark_name(), p == r.counters.end() ? 0 : static_cast<std::size_t>(p->second.value), 1,
-                         static_cast<std::int64_t>(r.iterations), r.real_accumulated_time, 0, r.cpu_accumulated_time});
+      const auto counter = [&](const char* name) {
+        const auto c = r.counters.find(name);
+        return c == r.counters.end() ? std::size_t{0} : static_cast<std::size_t>(c->second.value);
+      };
+      results.push_back({r.benchmark_name(), counter("particles"), 1, static_cast<std::int64_t>(r.iterations),
+                         r.real_accumulated_time, 0, r.cpu_accumulated_time, counter("bytes")});
     }
   }
   std::vector<Result> results;
@@ -486,11 +510,11 @@ int main(int argc, char** argv) {
     std::cerr << out << ": cannot write\n";
     return 1;
   }
-  std::fprintf(f, "case,particles,threads,steps,wall_s,particle_steps_per_s,cpu_s\n");
+  std::fprintf(f, "case,particles,threads,steps,wall_s,particle_steps_per_s,cpu_s,bytes\n");
   for (const Result& r : results)
-    std::fprintf(f, "%s,%zu,%d,%lld,%.6f,%.6g,%.6f\n", r.name.c_str(), r.particles, r.threads,
+    std::fprintf(f, "%s,%zu,%d,%lld,%.6f,%.6g,%.6f,%zu\n", r.name.c_str(), r.particles, r.threads,
                  static_cast<long long>(r.steps), r.wall_s,
-                 static_cast<double>(r.particles) * static_cast<double>(r.steps) / r.wall_s, r.cpu_s);
+                 static_cast<double>(r.particles) * static_cast<double>(r.steps) / r.wall_s, r.cpu_s, r.bytes);
   std::fclose(f);
   std::cout << "wrote " << out.string() << "\n";
   return 0;

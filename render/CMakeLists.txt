@@ -1,25 +1,32 @@
 # Frames of a run. Three parts, so that neither the solver nor a run without frames pays for
-# OpenGL:
-#   hlpm_render         the renderer: OSMesa context, particle drawing, colour map, PNG (links GL)
+# drawing or libpng:
+#   hlpm_render         the renderer: colour model, disc rasteriser, overlay, layout, PNG
 #   hlpm_render_module  libhlpm_render.so, the renderer as a module the CLI loads with dlopen
 #   hlpm_frames         what the CLI links: the run-to-frames adapter, the module loader and the
-#                       video assembly; no GL, no libpng
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+#                       video assembly; no libpng
 find_package(PNG REQUIRED)
+
+# Files written whole or not at all: for the renderer's PNGs and the frame recorder's.
+add_library(hlpm_atomic_file STATIC atomic_file.cpp)
+target_include_directories(hlpm_atomic_file PUBLIC ${PROJECT_SOURCE_DIR})
+set_target_properties(hlpm_atomic_file PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(hlpm_atomic_file PRIVATE hlpm_warnings)
 
 add_library(hlpm_render STATIC
   colormap.cpp
+  palette.cpp
+  disc_raster.cpp
   overlay.cpp
   png_io.cpp
   layout.cpp
-  gl_context.cpp
   frame_renderer.cpp
 )
 target_include_directories(hlpm_render PUBLIC ${PROJECT_SOURCE_DIR})
 # Linked into the module, a shared object.
 set_target_properties(hlpm_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_link_libraries(hlpm_render PUBLIC PkgConfig::OSMESA PNG::PNG PRIVATE hlpm_warnings)
+# hlpm_fp: no contraction into FMA, so a disc's pixels are the same whichever vector width the
+# compiler picks for its loops.
+target_link_libraries(hlpm_render PUBLIC PNG::PNG hlpm_atomic_file PRIVATE hlpm_warnings hlpm_fp)
 
 add_library(hlpm_render_module MODULE module.cpp)
 target_link_libraries(hlpm_render_module PRIVATE hlpm_render hlpm_warnings)
@@ -37,11 +44,10 @@ add_library(hlpm_frames STATIC
   video.cpp
 )
 target_include_directories(hlpm_frames PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hlpm_frames PUBLIC hlpm_core PRIVATE ${CMAKE_DL_LIBS} hlpm_warnings)
-# libhlpm_png.so: PNG reading and writing alone, for `hlpm compare` (no GL).
-add_library(hlpm_png_module MODULE png_module.cpp png_io.cpp)
-target_include_directories(hlpm_png_module PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(hlpm_png_module PRIVATE PNG::PNG hlpm_warnings)
+target_link_libraries(hlpm_frames PUBLIC hlpm_core PRIVATE hlpm_atomic_file ${CMAKE_DL_LIBS} hlpm_warnings)
+# libhlpm_png.so: PNG reading and writing alone, for `hlpm compare`.
+add_library(hlpm_png_module MODULE png_module.cpp)
+target_link_libraries(hlpm_png_module PRIVATE hlpm_render hlpm_warnings)
 set_target_properties(hlpm_png_module PROPERTIES
   OUTPUT_NAME hlpm_png
   PREFIX lib
@@ -52,10 +58,4 @@ set_target_properties(hlpm_png_module PROPERTIES
 # Building hlpm builds the modules it loads.
 if(TARGET hlpm)
   add_dependencies(hlpm hlpm_render_module hlpm_png_module)
-endif()
-
-# ms per frame: hlpm_render_bench [NX NY] [WxH] [frames] (scripts/bench_render.sh runs the report's cases)
-if(HLPM_BENCH)
-  add_executable(hlpm_render_bench bench_render.cpp)
-  target_link_libraries(hlpm_render_bench PRIVATE hlpm_render hlpm_warnings)
 endif()

@@ -11,7 +11,7 @@
 // the solver nothing of rendering.
 namespace hlpm::render {
 
-// Any failure of the GL context, a GL call, a shader, the PNG writer or the video tool.
+// Any failure of the layout, the PNG writer, a frame's file or the video tool.
 class RenderError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -68,7 +68,7 @@ struct RenderSettings {
   bool bonds = false;               // intact bonds as thin lines
   // Each material's particles ringed in its own tint; Auto: when the body has several materials.
   enum class Outlines : std::uint8_t { Auto, On, Off } outlines = Outlines::Auto;
-  int png_compression = 1;  // zlib level 0..9: 1 is twice as fast as 6 on frames, files about as small
+  int png_compression = 1;  // zlib level 0..9 (docs/performance.md#frames: why 1)
 };
 
 // Where things are in a rendered frame, px from the top-left corner.
@@ -88,6 +88,17 @@ struct FrameGeometry {
   std::vector<Panel> panels;  // the band first, then the close-up
   PixelRect colour_bar;       // the gradient, f = 0 at the left column, 1 at the right
   std::array<std::uint8_t, 3> background{255, 255, 255};
+};
+
+// An 8-bit indexed image, top row first: a frame, one frame_palette() entry (render/palette.hpp)
+// a pixel.
+struct IndexedImage {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> index;
+  std::uint8_t* row(int y) { return index.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(width); }
+  const std::uint8_t* row(int y) const {
+    return index.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(width);
+  }
 };
 
 // An 8-bit RGB image, top row first.

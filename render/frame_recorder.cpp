@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/parallel.hpp"
+#include "render/atomic_file.hpp"
 #include "render/module_loader.hpp"
 
 namespace hlpm::render {
@@ -19,6 +21,11 @@ std::string frame_name(const char* stem, std::size_t n) {
 }
 
 }  // namespace
+
+int frame_threads_for(int solver_threads) {
+  const int cores = static_cast<int>(std::thread::hardware_concurrency());
+  return std::clamp(cores - std::max(solver_threads, 1) + 1, 1, kMaxFrameThreads);
+}
 
 WorldRect run_view_bounds(const Simulation& sim, double end_time) {
   const State& s = sim.state();
@@ -49,6 +56,9 @@ struct FrameRecorder::Job {
   std::vector<std::uint32_t> bonds;
   double particle_radius = 0, time = 0, max_fracture_density = 0;
   CrackReading crack;
+  // Drawn: the PNGs' bytes and the row of frames.csv.
+  std::vector<std::uint8_t> frame_png, closeup_png;
+  std::string row;
 };
 
 FrameRecorder::FrameRecorder(const FrameOptions& options, const Simulation& sim, const Archive* resume)
@@ -91,30 +101,41 @@ FrameRecorder::FrameRecorder(const FrameOptions& options, const Simulation& sim,
     index_bytes_ = header.size();
   }
 
-  // The GL contexts are created, used and destroyed on the frame thread alone; a failure to
-  // load the module or create them is thrown here.
-  thread_ = std::thread([this] { work(); });
+  // Each frame thread creates its renderers; a failure to load the module or create them is
+  // thrown here.
+  const int n = options.threads > 0 ? std::min(options.threads, kMaxFrameThreads)
+                                    : frame_threads_for(threads_used(sim.state().size()));
+  for (int t = 0; t < n; ++t) threads_.emplace_back([this, t] { work(t); });
   std::unique_lock lock(mutex_);
-  changed_.wait(lock, [this] { return started_; });
+  changed_.wait(lock, [this, n] { return started_ == n; });
   if (failure_) {
+    stopping_ = true;
     lock.unlock();
-    thread_.join();
+    changed_.notify_all();
+    for (std::thread& t : threads_) t.join();
+    threads_.clear();
     std::rethrow_exception(failure_);
   }
 }
 
 FrameRecorder::~FrameRecorder() {
-  if (!thread_.joinable()) return;
+  if (threads_.empty()) return;
   {
     std::lock_guard lock(mutex_);
     stopping_ = true;
     queue_.clear();
   }
   changed_.notify_all();
-  thread_.join();
+  for (std::thread& t : threads_)
+    if (t.joinable()) t.join();
 }
 
-void FrameRecorder::work() {
+bool FrameRecorder::takes_next(int thread) const {
+  if (queue_.empty()) return false;
+  return thread == 0 || stopping_ || queue_.size() >= kQueueDepth;
+}
+
+void FrameRecorder::work(int thread) {
   std::unique_ptr<FrameRenderer> renderer, closeup;
   try {
     renderer = load_frame_renderer(options_.settings);
@@ -126,55 +147,71 @@ void FrameRecorder::work() {
     }
   } catch (...) {
     std::lock_guard lock(mutex_);
-    failure_ = std::current_exception();
-    started_ = true;
+    if (!failure_) failure_ = std::current_exception();
+    ++started_;
     changed_.notify_all();
     return;
   }
-  {
-    std::lock_guard lock(mutex_);
-    started_ = true;
-  }
+  std::unique_lock lock(mutex_);
+  ++started_;
   changed_.notify_all();
   for (;;) {
-    std::unique_ptr<Job> job;
-    {
-      std::unique_lock lock(mutex_);
-      changed_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
-      if (queue_.empty()) return;  // stopping, every frame taken written
-      job = std::move(queue_.front());
-      queue_.pop_front();
-      busy_ = true;
-    }
+    changed_.wait(lock, [&] { return failure_ || takes_next(thread) || (stopping_ && queue_.empty()); });
+    if (failure_ || queue_.empty()) return;  // stopping, every frame taken drawn
+    std::unique_ptr<Job> job = std::move(queue_.front());
+    queue_.pop_front();
+    lock.unlock();
     changed_.notify_all();  // room in the queue
     const auto start = std::chrono::steady_clock::now();
-    std::size_t row_bytes = 0;
     std::exception_ptr failed;
     try {
-      row_bytes = draw(*job, *renderer, closeup.get());
+      draw(*job, *renderer, closeup.get());
     } catch (...) {
       failed = std::current_exception();
     }
-    {
-      std::lock_guard lock(mutex_);
-      busy_ = false;
-      thread_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      if (failed) {
-        // No frame after a failed one: the run stops at its next sample.
-        failure_ = failed;
-        queue_.clear();
-      } else {
-        ++written_;
-        index_bytes_ += row_bytes;
-        spare_.push_back(std::move(job));
-      }
+    lock.lock();
+    thread_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (failed) {
+      // No frame after a failed one: the run stops at its next sample.
+      if (!failure_) failure_ = failed;
+      queue_.clear();
+      changed_.notify_all();
+      return;
     }
-    changed_.notify_all();
-    if (failed) return;
+    const std::size_t number = job->number;
+    drawn_.emplace(number, std::move(job));
+    write_in_order(lock);
   }
 }
 
-std::size_t FrameRecorder::draw(const Job& job, FrameRenderer& renderer, FrameRenderer* closeup) {
+void FrameRecorder::write_in_order(std::unique_lock<std::mutex>& lock) {
+  if (writing_) return;  // that thread writes this frame too when its turn comes
+  writing_ = true;
+  for (auto next = drawn_.find(written_); next != drawn_.end() && !failure_; next = drawn_.find(written_)) {
+    std::unique_ptr<Job> job = std::move(next->second);
+    drawn_.erase(next);
+    lock.unlock();
+    std::exception_ptr failed;
+    try {
+      write(*job);
+    } catch (...) {
+      failed = std::current_exception();
+    }
+    lock.lock();
+    if (failed) {
+      if (!failure_) failure_ = failed;
+      queue_.clear();
+      break;
+    }
+    ++written_;
+    index_bytes_ += job->row.size();
+    spare_.push_back(std::move(job));
+  }
+  writing_ = false;
+  changed_.notify_all();
+}
+
+void FrameRecorder::draw(Job& job, FrameRenderer& renderer, FrameRenderer* closeup) const {
   FrameInput in;
   in.count = job.x.size();
   in.x = job.x.data();
@@ -198,21 +235,26 @@ std::size_t FrameRecorder::draw(const Job& job, FrameRenderer& renderer, FrameRe
     in.bond_ends = job.bonds.data();
     in.bond_count = job.bonds.size() / 2;
   }
-
-  const std::string file = frame_name("frame", job.number);
-  renderer.write_frame(in, dir_ / file);
-  if (closeup) closeup->write_frame(in, dir_ / frame_name("closeup", job.number));
+  renderer.encode_frame(in, job.frame_png);
+  if (closeup) closeup->encode_frame(in, job.closeup_png);
   char row[512];
-  std::snprintf(row, sizeof row, "%zu,%s,%.9g,%.9g,%.9g,%.9g,%zu,%.9g\n", job.number, file.c_str(), job.time * 1e3,
-                crack.tip_x, crack.tip_y, crack.length_projected, crack.broken_bonds, job.max_fracture_density);
-  index_ << row << std::flush;
+  std::snprintf(row, sizeof row, "%zu,%s,%.9g,%.9g,%.9g,%.9g,%zu,%.9g\n", job.number,
+                frame_name("frame", job.number).c_str(), job.time * 1e3, crack.tip_x, crack.tip_y,
+                crack.length_projected, crack.broken_bonds, job.max_fracture_density);
+  job.row = row;
+}
+
+void FrameRecorder::write(const Job& job) {
+  write_file_atomically(dir_ / frame_name("frame", job.number), job.frame_png.data(), job.frame_png.size());
+  if (options_.closeup_frames)
+    write_file_atomically(dir_ / frame_name("closeup", job.number), job.closeup_png.data(), job.closeup_png.size());
+  index_ << job.row << std::flush;
   if (!index_) throw RenderError((dir_ / "frames.csv").string() + ": write failed");
-  return std::char_traits<char>::length(row);
 }
 
 void FrameRecorder::drain() const {
   std::unique_lock lock(mutex_);
-  changed_.wait(lock, [this] { return failure_ || (queue_.empty() && !busy_); });
+  changed_.wait(lock, [this] { return failure_ || written_ == taken_; });
   if (failure_) std::rethrow_exception(failure_);
 }
 
@@ -249,7 +291,8 @@ void FrameRecorder::finish(const Simulation& sim) {
     stopping_ = true;
   }
   changed_.notify_all();
-  thread_.join();
+  for (std::thread& t : threads_) t.join();
+  threads_.clear();
   seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   index_.close();
   if (failure_) std::rethrow_exception(failure_);

@@ -5,6 +5,7 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -29,7 +30,17 @@ struct FrameOptions {
   bool closeup_frames = false;
   std::string title;
   double end_time = 0;  // s; the fitted view holds the prescribed motions' travel until then
+  // Threads that draw, encode and write frames; 0: frame_threads_for(the solver's threads).
+  int threads = 0;
 };
+
+// At most this many frame threads: a frame is a few milliseconds, so more only hold memory.
+inline constexpr int kMaxFrameThreads = 4;
+
+// The frame threads beside a solver on `solver_threads` threads: the cores it leaves free, plus
+// one for its own core, which the extra threads use only while the run would otherwise wait
+// for frames; at least 1, at most kMaxFrameThreads.
+int frame_threads_for(int solver_threads);
 
 // The region a fitted view holds for a whole run: the body as it starts, and where the
 // prescribed motions will have taken their particles by end_time. Throws RenderError for an
@@ -41,17 +52,20 @@ WorldRect run_view_bounds(const Simulation& sim, double end_time);
 // time and crack reading, so scripts can pick frames by time or crack length.
 //
 // The run only copies what a frame shows (positions, fracture density, materials, intact bonds,
-// the crack reading); a thread of its own draws, encodes and writes it, so the solver goes on
-// meanwhile. At most kQueueDepth copies wait, so memory stays flat however slow the disk: a
-// full queue makes the run wait. A frame's PNG appears whole or not at all, and its row in
-// frames.csv only after it. A failure on the frame thread (a full disk, GL) is thrown as
-// RenderError from the next on_sample, save or finish, and no later frame is written.
+// the crack reading); frame threads draw and encode it, so the solver goes on meanwhile. The
+// first frame thread takes every frame; the others only frames that would make the run wait
+// (a full queue, or the last frames at the end). Frames are written in their order, whichever
+// thread drew them, and a frame's bytes depend on its state alone, so the files are the same
+// for any number of frame threads. At most kQueueDepth copies wait, so memory stays flat
+// however slow the disk: a full queue makes the run wait. A frame's PNG appears whole or not at
+// all, and its row in frames.csv only after it. A failure on a frame thread (a full disk) is
+// thrown as RenderError from the next on_sample, save or finish, and no later frame is written.
 class FrameRecorder final : public RunObserver {
  public:
   static constexpr std::size_t kQueueDepth = 2;
 
-  // Loads the renderer module and creates its GL contexts (on the frame thread, which owns
-  // them). Throws RenderError.
+  // Loads the renderer module and starts the frame threads, each with its own renderers.
+  // Throws RenderError.
   // With resume, continues the frames of a stopped run after the last one its checkpoint counts.
   FrameRecorder(const FrameOptions& options, const Simulation& sim, const Archive* resume = nullptr);
   // Without finish (a run that stopped on an error): the frame being drawn is finished, the
@@ -70,22 +84,29 @@ class FrameRecorder final : public RunObserver {
   // Wall time the run spent on frames: copying the state, waiting for room in the queue and,
   // in finish, for the last frames.
   double seconds() const { return seconds_; }
-  // Wall time the frame thread spent drawing and writing.
+  // Wall time the frame threads spent drawing and writing, summed over them.
   double thread_seconds() const;
+  int threads() const { return static_cast<int>(threads_.size()); }
   const std::filesystem::path& directory() const { return dir_; }
 
  private:
   struct Job;
   void take(const CrackReading& crack, const Simulation& sim);
-  void work();  // the frame thread
-  // Draws, writes and lists one frame; the bytes of its row in frames.csv.
-  std::size_t draw(const Job& job, FrameRenderer& renderer, FrameRenderer* closeup);
-  // Waits until the thread has written every frame taken; rethrows its failure.
+  void work(int thread);  // a frame thread
+  // Whether frame thread `thread` takes the next waiting frame; under mutex_.
+  bool takes_next(int thread) const;
+  // Draws and encodes one frame into the job (its PNGs and its row of frames.csv).
+  void draw(Job& job, FrameRenderer& renderer, FrameRenderer* closeup) const;
+  // Writes the drawn frames whose turn has come, in order, unless another thread is; holds
+  // `lock` on mutex_ on entry and exit.
+  void write_in_order(std::unique_lock<std::mutex>& lock);
+  void write(const Job& job);
+  // Waits until every frame taken is written; rethrows a frame thread's failure.
   void drain() const;
 
   FrameOptions options_;
   std::filesystem::path dir_;
-  std::ofstream index_;          // frame thread only, once started
+  std::ofstream index_;          // the writing frame thread only (writing_), once started
   WorldRect bounds_;
   std::size_t taken_ = 0;        // frames handed to the thread (the next frame's number)
   std::int64_t next_frame_ = 0;  // index of the interval multiple the next frame waits for
@@ -93,20 +114,21 @@ class FrameRecorder final : public RunObserver {
   CrackReading last_crack_;
   double seconds_ = 0;
 
-  // Shared with the frame thread, under mutex_.
+  // Shared with the frame threads, under mutex_.
   mutable std::mutex mutex_;
   mutable std::condition_variable changed_;
-  std::deque<std::unique_ptr<Job>> queue_;  // waiting to be drawn
-  std::vector<std::unique_ptr<Job>> spare_;  // drawn, their buffers kept for the next frames
-  bool started_ = false;  // the renderers exist, or failure_ says why not
-  bool busy_ = false;     // the thread holds a job
+  std::deque<std::unique_ptr<Job>> queue_;           // waiting to be drawn
+  std::map<std::size_t, std::unique_ptr<Job>> drawn_;  // by number, waiting for their turn to be written
+  std::vector<std::unique_ptr<Job>> spare_;          // written, their buffers kept for the next frames
+  int started_ = 0;       // frame threads whose renderers exist (or failure_ says why not)
+  bool writing_ = false;  // a frame thread is writing frames
   bool stopping_ = false;
   std::exception_ptr failure_;
-  std::size_t written_ = 0;
+  std::size_t written_ = 0;  // frames written (their rows in frames.csv), in order
   std::uintmax_t index_bytes_ = 0;  // of frames.csv, all flushed
   double thread_seconds_ = 0;
 
-  std::thread thread_;
+  std::vector<std::thread> threads_;
 };
 
 }  // namespace hlpm::render

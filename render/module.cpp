@@ -1,6 +1,6 @@
 #include "render/module_abi.hpp"
 
-extern "C" __attribute__((visibility("default"))) bool hlpm_render_create_v1(hlpm::render::ModuleRequest* r) {
+extern "C" __attribute__((visibility("default"))) bool hlpm_render_create_v2(hlpm::render::ModuleRequest* r) {
   using hlpm::render::ModuleRequest;
   const ModuleRequest expected;
   if (r->input_size != expected.input_size || r->settings_size != expected.settings_size ||

@@ -6,8 +6,8 @@
 #include "render/frame_renderer.hpp"
 
 // The renderer is a separately loaded module (libhlpm_render.so) so that a run without frames
-// never maps OpenGL, Mesa or LLVM. Both sides are built from this one header; the sizes guard
-// against a stale module from an older build.
+// never maps it or libpng. Both sides are built from this one header; the entry's version and
+// the sizes guard against a stale module from an older build.
 namespace hlpm::render {
 
 struct ModuleRequest {
@@ -19,7 +19,7 @@ struct ModuleRequest {
   std::string* error = nullptr;                        // set on failure
 };
 
-inline constexpr const char* kModuleEntry = "hlpm_render_create_v1";
+inline constexpr const char* kModuleEntry = "hlpm_render_create_v2";
 inline constexpr const char* kModuleFile = "libhlpm_render.so";
 using ModuleEntry = bool (*)(ModuleRequest*);
 

@@ -108,7 +108,7 @@ constexpr std::uint8_t kFont[95][7] = {
 
 constexpr std::uint8_t kUnknown[7] = {0x1F, 0x11, 0x11, 0x11, 0x11, 0x11, 0x1F};
 
-PixelRect clip(const Image& image, PixelRect r) {
+PixelRect clip(const IndexedImage& image, PixelRect r) {
   const int x0 = std::max(r.x, 0), y0 = std::max(r.y, 0);
   const int x1 = std::min(r.x + r.w, image.width), y1 = std::min(r.y + r.h, image.height);
   return {x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0)};
@@ -118,25 +118,19 @@ PixelRect clip(const Image& image, PixelRect r) {
 
 int text_width(std::string_view text, int scale) { return static_cast<int>(text.size()) * kGlyphWidth * scale; }
 
-void fill_rect(Image& image, const PixelRect& r, Rgb colour) {
+void fill_rect(IndexedImage& image, const PixelRect& r, PaletteIndex colour) {
   const PixelRect c = clip(image, r);
-  for (int y = c.y; y < c.y + c.h; ++y)
-    for (int x = c.x; x < c.x + c.w; ++x) {
-      std::uint8_t* p = image.pixel(x, y);
-      p[0] = colour[0];
-      p[1] = colour[1];
-      p[2] = colour[2];
-    }
+  for (int y = c.y; y < c.y + c.h; ++y) std::fill_n(image.row(y) + c.x, c.w, colour);
 }
 
-void stroke_rect(Image& image, const PixelRect& r, int t, Rgb colour) {
+void stroke_rect(IndexedImage& image, const PixelRect& r, int t, PaletteIndex colour) {
   fill_rect(image, {r.x, r.y, r.w, t}, colour);
   fill_rect(image, {r.x, r.y + r.h - t, r.w, t}, colour);
   fill_rect(image, {r.x, r.y, t, r.h}, colour);
   fill_rect(image, {r.x + r.w - t, r.y, t, r.h}, colour);
 }
 
-void draw_text(Image& image, int x, int y, std::string_view text, int scale, Rgb colour) {
+void draw_text(IndexedImage& image, int x, int y, std::string_view text, int scale, PaletteIndex colour) {
   for (std::size_t i = 0; i < text.size(); ++i) {
     const unsigned char ch = static_cast<unsigned char>(text[i]);
     const std::uint8_t* glyph = ch >= 32 && ch <= 126 ? kFont[ch - 32] : kUnknown;

@@ -3,7 +3,6 @@
 #include <png.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cstdint>
 #include <iterator>
 #include <csetjmp>
@@ -11,6 +10,9 @@
 #include <cstring>
 #include <string>
 #include <vector>
+
+#include "render/atomic_file.hpp"
+#include "render/palette.hpp"
 
 namespace hlpm::render {
 
@@ -27,6 +29,23 @@ extern "C" void on_png_error(png_structp png, png_const_charp msg) {
 }
 
 extern "C" void on_png_warning(png_structp, png_const_charp) {}
+
+// libpng's output goes to memory; the file is written whole afterwards (write_file_atomically).
+struct MemorySink {
+  std::vector<std::uint8_t>* bytes = nullptr;
+  bool failed = false;
+};
+
+extern "C" void on_png_write(png_structp png, png_bytep data, png_size_t size) {
+  auto* sink = static_cast<MemorySink*>(png_get_io_ptr(png));
+  try {
+    sink->bytes->insert(sink->bytes->end(), data, data + size);
+  } catch (...) {
+    sink->failed = true;  // reported after libpng returns: no exception may cross it
+  }
+}
+
+extern "C" void on_png_flush(png_structp) {}
 
 // The image's colours in the order they first appear and each pixel's index into them, when
 // there are at most 256; false as soon as a 257th turns up. A frame is mostly runs of one
@@ -72,7 +91,7 @@ struct Rows {
 
 // libpng reports errors by longjmp, which must not cross frames that own C++ objects: this
 // function holds only plain pointers, and returns false with the message in err.
-bool write_rows(std::FILE* file, const Rows& image, int level, ErrorText& err) {
+bool write_rows(MemorySink& sink, const Rows& image, int level, ErrorText& err) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &err, on_png_error, on_png_warning);
   if (!png) {
     std::snprintf(err.message, sizeof err.message, "png_create_write_struct failed");
@@ -88,7 +107,7 @@ bool write_rows(std::FILE* file, const Rows& image, int level, ErrorText& err) {
     png_destroy_write_struct(&png, &info);
     return false;
   }
-  png_init_io(png, file);
+  png_set_write_fn(png, &sink, on_png_write, on_png_flush);
   const auto w = static_cast<png_uint_32>(image.width), h = static_cast<png_uint_32>(image.height);
   if (image.palette) {
     const int n = image.colours;
@@ -113,7 +132,45 @@ bool write_rows(std::FILE* file, const Rows& image, int level, ErrorText& err) {
   return true;
 }
 
+// Encodes the rows into bytes (cleared first). Throws RenderError naming path.
+void encode(const std::filesystem::path& path, const Rows& rows, int level, std::vector<std::uint8_t>& bytes) {
+  bytes.clear();
+  MemorySink sink{&bytes};
+  ErrorText err;
+  const bool ok = write_rows(sink, rows, level, err);
+  if (!ok || sink.failed)
+    throw RenderError(path.string() + ": writing PNG failed: " + (ok ? "out of memory" : std::string("libpng: ") + err.message));
+}
+
 }  // namespace
+
+void encode_png(const IndexedImage& image, int compression_level, std::vector<std::uint8_t>& bytes) {
+  if (image.width <= 0 || image.height <= 0 ||
+      image.index.size() != static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height))
+    throw RenderError("cannot encode an empty or inconsistent frame");
+  thread_local std::vector<png_color> palette;
+  thread_local std::vector<png_bytep> rows;
+  palette.resize(kPaletteSize);
+  for (int i = 0; i < kPaletteSize; ++i) {
+    const Rgb& c = frame_palette()[static_cast<std::size_t>(i)];
+    palette[static_cast<std::size_t>(i)] = {c[0], c[1], c[2]};
+  }
+  rows.resize(static_cast<std::size_t>(image.height));
+  for (int y = 0; y < image.height; ++y) rows[static_cast<std::size_t>(y)] = const_cast<png_bytep>(image.row(y));
+  Rows out;
+  out.width = image.width;
+  out.height = image.height;
+  out.rows = rows.data();
+  out.palette = palette.data();
+  out.colours = kPaletteSize;
+  encode("frame", out, compression_level, bytes);
+}
+
+void write_png(const std::filesystem::path& path, const IndexedImage& image, int compression_level) {
+  thread_local std::vector<std::uint8_t> bytes;
+  encode_png(image, compression_level, bytes);
+  write_file_atomically(path, bytes.data(), bytes.size());
+}
 
 void write_png(const std::filesystem::path& path, const Image& image, int compression_level) {
   if (image.width <= 0 || image.height <= 0 ||
@@ -121,7 +178,7 @@ void write_png(const std::filesystem::path& path, const Image& image, int compre
     throw RenderError(path.string() + ": cannot write an empty or inconsistent image");
   // Kept between frames: a run's frames are all one size.
   thread_local std::vector<png_color> palette;
-  thread_local std::vector<std::uint8_t> indices;
+  thread_local std::vector<std::uint8_t> indices, bytes;
   thread_local std::vector<png_bytep> rows;
   Rows out;
   out.width = image.width;
@@ -136,22 +193,8 @@ void write_png(const std::filesystem::path& path, const Image& image, int compre
     for (int y = 0; y < image.height; ++y) rows[static_cast<std::size_t>(y)] = const_cast<png_bytep>(image.pixel(0, y));
   }
   out.rows = rows.data();
-
-  const std::filesystem::path partial = path.string() + ".partial";
-  std::FILE* file = std::fopen(partial.c_str(), "wb");
-  if (!file) throw RenderError(partial.string() + ": " + std::strerror(errno));
-  ErrorText err;
-  const bool ok = write_rows(file, out, compression_level, err);
-  const bool io_error = std::ferror(file) != 0;
-  const bool close_failed = std::fclose(file) != 0;
-  if (!ok || io_error || close_failed) {
-    const std::string why = !ok ? std::string("libpng: ") + err.message : std::string(std::strerror(errno));
-    std::remove(partial.c_str());
-    throw RenderError(path.string() + ": writing PNG failed: " + why);
-  }
-  std::error_code ec;
-  std::filesystem::rename(partial, path, ec);
-  if (ec) throw RenderError(path.string() + ": " + ec.message());
+  encode(path, out, compression_level, bytes);
+  write_file_atomically(path, bytes.data(), bytes.size());
 }
 
 Image read_png(const std::filesystem::path& path) {

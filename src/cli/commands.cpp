@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "core/version.hpp"
+#include "render/frame_recorder.hpp"
 #include "scene/scene_loader.hpp"
 
 namespace hlpm::cli {
@@ -112,6 +113,11 @@ int main(int argc, char** argv) {
                     "Also assemble DIR/animation.mp4 and DIR/animation.gif with ffmpeg (implies frames)");
   run_cmd->add_flag("--closeup-frames", run.closeup_frames,
                     "Also write DIR/frames/closeup_NNNNNN.png, the crack-tip close-up alone (implies frames)");
+  run_cmd->add_option("--frame-threads", run.frame_threads,
+                      "Threads that draw and write frames (default: the cores the solver leaves free, plus one "
+                      "that works only while the run would wait for frames; at most 4); frames are identical for "
+                      "any count")
+      ->check(CLI::Range(1, render::kMaxFrameThreads));
   run_cmd->add_option("--snapshots-every", run.snapshots_every_ms,
                       "Write DIR/snapshots.h5 (H5MD) and snapshots.xdmf every MS of simulated time; 0: none "
                       "(default: the scene's output.snapshots_every_ms, 0.5)")

@@ -27,6 +27,7 @@ struct RunOptions {
   std::optional<std::array<int, 2>> frame_size;  // --frame-size WxH
   bool video = false;
   bool closeup_frames = false;
+  std::optional<int> frame_threads;  // --frame-threads N; unset: as many as the cores allow
   // HDF5 outputs; unset: the scene's [output] settings.
   std::optional<double> snapshots_every_ms;   // 0: none
   std::optional<double> checkpoint_every_ms;  // 0: only on a signal

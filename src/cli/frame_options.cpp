@@ -27,6 +27,7 @@ std::optional<render::FrameOptions> frame_options(const Scene& scene, const RunO
   o.title = scene.name;
   o.end_time = assembly.control.end_time;
   o.closeup_frames = options.closeup_frames || f.closeup_frames;
+  o.threads = options.frame_threads.value_or(0);
   render::RenderSettings& r = o.settings;
   const auto size = options.frame_size ? options.frame_size : out.frame_size_px;
   if (size) {

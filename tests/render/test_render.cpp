@@ -8,7 +8,9 @@
 #include <vector>
 
 #include "render/colormap.hpp"
+#include "render/disc_raster.hpp"
 #include "render/frame_renderer.hpp"
+#include "render/palette.hpp"
 #include "render/png_io.hpp"
 
 namespace fs = std::filesystem;
@@ -72,6 +74,11 @@ Rgb at(const Image& img, std::array<int, 2> px) {
   const std::uint8_t* p = img.pixel(px[0], px[1]);
   return {p[0], p[1], p[2]};
 }
+
+Rgb at(const IndexedImage& img, std::array<int, 2> px) { return colour_at(img, px[0], px[1]); }
+
+// The colour a particle of fracture density f shows: its level of the colour map.
+Rgb disc_colour(double f) { return level_colour(colour_level(f)); }
 
 std::vector<char> bytes(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -139,7 +146,7 @@ TEST_CASE("render: each particle centre has its fracture density's colour and ga
     if (k == lat.absent)
       CHECK(c == g.background);
     else
-      CHECK(c == viridis(lat.f[k]));
+      CHECK(c == disc_colour(lat.f[k]));
   }
   // The centroid of a lattice triangle is r0/sqrt(3) > r0/2 from its corners: background.
   const double pitch = lat.r0 * std::sqrt(3.0) / 2;
@@ -158,7 +165,7 @@ TEST_CASE("render: each particle centre has its fracture density's colour and ga
 TEST_CASE("render: the colour bar shows the colour map across its range", "[render]") {
   const TinyLattice lat;
   auto renderer = create_frame_renderer(small_single());
-  const Image& img = renderer->render(lat.input());
+  const IndexedImage& img = renderer->render(lat.input());
   const PixelRect bar = renderer->geometry().colour_bar;
   REQUIRE(bar.w > 32);
   REQUIRE(bar.h > 2);
@@ -167,7 +174,7 @@ TEST_CASE("render: the colour bar shows the colour map across its range", "[rend
   const int mid = bar.y + bar.h / 2;
   for (int i = 0; i < bar.w; ++i) {
     INFO("column " << i);
-    CHECK(at(img, {bar.x + i, mid}) == viridis(static_cast<double>(i) / (bar.w - 1)));
+    CHECK(at(img, {bar.x + i, mid}) == disc_colour(static_cast<double>(i) / (bar.w - 1)));
   }
   CHECK(at(img, {bar.x, mid}) == viridis(0.0));
   CHECK(at(img, {bar.x + bar.w - 1, mid}) == viridis(1.0));
@@ -176,13 +183,13 @@ TEST_CASE("render: the colour bar shows the colour map across its range", "[rend
 TEST_CASE("render: the simulated time is written in the frame and changes nothing else", "[render]") {
   const TinyLattice lat;
   auto renderer = create_frame_renderer(small_single());
-  const Image a = renderer->render(lat.input(1.0e-3));
-  const Image b = renderer->render(lat.input(2.5e-3));
-  REQUIRE(a.rgb.size() == b.rgb.size());
+  const IndexedImage a = renderer->render(lat.input(1.0e-3));
+  const IndexedImage b = renderer->render(lat.input(2.5e-3));
+  REQUIRE(a.index.size() == b.index.size());
   const int body_top = renderer->geometry().panels[0].pixels.y;
   int differing_rows_in_header = 0;
   for (int y = 0; y < a.height; ++y) {
-    const bool same = std::equal(a.pixel(0, y), a.pixel(0, y) + 3 * a.width, b.pixel(0, y));
+    const bool same = std::equal(a.row(y), a.row(y) + a.width, b.row(y));
     if (y >= body_top) {
       INFO("row " << y);
       CHECK(same);
@@ -235,7 +242,7 @@ TEST_CASE("render: a long strip gets a band and a close-up that follows the tip 
   s.height = 540;
   auto renderer = create_frame_renderer(s);
   in.tip = std::array<double, 2>{20.0, 1.7};
-  const Image first = renderer->render(in);
+  renderer->render(in);
   const FrameGeometry g1 = renderer->geometry();
   REQUIRE(g1.panels.size() == 2);
   const Panel band = g1.panels[0], close1 = g1.panels[1];
@@ -264,13 +271,13 @@ TEST_CASE("render: a fixed view window shows only its region", "[render]") {
   s.view = ViewMode::Window;
   s.window = WorldRect{1.0, 0.0, 3.0, 1.5};
   auto renderer = create_frame_renderer(s);
-  const Image& img = renderer->render(lat.input());
+  const IndexedImage& img = renderer->render(lat.input());
   const Panel& p = renderer->geometry().panels[0];
   CHECK(p.world.x0 <= 1.0);
   CHECK(p.world.x1 >= 3.0);
   CHECK(p.world.width() < 4.0);
   // Particle 2 of row 0 (x = 2) is in view, coloured by its density.
-  CHECK(at(img, pixel_of(p, lat.x[2], lat.y[2])) == viridis(lat.f[2]));
+  CHECK(at(img, pixel_of(p, lat.x[2], lat.y[2])) == disc_colour(lat.f[2]));
 }
 
 TEST_CASE("render: material outlines tint the rim and leave the centre's colour", "[render]") {
@@ -280,12 +287,17 @@ TEST_CASE("render: material outlines tint the rim and leave the centre's colour"
   RenderSettings s = small_single();
   s.outlines = RenderSettings::Outlines::On;
   auto renderer = create_frame_renderer(s);
-  const Image& img = renderer->render(lat.input());
+  const IndexedImage& img = renderer->render(lat.input());
   const Panel& p = renderer->geometry().panels[0];
   const std::size_t k = 1;  // row 0, material 0
-  CHECK(at(img, pixel_of(p, lat.x[k], lat.y[k])) == viridis(lat.f[k]));
+  CHECK(at(img, pixel_of(p, lat.x[k], lat.y[k])) == disc_colour(lat.f[k]));
   const double rim = lat.r0 / 2 - 1.0 / p.scale;  // a pixel inside the edge
-  CHECK(at(img, pixel_of(p, lat.x[k], lat.y[k] - rim)) != viridis(lat.f[k]));
+  CHECK(at(img, pixel_of(p, lat.x[k], lat.y[k] - rim)) == kTints[0]);
+  // Material 1's rim takes its own tint.
+  const std::size_t top = lat.x.size() - 2;
+  REQUIRE(lat.material[top] == 1);
+  CHECK(at(img, pixel_of(p, lat.x[top], lat.y[top] + rim)) == kTints[1]);
+  CHECK(at(img, pixel_of(p, lat.x[top], lat.y[top])) == disc_colour(lat.f[top]));
 }
 
 TEST_CASE("render: failures are errors, not black frames", "[render]") {
@@ -363,7 +375,131 @@ TEST_CASE("render: a rendered frame reads back as the pixels it was rendered wit
   const TinyLattice lat;
   const fs::path dir = temp_dir("readback");
   auto renderer = create_frame_renderer(small_single());
-  const Image& img = renderer->render(lat.input());
+  const IndexedImage& img = renderer->render(lat.input());
   write_png(dir / "frame.png", img);
-  CHECK(read_png(dir / "frame.png").rgb == img.rgb);
+  CHECK(read_png(dir / "frame.png").rgb == to_rgb(img).rgb);
+}
+
+TEST_CASE("render: the frames' palette holds the colour map's levels at every edge coverage, by construction", "[render]") {
+  STATIC_REQUIRE(kPaletteSize <= 256);
+  const auto& palette = frame_palette();
+  CHECK(palette[kBackgroundIndex] == kBackground);
+  // Multiples of 1/6 (a particle's broken share of six bonds) are levels exactly; any density
+  // shows the colour map within half a level of itself.
+  for (int k = 0; k <= 6; ++k) CHECK(level_colour(colour_level(k / 6.0)) == viridis(k / 6.0));
+  const double step = 1.0 / (kColourLevels - 1);
+  for (int i = 0; i <= 1000; ++i) {
+    const double f = i / 1000.0;
+    const int level = colour_level(f);
+    INFO("f = " << f << ", level " << level);
+    CHECK(std::abs(level * step - f) <= 0.5 * step + 1e-12);
+    CHECK(disc_colour(f) == viridis(static_cast<double>(level) / (kColourLevels - 1)));
+  }
+  for (int fill = 0; fill < kFillCount; ++fill) {
+    INFO("fill " << fill);
+    // Whole coverage is the fill itself; less is mixed towards the background, and a higher
+    // coverage is a higher entry (what "the disc covering a pixel most wins" relies on).
+    const Rgb whole = palette[covered(fill, kCoverageLevels)];
+    CHECK(whole == (fill < kColourLevels ? level_colour(fill) : kTints[static_cast<std::size_t>(fill - kColourLevels)]));
+    for (int q = 1; q < kCoverageLevels; ++q) {
+      CHECK(covered(fill, q) < covered(0, q + 1));
+      const Rgb part = palette[covered(fill, q)];
+      for (int c = 0; c < 3; ++c) {
+        const double expected = kBackground[c] + (whole[c] - kBackground[c]) * static_cast<double>(q) / kCoverageLevels;
+        CHECK(std::abs(part[c] - expected) <= 0.5);
+      }
+    }
+  }
+  // The overlay's colours follow the discs'.
+  CHECK(covered(kFillCount - 1, kCoverageLevels) < kInkIndex);
+  CHECK(palette[kInkIndex] == Rgb{0, 0, 0});
+}
+
+TEST_CASE("render: a frame is an 8-bit indexed PNG with the frames' palette however many colours it shows", "[render]") {
+  // A strip whose densities take every level, at a size where discs have wide edges.
+  TinyLattice lat;
+  for (std::size_t k = 0; k < lat.f.size(); ++k) lat.f[k] = static_cast<double>(k % kColourLevels) / (kColourLevels - 1);
+  const fs::path dir = temp_dir("indexed");
+  auto renderer = create_frame_renderer(small_single());
+  renderer->write_frame(lat.input(), dir / "frame.png");
+  const auto b = bytes(dir / "frame.png");
+  REQUIRE(b.size() > 33 + 8 + 3 * kPaletteSize);
+  CHECK(static_cast<unsigned char>(b[24]) == 8);  // bit depth
+  CHECK(static_cast<unsigned char>(b[25]) == 3);  // colour type: palette
+  // The PLTE chunk follows IHDR: its length is the palette's.
+  const auto u32 = [&](std::size_t at) {
+    return static_cast<std::uint32_t>(static_cast<unsigned char>(b[at])) << 24 |
+           static_cast<std::uint32_t>(static_cast<unsigned char>(b[at + 1])) << 16 |
+           static_cast<std::uint32_t>(static_cast<unsigned char>(b[at + 2])) << 8 |
+           static_cast<std::uint32_t>(static_cast<unsigned char>(b[at + 3]));
+  };
+  CHECK(std::string(b.begin() + 37, b.begin() + 41) == "PLTE");
+  CHECK(u32(33) == 3u * kPaletteSize);
+  // Every pixel reads back as its palette entry.
+  CHECK(read_png(dir / "frame.png").rgb == to_rgb(renderer->render(lat.input())).rgb);
+}
+
+TEST_CASE("render: a stamped disc is its coverage rule at the centre rounded to a sixteenth of a pixel", "[render]") {
+  for (const DiscPen pen : {DiscPen{0.6, 0}, DiscPen{2.3, 0}, DiscPen{11.7, 0}, DiscPen{11.7, 2.34}}) {
+    for (const auto& centre : {std::array<double, 2>{40.0, 30.0}, std::array<double, 2>{40.47, 30.81},
+                               std::array<double, 2>{40.97, 30.03}}) {
+      INFO("radius " << pen.radius << " outline " << pen.outline << " centre " << centre[0] << ", " << centre[1]);
+      IndexedImage img;
+      img.width = 96;
+      img.height = 64;
+      img.index.assign(96 * 64, kBackgroundIndex);
+      DiscStamps stamps(pen);
+      const int fill = level_fill(17), rim = tint_fill(2);
+      stamps.draw(img, {0, 0, 96, 64}, centre[0], centre[1], fill, rim);
+      const double sx = std::floor(centre[0] * 16 + 0.5) / 16, sy = std::floor(centre[1] * 16 + 0.5) / 16;
+      int covered_pixels = 0, rim_pixels = 0;
+      for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 96; ++x) {
+          const DiscSample s = sample_disc(pen, x + 0.5 - sx, y + 0.5 - sy);
+          const PaletteIndex expected = s.coverage ? covered(s.rim ? rim : fill, s.coverage) : kBackgroundIndex;
+          if (img.row(y)[x] != expected) FAIL_CHECK("pixel " << x << ", " << y);
+          covered_pixels += s.coverage > 0;
+          rim_pixels += s.rim && s.coverage > 0;
+        }
+      // The covered area is the disc's, to within its one-pixel edge.
+      const double r = pen.radius;
+      CHECK(covered_pixels >= static_cast<int>(3.14159 * (r - 0.5) * (r - 0.5)));
+      CHECK(covered_pixels <= static_cast<int>(3.14159 * (r + 0.5) * (r + 0.5)) + 1);
+      CHECK((rim_pixels > 0) == (pen.outline > 0));
+    }
+  }
+  // Coverage falls from whole at the centre to none a pixel past the edge, through every level.
+  const DiscPen pen{10.0, 0};
+  CHECK(sample_disc(pen, 0, 0).coverage == kCoverageLevels);
+  CHECK(sample_disc(pen, 9.4, 0).coverage == kCoverageLevels);
+  CHECK(sample_disc(pen, 10.0, 0).coverage == kCoverageLevels / 2);
+  CHECK(sample_disc(pen, 10.6, 0).coverage == 0);
+}
+
+TEST_CASE("render: overlapping discs give the same pixels in any order, the higher coverage winning", "[render]") {
+  const DiscPen pen{6.3, 0};
+  const std::array<double, 2> a{20.2, 20.4}, b{32.3, 20.9}, c{26.1, 27.6};  // touching and overlapping
+  const int fa = level_fill(3), fb = level_fill(40), fc = level_fill(54);
+  auto draw = [&](const std::vector<int>& order) {
+    IndexedImage img;
+    img.width = img.height = 48;
+    img.index.assign(48 * 48, kBackgroundIndex);
+    DiscStamps stamps(pen);
+    for (int i : order) {
+      const auto& p = i == 0 ? a : i == 1 ? b : c;
+      stamps.draw(img, {0, 0, 48, 48}, p[0], p[1], i == 0 ? fa : i == 1 ? fb : fc, 0);
+    }
+    return img.index;
+  };
+  const auto first = draw({0, 1, 2});
+  CHECK(draw({2, 1, 0}) == first);
+  CHECK(draw({1, 0, 2}) == first);
+  // The clip holds: a disc across the clip's edge stops at it.
+  IndexedImage img;
+  img.width = img.height = 48;
+  img.index.assign(48 * 48, kBackgroundIndex);
+  DiscStamps(pen).draw(img, {10, 10, 12, 48}, 20.2, 20.4, fa, 0);
+  for (int y = 0; y < 48; ++y)
+    for (int x = 0; x < 48; ++x)
+      if ((x < 10 || x >= 22 || y < 10) && img.row(y)[x] != kBackgroundIndex) FAIL_CHECK("pixel " << x << ", " << y);
 }

@@ -70,6 +70,11 @@ Result run_hlpm(const fs::path& dir, const std::string& args, const std::string&
 
 bool mentions(const std::string& text, const std::string& what) { return text.find(what) != std::string::npos; }
 
+std::vector<char> read_bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
 bool have_ffmpeg() {
   return std::system("command -v ffmpeg > /dev/null 2>&1 && command -v ffprobe > /dev/null 2>&1") == 0;
 }
@@ -89,12 +94,11 @@ std::string probe_stream(const fs::path& run_dir, const std::string& file, const
 
 }  // namespace
 
-TEST_CASE("render: a run without frames neither loads the renderer nor links GL", "[render][cli]") {
+TEST_CASE("render: a run without frames neither loads the renderer nor libpng", "[render][cli]") {
   const fs::path d = scene_dir("no_frames");
   const Result r = run_hlpm(d, "");
   INFO(r.err.substr(r.err.size() > 2000 ? r.err.size() - 2000 : 0));
   REQUIRE(r.rc == 0);
-  CHECK_FALSE(mentions(r.err, "libOSMesa"));
   CHECK_FALSE(mentions(r.err, "libhlpm_render"));
   CHECK_FALSE(mentions(r.err, "libpng"));
   CHECK_FALSE(fs::exists(d / "run" / "frames"));
@@ -105,9 +109,9 @@ TEST_CASE("render: --frames-every writes frames at the interval and the last sta
   const Result r = run_hlpm(d, "--frames-every 0.02 --frame-size 400x300");
   INFO(r.err.substr(r.err.size() > 2000 ? r.err.size() - 2000 : 0));
   REQUIRE(r.rc == 0);
-  // The check above is meaningful: with frames, the renderer and OSMesa are mapped.
+  // The check above is meaningful: with frames, the renderer and libpng are mapped.
   CHECK(mentions(r.err, "libhlpm_render"));
-  CHECK(mentions(r.err, "libOSMesa"));
+  CHECK(mentions(r.err, "libpng"));
   const fs::path frames = d / "run" / "frames";
   const auto img = hlpm::render::read_png(frames / "frame_000000.png");
   CHECK(img.width == 400);
@@ -140,6 +144,32 @@ TEST_CASE("render: --frames-every writes frames at the interval and the last sta
   for (const auto& e : fs::directory_iterator(frames)) pngs += e.path().extension() == ".png" ? 1 : 0;
   CHECK(pngs == times.size());
   CHECK(times.back() > 0.099);
+}
+
+TEST_CASE("render: frames are the same bytes for any number of frame threads", "[render][cli]") {
+  // Frames at every sample, close-ups too: with three threads, frames are drawn out of order
+  // and must still be written in order, the same bytes as with one.
+  std::vector<std::vector<char>> files[2];
+  const char* threads[] = {"1", "3"};
+  for (int t = 0; t < 2; ++t) {
+    const fs::path d = scene_dir(std::string("frame_threads_") + threads[t]);
+    const Result r = run_hlpm(d, std::string("--frames-every 0.01 --frame-size 400x300 --closeup-frames --frame-threads ") +
+                                     threads[t]);
+    INFO(r.err.substr(r.err.size() > 2000 ? r.err.size() - 2000 : 0));
+    REQUIRE(r.rc == 0);
+    const fs::path frames = d / "run" / "frames";
+    for (std::size_t f = 0;; ++f) {
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%06zu.png", f);
+      if (!fs::exists(frames / name)) break;
+      std::snprintf(name, sizeof name, "%06zu.png", f);
+      files[t].push_back(read_bytes(frames / ("frame_" + std::string(name))));
+      files[t].push_back(read_bytes(frames / ("closeup_" + std::string(name))));
+    }
+    files[t].push_back(read_bytes(frames / "frames.csv"));
+  }
+  CHECK(files[0].size() == 2 * 11 + 1);
+  CHECK(files[0] == files[1]);
 }
 
 TEST_CASE("render: frames from the scene's output section", "[render][cli]") {
