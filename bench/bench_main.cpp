@@ -28,6 +28,7 @@
 #include "io/snapshot_writer.hpp"
 #include "render/atomic_file.hpp"
 #include "render/frame_renderer.hpp"
+#include "render/frame_png.hpp"
 #include "render/png_io.hpp"
 #include "scene/assemble.hpp"
 #include "scene/scene_loader.hpp"

@@ -11,7 +11,7 @@
 #include "render/layout.hpp"
 #include "render/overlay.hpp"
 #include "render/palette.hpp"
-#include "render/png_io.hpp"
+#include "render/frame_png.hpp"
 
 namespace hlpm::render {
 

@@ -12,7 +12,6 @@
 #include <vector>
 
 #include "render/atomic_file.hpp"
-#include "render/palette.hpp"
 
 namespace hlpm::render {
 
@@ -143,34 +142,6 @@ void encode(const std::filesystem::path& path, const Rows& rows, int level, std:
 }
 
 }  // namespace
-
-void encode_png(const IndexedImage& image, int compression_level, std::vector<std::uint8_t>& bytes) {
-  if (image.width <= 0 || image.height <= 0 ||
-      image.index.size() != static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height))
-    throw RenderError("cannot encode an empty or inconsistent frame");
-  thread_local std::vector<png_color> palette;
-  thread_local std::vector<png_bytep> rows;
-  palette.resize(kPaletteSize);
-  for (int i = 0; i < kPaletteSize; ++i) {
-    const Rgb& c = frame_palette()[static_cast<std::size_t>(i)];
-    palette[static_cast<std::size_t>(i)] = {c[0], c[1], c[2]};
-  }
-  rows.resize(static_cast<std::size_t>(image.height));
-  for (int y = 0; y < image.height; ++y) rows[static_cast<std::size_t>(y)] = const_cast<png_bytep>(image.row(y));
-  Rows out;
-  out.width = image.width;
-  out.height = image.height;
-  out.rows = rows.data();
-  out.palette = palette.data();
-  out.colours = kPaletteSize;
-  encode("frame", out, compression_level, bytes);
-}
-
-void write_png(const std::filesystem::path& path, const IndexedImage& image, int compression_level) {
-  thread_local std::vector<std::uint8_t> bytes;
-  encode_png(image, compression_level, bytes);
-  write_file_atomically(path, bytes.data(), bytes.size());
-}
 
 void write_png(const std::filesystem::path& path, const Image& image, int compression_level) {
   if (image.width <= 0 || image.height <= 0 ||

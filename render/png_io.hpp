@@ -1,20 +1,14 @@
 #pragma once
-#include <cstdint>
 #include <filesystem>
-#include <vector>
 
 #include "render/frame.hpp"
 
 namespace hlpm::render {
 
-// PNGs carry no time or text chunks, so equal images give equal files. A file appears complete
-// or not at all (written beside it, then renamed). Errors throw RenderError naming the file and
-// libpng's or the system's message.
-
-// A frame as an 8-bit indexed PNG with the frames' palette (render/palette.hpp), into bytes
-// (cleared first).
-void encode_png(const IndexedImage& frame, int compression_level, std::vector<std::uint8_t>& bytes);
-void write_png(const std::filesystem::path& path, const IndexedImage& frame, int compression_level = 1);
+// PNGs through libpng, for any image (frames: render/frame_png.hpp). They carry no time or text
+// chunks, so equal images give equal files. A file appears complete or not at all (written
+// beside it, then renamed). Errors throw RenderError naming the file and libpng's or the
+// system's message.
 
 // Any RGB image: indexed (a palette of the image's colours in the order they first appear, 1,
 // 2, 4 or 8 bits a pixel) when it has at most 256 colours, else 8-bit RGB; either reads back as

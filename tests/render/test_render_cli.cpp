@@ -109,9 +109,8 @@ TEST_CASE("render: --frames-every writes frames at the interval and the last sta
   const Result r = run_hlpm(d, "--frames-every 0.02 --frame-size 400x300");
   INFO(r.err.substr(r.err.size() > 2000 ? r.err.size() - 2000 : 0));
   REQUIRE(r.rc == 0);
-  // The check above is meaningful: with frames, the renderer and libpng are mapped.
+  // The check above is meaningful: with frames, the renderer is mapped.
   CHECK(mentions(r.err, "libhlpm_render"));
-  CHECK(mentions(r.err, "libpng"));
   const fs::path frames = d / "run" / "frames";
   const auto img = hlpm::render::read_png(frames / "frame_000000.png");
   CHECK(img.width == 400);

@@ -1,0 +1,150 @@
+#include "render/frame_png.hpp"
+
+#include <zlib.h>
+
+#include <algorithm>
+#include <array>
+#include <cstring>
+#include <string>
+
+#include "render/atomic_file.hpp"
+#include "render/palette.hpp"
+
+namespace hlpm::render {
+
+namespace {
+
+void put_u32(std::vector<std::uint8_t>& out, std::uint32_t v) {
+  const std::uint8_t b[4] = {static_cast<std::uint8_t>(v >> 24), static_cast<std::uint8_t>(v >> 16),
+                             static_cast<std::uint8_t>(v >> 8), static_cast<std::uint8_t>(v)};
+  out.insert(out.end(), b, b + 4);
+}
+
+// Opens a chunk: its length (filled in by close_chunk) and type; returns where the type starts.
+std::size_t open_chunk(std::vector<std::uint8_t>& out, const char (&type)[5]) {
+  put_u32(out, 0);
+  out.insert(out.end(), type, type + 4);
+  return out.size() - 4;
+}
+
+// Writes the chunk's length and appends its CRC (over the type and the data).
+void close_chunk(std::vector<std::uint8_t>& out, std::size_t type_at) {
+  const std::size_t length = out.size() - type_at - 4;
+  for (int i = 0; i < 4; ++i) out[type_at - 4 + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(length >> (24 - 8 * i));
+  const auto crc = crc32(0, out.data() + type_at, static_cast<uInt>(length + 4));
+  put_u32(out, static_cast<std::uint32_t>(crc));
+}
+
+// zlib's deflate state, kept by each thread between frames (a reset instead of a new one).
+class Deflater {
+ public:
+  ~Deflater() {
+    if (level_ >= 0) deflateEnd(&z_);
+  }
+  z_stream& at_level(int level) {
+    if (level_ != level) {
+      if (level_ >= 0) deflateEnd(&z_);
+      level_ = -1;
+      z_ = z_stream{};
+      // Raw deflate: the zlib header and the Adler-32 are written here (adler32_of is faster).
+      if (deflateInit2(&z_, level, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK)
+        throw RenderError("zlib: deflateInit2 failed");
+      level_ = level;
+    } else if (deflateReset(&z_) != Z_OK) {
+      throw RenderError("zlib: deflateReset failed");
+    }
+    return z_;
+  }
+
+ private:
+  z_stream z_{};
+  int level_ = -1;
+};
+
+}  // namespace
+
+std::uint32_t adler32_of(std::uint32_t adler, const std::uint8_t* data, std::size_t n) {
+  constexpr std::uint64_t kMod = 65521;
+  constexpr std::size_t kLanes = 16;
+  // 4096 chunks of 16 bytes: a lane's sum of prefix sums stays below 255 * 4096 * 4097 / 2 < 2^32.
+  constexpr std::size_t kBlockChunks = 4096;
+  std::uint64_t a = adler & 0xffff, b = adler >> 16;
+  while (n >= kLanes) {
+    const std::size_t chunks = std::min(n / kLanes, kBlockChunks), len = chunks * kLanes;
+    // Lane i: p[i], the sum of its bytes; w[i], the sum over chunks of p[i] so far. Over the
+    // block, b grows by len * a + sum_k (len - k) d[k], and with k = 16 c + i,
+    // sum_k (len - k) d[k] = 16 sum_i w[i] - sum_i i p[i].
+    std::uint32_t p[kLanes] = {}, w[kLanes] = {};
+    for (std::size_t c = 0; c < chunks; ++c)
+      for (std::size_t i = 0; i < kLanes; ++i) {
+        p[i] += data[c * kLanes + i];
+        w[i] += p[i];
+      }
+    std::uint64_t sp = 0, sw = 0, si = 0;
+    for (std::size_t i = 0; i < kLanes; ++i) {
+      sp += p[i];
+      sw += w[i];
+      si += i * p[i];
+    }
+    b = (b + len * a + kLanes * sw - si) % kMod;
+    a = (a + sp) % kMod;
+    data += len;
+    n -= len;
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    a = (a + data[k]) % kMod;
+    b = (b + a) % kMod;
+  }
+  return static_cast<std::uint32_t>(b << 16 | a);
+}
+
+void encode_png(const IndexedImage& image, int level, std::vector<std::uint8_t>& bytes) {
+  const auto w = static_cast<std::size_t>(image.width), h = static_cast<std::size_t>(image.height);
+  if (w == 0 || h == 0 || image.index.size() != w * h) throw RenderError("cannot encode an empty or inconsistent frame");
+  if (level < 0 || level > 9) throw RenderError("PNG compression level must be 0..9");
+  // The image data as PNG filters it: each row led by its filter type, 0 (none).
+  thread_local std::vector<std::uint8_t> raw;
+  raw.resize((w + 1) * h);
+  for (std::size_t y = 0; y < h; ++y) {
+    raw[y * (w + 1)] = 0;
+    std::memcpy(raw.data() + y * (w + 1) + 1, image.row(static_cast<int>(y)), w);
+  }
+
+  bytes.assign({0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'});
+  std::size_t chunk = open_chunk(bytes, "IHDR");
+  put_u32(bytes, static_cast<std::uint32_t>(w));
+  put_u32(bytes, static_cast<std::uint32_t>(h));
+  bytes.insert(bytes.end(), {8, 3, 0, 0, 0});  // 8 bits, palette, deflate, adaptive filters, no interlace
+  close_chunk(bytes, chunk);
+  chunk = open_chunk(bytes, "PLTE");
+  for (int i = 0; i < kPaletteSize; ++i) {
+    const Rgb& c = frame_palette()[static_cast<std::size_t>(i)];
+    bytes.insert(bytes.end(), c.begin(), c.end());
+  }
+  close_chunk(bytes, chunk);
+
+  chunk = open_chunk(bytes, "IDAT");
+  bytes.insert(bytes.end(), {0x78, 0x01});  // zlib: deflate, 32 KiB window, no dictionary
+  thread_local Deflater deflater;
+  z_stream& z = deflater.at_level(level);
+  const std::size_t start = bytes.size();
+  bytes.resize(start + deflateBound(&z, static_cast<uLong>(raw.size())));
+  z.next_in = raw.data();
+  z.avail_in = static_cast<uInt>(raw.size());
+  z.next_out = bytes.data() + start;
+  z.avail_out = static_cast<uInt>(bytes.size() - start);
+  if (deflate(&z, Z_FINISH) != Z_STREAM_END) throw RenderError("zlib: deflate did not finish the frame");
+  bytes.resize(start + z.total_out);
+  put_u32(bytes, adler32_of(1, raw.data(), raw.size()));
+  close_chunk(bytes, chunk);
+  chunk = open_chunk(bytes, "IEND");
+  close_chunk(bytes, chunk);
+}
+
+void write_png(const std::filesystem::path& path, const IndexedImage& frame, int compression_level) {
+  thread_local std::vector<std::uint8_t> bytes;
+  encode_png(frame, compression_level, bytes);
+  write_file_atomically(path, bytes.data(), bytes.size());
+}
+
+}  // namespace hlpm::render
