@@ -8,13 +8,19 @@
 #   plate: 1.9 ms: initiation (about 1.6 ms) and the crack running across the strip, with
 #          crack.join = "neighbours" so that the tip follows the crack across its row steps
 #   beam:  the scene's 10 ms, past its first break on the rollers (about 8.6 ms)
+# Each study runs its runs STUDY_JOBS at a time (default 2), the largest first, each on the
+# cores divided among them; the results are the same for any count.
 set -euo pipefail
 hlpm=${1:-build/hlpm}
+jobs=${STUDY_JOBS:-2}
 mkdir -p out/study
-start=$(date +%s)
-"$hlpm" study notched_plate_brittle --out out/study/notched_plate_brittle --force --end-ms 1.9 --crack-join neighbours
-plate=$(date +%s)
-"$hlpm" study beam_bare --out out/study/beam_bare --force --dt-fractions 0.8,0.4,0.2,0.1 --refine 1,2
-end=$(date +%s)
-echo "make study: plate $((plate - start)) s, beam $((end - plate)) s, $((end - start)) s in all"
+now() { date +%s.%N; }
+since() { awk -v a="$1" -v b="$(now)" 'BEGIN { printf "%.1f", b - a }'; }
+start=$(now)
+"$hlpm" study notched_plate_brittle --out out/study/notched_plate_brittle --force --jobs "$jobs" --end-ms 1.9 \
+  --crack-join neighbours
+plate=$(since "$start")
+beam_start=$(now)
+"$hlpm" study beam_bare --out out/study/beam_bare --force --jobs "$jobs" --dt-fractions 0.8,0.4,0.2,0.1 --refine 1,2
+echo "make study: plate $plate s, beam $(since "$beam_start") s, $(since "$start") s in all ($jobs runs at a time)"
 echo "tables: out/study/notched_plate_brittle/study.md out/study/beam_bare/study.md"

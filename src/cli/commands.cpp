@@ -187,7 +187,11 @@ int main(int argc, char** argv) {
       "study", "Accuracy against cost: the scene over time-step fractions and lattice spacings");
   study_cmd->add_option("scene", study.scene, "Scene file or experiment name")->required();
   study_cmd->add_option("--out", study.out, "Study directory (default: out/study/<scene name>)");
-  study_cmd->add_option("--threads", study.threads, "Worker threads of each run (default: OpenMP's)")
+  study_cmd->add_option("--jobs", study.jobs,
+                        "Runs at a time, the largest first (default 1); the results are the same for any count")
+      ->check(CLI::Range(1, 1024));
+  study_cmd->add_option("--threads", study.threads,
+                        "Worker threads of each run (default: OpenMP's, divided among the jobs)")
       ->check(CLI::Range(1, 1024));
   study_cmd->add_flag("--force", study.force, "Replace an existing study directory");
   study_cmd->add_flag("--quiet", study.quiet, "No progress output");

@@ -61,7 +61,8 @@ struct CompareOptions {
 struct StudyOptions {
   std::string scene;
   std::string out;  // default out/study/<scene name>
-  int threads = 0;
+  int jobs = 1;     // runs at a time, the largest first
+  int threads = 0;  // of each run; 0: the cores shared among the jobs
   bool force = false;
   bool quiet = false;
   std::vector<double> dt_fractions;  // empty: the study's default grid

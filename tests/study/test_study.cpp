@@ -96,6 +96,22 @@ TEST_CASE("study writes every file, and its dt errors fall as the step falls", "
   CHECK_FALSE(fs::exists(tmp.path / "single"));
   // Never over an existing study without --force.
   CHECK(hlpm_cmd("study " + kScene + " --out " + dir.string() + " --quiet") == 2);
+
+  // Three runs at a time, the largest first: the same table, each run's wall time aside.
+  const fs::path three = tmp.path / "three";
+  REQUIRE(hlpm_cmd("study " + kScene + " --out " + three.string() +
+                   " --dt-fractions 0.8,0.4,0.2,0.1 --refine 1,2 --quiet --jobs 3") == 0);
+  const auto without_wall = [](const fs::path& csv) {
+    std::istringstream in(read_file(csv));
+    std::string out;
+    for (std::string line; std::getline(in, line);) out += line.substr(0, line.rfind(',')) + "\n";
+    return out;
+  };
+  const std::string one = without_wall(dir / "study.csv");
+  CHECK(one.size() > 1000);
+  CHECK(without_wall(three / "study.csv") == one);
+  for (const char* run : {"dt0.1_r0x1", "dt0.9_r0x2", "dt0.8_r0x1_single"})
+    CHECK(read_file(three / "runs" / run / "crack_tip.csv") == read_file(dir / "runs" / run / "crack_tip.csv"));
 }
 
 TEST_CASE("study: a missing event shows as missing, not as an error of 0", "[study]") {
