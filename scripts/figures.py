@@ -28,9 +28,9 @@ ROOT = Path(__file__).resolve().parent.parent
 
 PLATES = ["notched_plate_ductile", "notched_plate_intermediate", "notched_plate_brittle"]
 BEAMS = ["beam_bare", "beam_retrofit_top", "beam_retrofit_bottom", "beam_bare_nu020"]
-# The flags make reproduce uses; the plates' frames every 0.06 ms hold the paper's times and
-# STAGE_B_DELAY after any frame, the beams' every 0.28 ms hold BEAM_TIME.
-RUN_FLAGS = {p: ["--frames-every", "0.06"] for p in PLATES}
+# The flags make reproduce uses; the plates' frames every 0.05 ms lie within 0.025 ms of the
+# paper's times, the beams' every 0.28 ms hold BEAM_TIME.
+RUN_FLAGS = {p: ["--frames-every", "0.05"] for p in PLATES}
 RUN_FLAGS["notched_plate_brittle"] += ["--closeup-frames"]
 RUN_FLAGS.update({b: ["--frames-every", "0.28"] for b in BEAMS})
 
@@ -360,7 +360,7 @@ small copies in `docs/figures/` and this page) with one command:
 The plates are shown at the paper's times and at the same crack length (the tip past 10 cm),
 because hlpm's times are earlier than the paper's ([results_plates.md](results_plates.md));
 the beams at the paper's 5.6 ms, with the scenes' supports as they stand
-([model.md 6.2](model.md#6-the-papers-experiments)). Frames are drawn every 0.06 ms (plates) and 0.28 ms (beams), so
+([model.md 6.2](model.md#6-the-papers-experiments)). Frames are drawn every 0.05 ms (plates) and 0.28 ms (beams), so
 a frame's time is the nearest frame's, written under it. Cracks in the beams are those of
 `cracks.csv` that had started by 5.6 ms ([outputs.md](outputs.md#crackscsv)); their bond
 counts are at the end of the run. Each image is a {width}-pixel copy of the full frame in

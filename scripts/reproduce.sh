@@ -6,14 +6,13 @@ start=$(date +%s.%N)
 experiments=(notched_plate_ductile notched_plate_intermediate notched_plate_brittle)
 # The beams (docs/model.md 6.2-6.3): bare, retrofitted on top and at the bottom, and the nu = 0.2 variant.
 beams=(beam_bare beam_retrofit_top beam_retrofit_bottom beam_bare_nu020)
-# Frames at the MP4's size (docs/performance.md: 1080p frames take 1.7 times the time and disk)
-# and a video of each run. The plates' frames every 0.06 ms: the paper's figure times (7.08,
-# 3.66, 2.58 ms) and 0.06 ms after them fall on frames, and so does the frame 0.06 ms after
-# any other, which scripts/figures.py shows beside the paper's. The beams' every 0.28 ms hold
-# the paper's 5.6 ms. The brittle plate also gets the crack-tip close-up alone for its figure.
+# Frames at the MP4's size and a video of each run. The plates' frames every 0.05 ms, the
+# frames' default: scripts/figures.py shows the frames nearest the paper's figure times (7.08,
+# 3.66, 2.58 ms, within 0.025 ms) and 0.06 ms after them. The beams' every 0.28 ms hold the
+# paper's 5.6 ms. The brittle plate also gets the crack-tip close-up alone for its figure.
 size=(--frame-size 1280x720)
 declare -A flags=()
-for e in "${experiments[@]}"; do flags[$e]="--frames-every 0.06"; done
+for e in "${experiments[@]}"; do flags[$e]="--frames-every 0.05"; done
 flags[notched_plate_brittle]+=" --closeup-frames"
 for e in "${beams[@]}"; do flags[$e]="--frames-every 0.28"; done
 
