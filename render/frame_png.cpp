@@ -35,6 +35,10 @@ void close_chunk(std::vector<std::uint8_t>& out, std::size_t type_at) {
   put_u32(out, static_cast<std::uint32_t>(crc));
 }
 
+// zlib's hash table at 2^(6+7) entries rather than the default 2^(8+7): on the plates' 1080p
+// frames 12% faster for the same size (docs/performance.md#frames).
+constexpr int kMemLevel = 6;
+
 // zlib's deflate state, kept by each thread between frames (a reset instead of a new one).
 class Deflater {
  public:
@@ -47,7 +51,7 @@ class Deflater {
       level_ = -1;
       z_ = z_stream{};
       // Raw deflate: the zlib header and the Adler-32 are written here (adler32_of is faster).
-      if (deflateInit2(&z_, level, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK)
+      if (deflateInit2(&z_, level, Z_DEFLATED, -15, kMemLevel, Z_DEFAULT_STRATEGY) != Z_OK)
         throw RenderError("zlib: deflateInit2 failed");
       level_ = level;
     } else if (deflateReset(&z_) != Z_OK) {
@@ -66,6 +70,8 @@ class Deflater {
 std::uint32_t adler32_of(std::uint32_t adler, const std::uint8_t* data, std::size_t n) {
   constexpr std::uint64_t kMod = 65521;
   constexpr std::size_t kLanes = 16;
+  using Bytes = std::uint8_t __attribute__((vector_size(kLanes)));
+  using Lanes = std::uint32_t __attribute__((vector_size(4 * kLanes)));
   // 4096 chunks of 16 bytes: a lane's sum of prefix sums stays below 255 * 4096 * 4097 / 2 < 2^32.
   constexpr std::size_t kBlockChunks = 4096;
   std::uint64_t a = adler & 0xffff, b = adler >> 16;
@@ -74,12 +80,13 @@ std::uint32_t adler32_of(std::uint32_t adler, const std::uint8_t* data, std::siz
     // Lane i: p[i], the sum of its bytes; w[i], the sum over chunks of p[i] so far. Over the
     // block, b grows by len * a + sum_k (len - k) d[k], and with k = 16 c + i,
     // sum_k (len - k) d[k] = 16 sum_i w[i] - sum_i i p[i].
-    std::uint32_t p[kLanes] = {}, w[kLanes] = {};
-    for (std::size_t c = 0; c < chunks; ++c)
-      for (std::size_t i = 0; i < kLanes; ++i) {
-        p[i] += data[c * kLanes + i];
-        w[i] += p[i];
-      }
+    Lanes p{}, w{};
+    for (std::size_t c = 0; c < chunks; ++c) {
+      Bytes bytes;
+      std::memcpy(&bytes, data + c * kLanes, kLanes);
+      p += __builtin_convertvector(bytes, Lanes);
+      w += p;
+    }
     std::uint64_t sp = 0, sw = 0, si = 0;
     for (std::size_t i = 0; i < kLanes; ++i) {
       sp += p[i];
