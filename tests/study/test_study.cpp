@@ -97,10 +97,12 @@ TEST_CASE("study writes every file, and its dt errors fall as the step falls", "
   // Never over an existing study without --force.
   CHECK(hlpm_cmd("study " + kScene + " --out " + dir.string() + " --quiet") == 2);
 
-  // Three runs at a time, the largest first: the same table, each run's wall time aside.
+  // Three runs at a time, the largest first: the same table, each run's wall time aside. The
+  // cores are divided among the runs going, so the last runs take more threads midway; with the
+  // parallel threshold this low their loops then split between threads.
   const fs::path three = tmp.path / "three";
-  REQUIRE(hlpm_cmd("study " + kScene + " --out " + three.string() +
-                   " --dt-fractions 0.8,0.4,0.2,0.1 --refine 1,2 --quiet --jobs 3") == 0);
+  REQUIRE(run_shell("HLPM_MIN_PARALLEL_POINTS=64 " + hlpm_binary() + " study " + kScene + " --out " + three.string() +
+                    " --dt-fractions 0.8,0.4,0.2,0.1 --refine 1,2 --quiet --jobs 3 >/dev/null 2>&1") == 0);
   const auto without_wall = [](const fs::path& csv) {
     std::istringstream in(read_file(csv));
     std::string out;
