@@ -22,7 +22,7 @@ test: build
 # The whole test suite under AddressSanitizer and UndefinedBehaviorSanitizer, in its own build
 # directory: -O1 with line tables (fast to build, readable stacks), no benchmarks. A sanitizer
 # finding in hlpm or in a command the tests run exits 86, so no test mistakes it for an exit
-# code of hlpm's; leaks are reported except Mesa's (scripts/lsan.supp). Waiting OpenMP threads
+# code of hlpm's; every leak is reported. Waiting OpenMP threads
 # sleep instead of spinning: the instrumented two-thread runs share the cores with other tests.
 SANITIZE_DIR ?= build-sanitize
 sanitize: deps
@@ -31,7 +31,6 @@ sanitize: deps
 	@cmake --build $(SANITIZE_DIR) -j $(JOBS)
 	cd $(SANITIZE_DIR) && \
 	  OMP_WAIT_POLICY=passive ASAN_OPTIONS=detect_leaks=1:exitcode=86:strict_string_checks=1:detect_stack_use_after_return=1 \
-	  LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/lsan.supp:print_suppressions=0 \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=86 \
 	  ctest --output-on-failure -j $(JOBS)
 
