@@ -134,14 +134,17 @@ void encode_png(const IndexedImage& image, int level, std::vector<std::uint8_t>&
   bytes.insert(bytes.end(), {0x78, 0x01});  // zlib: deflate, 32 KiB window, no dictionary
   thread_local Deflater deflater;
   z_stream& z = deflater.at_level(level);
-  const std::size_t start = bytes.size();
-  bytes.resize(start + deflateBound(&z, static_cast<uLong>(raw.size())));
+  // Deflated into a buffer of the worst case's size, kept by the thread (so not zeroed again
+  // for every frame), then appended: a frame deflates to a twentieth of its bytes.
+  thread_local std::vector<std::uint8_t> deflated;
+  const std::size_t bound = deflateBound(&z, static_cast<uLong>(raw.size()));
+  if (deflated.size() < bound) deflated.resize(bound);
   z.next_in = raw.data();
   z.avail_in = static_cast<uInt>(raw.size());
-  z.next_out = bytes.data() + start;
-  z.avail_out = static_cast<uInt>(bytes.size() - start);
+  z.next_out = deflated.data();
+  z.avail_out = static_cast<uInt>(deflated.size());
   if (deflate(&z, Z_FINISH) != Z_STREAM_END) throw RenderError("zlib: deflate did not finish the frame");
-  bytes.resize(start + z.total_out);
+  bytes.insert(bytes.end(), deflated.begin(), deflated.begin() + static_cast<std::ptrdiff_t>(z.total_out));
   put_u32(bytes, adler32_of(1, raw.data(), raw.size()));
   close_chunk(bytes, chunk);
   chunk = open_chunk(bytes, "IEND");
