@@ -69,38 +69,22 @@ class Deflater {
 
 std::uint32_t adler32_of(std::uint32_t adler, const std::uint8_t* data, std::size_t n) {
   constexpr std::uint64_t kMod = 65521;
-  constexpr std::size_t kLanes = 16;
-  using Bytes = std::uint8_t __attribute__((vector_size(kLanes)));
-  using Lanes = std::uint32_t __attribute__((vector_size(4 * kLanes)));
-  // 4096 chunks of 16 bytes: a lane's sum of prefix sums stays below 255 * 4096 * 4097 / 2 < 2^32.
-  constexpr std::size_t kBlockChunks = 4096;
+  // The longest block whose sums cannot pass 2^32: 255 * 5552 * 5553 / 2 < 2^32.
+  constexpr std::size_t kBlock = 5552;
   std::uint64_t a = adler & 0xffff, b = adler >> 16;
-  while (n >= kLanes) {
-    const std::size_t chunks = std::min(n / kLanes, kBlockChunks), len = chunks * kLanes;
-    // Lane i: p[i], the sum of its bytes; w[i], the sum over chunks of p[i] so far. Over the
-    // block, b grows by len * a + sum_k (len - k) d[k], and with k = 16 c + i,
-    // sum_k (len - k) d[k] = 16 sum_i w[i] - sum_i i p[i].
-    Lanes p{}, w{};
-    for (std::size_t c = 0; c < chunks; ++c) {
-      Bytes bytes;
-      std::memcpy(&bytes, data + c * kLanes, kLanes);
-      p += __builtin_convertvector(bytes, Lanes);
-      w += p;
+  while (n > 0) {
+    const std::size_t len = std::min(n, kBlock);
+    // Over a block, a grows by the bytes' sum and b by len * a + sum_k (len - k) d[k]: a sum
+    // and a dot product with falling weights, which the compiler turns into vector code.
+    std::uint32_t sum = 0, weighted = 0;
+    for (std::size_t k = 0; k < len; ++k) {
+      sum += data[k];
+      weighted += static_cast<std::uint32_t>(len - k) * data[k];
     }
-    std::uint64_t sp = 0, sw = 0, si = 0;
-    for (std::size_t i = 0; i < kLanes; ++i) {
-      sp += p[i];
-      sw += w[i];
-      si += i * p[i];
-    }
-    b = (b + len * a + kLanes * sw - si) % kMod;
-    a = (a + sp) % kMod;
+    b = (b + len * a + weighted) % kMod;
+    a = (a + sum) % kMod;
     data += len;
     n -= len;
-  }
-  for (std::size_t k = 0; k < n; ++k) {
-    a = (a + data[k]) % kMod;
-    b = (b + a) % kMod;
   }
   return static_cast<std::uint32_t>(b << 16 | a);
 }

@@ -17,7 +17,7 @@ void encode_png(const IndexedImage& frame, int compression_level, std::vector<st
 void write_png(const std::filesystem::path& path, const IndexedImage& frame, int compression_level = 1);
 
 // Adler-32 (RFC 1950) of n bytes, continuing from `adler` (1 for a new stream): the zlib
-// stream's checksum, over whole vectors of bytes at a time.
+// stream's checksum, in vector code (zlib 1.2's is byte by byte).
 std::uint32_t adler32_of(std::uint32_t adler, const std::uint8_t* data, std::size_t n);
 
 }  // namespace hlpm::render
