@@ -9,7 +9,8 @@
 
 namespace hlpm::render {
 
-void write_file_atomically(const std::filesystem::path& path, const std::uint8_t* data, std::size_t size) {
+void write_file_atomically(const std::filesystem::path& path, const std::uint8_t* data, std::size_t size,
+                           const char* what) {
   const std::filesystem::path partial = path.string() + ".partial";
   std::FILE* file = std::fopen(partial.c_str(), "wb");
   if (!file) throw RenderError(partial.string() + ": " + std::strerror(errno));
@@ -19,7 +20,7 @@ void write_file_atomically(const std::filesystem::path& path, const std::uint8_t
   if (!written || !closed) {
     const std::string why = std::strerror(written ? errno : write_errno);
     std::remove(partial.c_str());
-    throw RenderError(path.string() + ": writing failed: " + why);
+    throw RenderError(path.string() + ": writing " + what + " failed: " + why);
   }
   std::error_code ec;
   std::filesystem::rename(partial, path, ec);

@@ -141,11 +141,11 @@ TEST_CASE("a run that hits a file-size limit names the file, exits 1 and keeps c
 TEST_CASE("a frame that cannot be written stops the run: the file named, exit 1, nothing half-written", "[cli][faults]") {
   TempDir tmp("framefull");
   const fs::path cut = tmp.path / "cut", log = tmp.path / "log.txt";
-  // 200 KiB a file: the CSVs and checkpoint.h5 of the whole run fit, a 1080p frame of the plate
-  // (over 300 kB) does not. The frame is encoded on the frame thread; its failure must still
-  // reach the run.
+  // 200 KiB a file: the CSVs and checkpoint.h5 of the whole run fit, a 7680x4320 frame of the
+  // plate (about 480 kB) does not. The frame is encoded on a frame thread; its failure must
+  // still reach the run.
   const int rc = run_shell("bash -c 'ulimit -f 200; exec " + hlpm_binary() + " run " + kScene + " --out " +
-                           cut.string() + " --quiet --snapshots-every 0 --frames-every 0.5 --frame-size 1920x1080' >" +
+                           cut.string() + " --quiet --snapshots-every 0 --frames-every 0.5 --frame-size 7680x4320' >" +
                            log.string() + " 2>&1");
   const std::string message = read_file(log);
   INFO("hlpm said: " << message);
