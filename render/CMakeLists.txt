@@ -5,7 +5,6 @@
 #   hlpm_frames         what the CLI links: the run-to-frames adapter, the module loader and the
 #                       video assembly; no libpng
 find_package(PNG REQUIRED)
-find_package(ZLIB REQUIRED)
 
 # Files written whole or not at all: for the renderer's PNGs and the frame recorder's.
 add_library(hlpm_atomic_file STATIC atomic_file.cpp)
@@ -28,7 +27,7 @@ target_include_directories(hlpm_render PUBLIC ${PROJECT_SOURCE_DIR})
 set_target_properties(hlpm_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # hlpm_fp: no contraction into FMA, so a disc's pixels are the same whichever vector width the
 # compiler picks for its loops.
-target_link_libraries(hlpm_render PUBLIC PNG::PNG ZLIB::ZLIB hlpm_atomic_file PRIVATE hlpm_warnings hlpm_fp)
+target_link_libraries(hlpm_render PUBLIC PNG::PNG hlpm_atomic_file PRIVATE hlpm_warnings hlpm_fp)
 
 add_library(hlpm_render_module MODULE module.cpp)
 target_link_libraries(hlpm_render_module PRIVATE hlpm_render hlpm_warnings)

@@ -68,7 +68,7 @@ struct RenderSettings {
   bool bonds = false;               // intact bonds as thin lines
   // Each material's particles ringed in its own tint; Auto: when the body has several materials.
   enum class Outlines : std::uint8_t { Auto, On, Off } outlines = Outlines::Auto;
-  int png_compression = 1;  // zlib level 0..9 (docs/performance.md#frames: why 1)
+  int png_compression = 1;  // libpng's (zlib's) level 0..9 (docs/performance.md#frames: why 1)
 };
 
 // Where things are in a rendered frame, px from the top-left corner.

@@ -86,6 +86,11 @@ struct Rows {
   // Palette images: one index a byte in rows, packed by libpng to the bit depth.
   const png_color* palette = nullptr;
   int colours = 0;
+  // zlib's hash table at 2^(mem_level+7) entries: 6 is 12% faster than the default 8 on the
+  // plates' 1080p frames for the same size (docs/performance.md#frames).
+  int mem_level = 8;
+  // 0: the fewest bits a pixel that hold the palette (1, 2, 4 or 8).
+  int bit_depth = 0;
 };
 
 // libpng reports errors by longjmp, which must not cross frames that own C++ objects: this
@@ -110,7 +115,7 @@ bool write_rows(MemorySink& sink, const Rows& image, int level, ErrorText& err) 
   const auto w = static_cast<png_uint_32>(image.width), h = static_cast<png_uint_32>(image.height);
   if (image.palette) {
     const int n = image.colours;
-    const int depth = n <= 2 ? 1 : n <= 4 ? 2 : n <= 16 ? 4 : 8;
+    const int depth = image.bit_depth > 0 ? image.bit_depth : n <= 2 ? 1 : n <= 4 ? 2 : n <= 16 ? 4 : 8;
     png_set_IHDR(png, info, w, h, depth, PNG_COLOR_TYPE_PALETTE, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                  PNG_FILTER_TYPE_DEFAULT);
     png_set_PLTE(png, info, image.palette, n);
@@ -119,6 +124,7 @@ bool write_rows(MemorySink& sink, const Rows& image, int level, ErrorText& err) 
                  PNG_FILTER_TYPE_DEFAULT);
   }
   png_set_compression_level(png, level);
+  png_set_compression_mem_level(png, image.mem_level);
   // Measured on plate frames at level 1: no filter is both the fastest and the smallest (flat
   // discs on a flat background repeat as whole byte strings, which deflate finds unfiltered);
   // adaptive filtering takes twice as long for a larger file.
@@ -142,6 +148,29 @@ void encode(const std::filesystem::path& path, const Rows& rows, int level, std:
 }
 
 }  // namespace
+
+void encode_indexed_png(const IndexedImage& image, const Rgb* palette, int colours, int compression_level,
+                        std::vector<std::uint8_t>& bytes) {
+  if (image.width <= 0 || image.height <= 0 ||
+      image.index.size() != static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height))
+    throw RenderError("cannot encode an empty or inconsistent frame");
+  if (colours < 1 || colours > 256) throw RenderError("a PNG palette holds 1 to 256 colours");
+  thread_local std::vector<png_color> colour_table;
+  thread_local std::vector<png_bytep> rows;
+  colour_table.resize(static_cast<std::size_t>(colours));
+  for (std::size_t i = 0; i < colour_table.size(); ++i) colour_table[i] = {palette[i][0], palette[i][1], palette[i][2]};
+  rows.resize(static_cast<std::size_t>(image.height));
+  for (int y = 0; y < image.height; ++y) rows[static_cast<std::size_t>(y)] = const_cast<png_bytep>(image.row(y));
+  Rows out;
+  out.width = image.width;
+  out.height = image.height;
+  out.rows = rows.data();
+  out.palette = colour_table.data();
+  out.colours = colours;
+  out.bit_depth = 8;  // one index a byte, as drawn: nothing to pack
+  out.mem_level = 6;
+  encode("frame", out, compression_level, bytes);
+}
 
 void write_png(const std::filesystem::path& path, const Image& image, int compression_level) {
   if (image.width <= 0 || image.height <= 0 ||

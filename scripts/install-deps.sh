@@ -11,7 +11,7 @@ packages=(
   libcli11-dev                       # the command line
   nlohmann-json3-dev                 # summary.json and report.json
   catch2                             # tests (v2)
-  libpng-dev zlib1g-dev              # PNG: frames (zlib's deflate), reading frames for hlpm compare
+  libpng-dev                         # PNG: writing frames, reading them for hlpm compare
   libhdf5-dev hdf5-tools             # snapshots and checkpoints; h5dump checks them
   libxdmf-dev libxml2-dev libboost-dev  # the tests read snapshots.xdmf with the XDMF reference library
   python3-h5py                       # the tests check snapshots.h5 and the XDMF with h5py, independently of hlpm

@@ -6,7 +6,6 @@
 #include <fstream>
 #include <iterator>
 #include <vector>
-#include <zlib.h>
 
 #include "render/colormap.hpp"
 #include "render/disc_raster.hpp"
@@ -506,23 +505,3 @@ TEST_CASE("render: overlapping discs give the same pixels in any order, the high
       if ((x < 10 || x >= 22 || y < 10) && img.row(y)[x] != kBackgroundIndex) FAIL_CHECK("pixel " << x << ", " << y);
 }
 
-TEST_CASE("render: the frames' Adler-32 is zlib's for any length and start", "[render]") {
-  std::vector<std::uint8_t> data(200000);
-  std::uint32_t x = 12345;
-  for (auto& b : data) {
-    x = x * 1103515245u + 12345u;
-    b = static_cast<std::uint8_t>(x >> 24);
-  }
-  // Long runs of 255 push the lane sums hardest.
-  std::fill(data.begin() + 100000, data.end(), std::uint8_t{255});
-  for (std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{15}, std::size_t{16}, std::size_t{17},
-                        std::size_t{5552}, std::size_t{65536}, std::size_t{65537}, std::size_t{99999}, data.size()}) {
-    for (std::size_t from : {std::size_t{0}, std::size_t{3}, data.size() - n}) {
-      if (from + n > data.size()) continue;
-      INFO(n << " bytes from " << from);
-      CHECK(adler32_of(1, data.data() + from, n) == adler32(1, data.data() + from, static_cast<uInt>(n)));
-      CHECK(adler32_of(0xabcd1234u % 65521u, data.data() + from, n) ==
-            adler32(0xabcd1234u % 65521u, data.data() + from, static_cast<uInt>(n)));
-    }
-  }
-}
