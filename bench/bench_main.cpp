@@ -219,7 +219,7 @@ void integrator(benchmark::State& state) {
   Assembly a = assemble(experiment("notched_plate_brittle"));
   SimulationOptions o;
   o.time_step = a.simulation->time_step();
-  Simulation sim(a.simulation->body(), {}, a.simulation->motions(), o);
+  Simulation sim(a.simulation->body(), std::vector<PlacedEffect>{}, a.simulation->motions(), o);
   for (auto _ : state) sim.step(false);
   state.counters["particles"] = static_cast<double>(sim.body().particle_count);
 }

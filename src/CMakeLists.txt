@@ -35,6 +35,10 @@ add_library(hlpm_scene STATIC
   scene/toml_reader.cpp
   scene/scene_loader.cpp
   scene/assemble.cpp
+  scene/edges.cpp
+  scene/build_supports.cpp
+  scene/build_loads.cpp
+  scene/build_run.cpp
   scene/virtual_test.cpp
 )
 target_include_directories(hlpm_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

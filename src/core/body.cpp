@@ -113,4 +113,10 @@ std::size_t estimate_memory_bytes(const BodyDefinition& def) {
   return bytes > 1.8e19 ? std::numeric_limits<std::size_t>::max() : static_cast<std::size_t>(bytes);
 }
 
+double lightest_particle_mass(const Body& body) {
+  double lightest = std::numeric_limits<double>::max();
+  for (const Material& m : body.materials) lightest = std::min(lightest, particle_mass(m.density, body.lattice.spacing));
+  return lightest;
+}
+
 }  // namespace hlpm

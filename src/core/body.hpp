@@ -64,4 +64,8 @@ Body build_body(const BodyDefinition& def);
 // Memory the body and its simulation will need, estimated before anything is allocated.
 std::size_t estimate_memory_bytes(const BodyDefinition& def);
 
+// The mass of a particle of the lightest material, g: the stable step's bound of an effect
+// that may act on any particle (contact, rigid tools).
+double lightest_particle_mass(const Body& body);
+
 }  // namespace hlpm

@@ -1,6 +1,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -88,6 +89,17 @@ class Effect {
   // This effect's bonds at particle k, for a failure report ("" when it has none there).
   virtual std::string describe_particle(const State&, std::size_t /*k*/) const { return {}; }
   virtual void restore(const Archive&, const std::string& /*prefix*/) {}
+};
+
+// The particle set an effect alone acts on, for the stable step's bound (stable_step.hpp): a
+// material's index for its own bonds and springs, kSpansParticleSets for an effect that acts
+// across materials (interface bonds, contact, rigid tools, damping).
+inline constexpr int kSpansParticleSets = -1;
+
+// An effect as a builder hands it to a simulation: with the particle set it acts on.
+struct PlacedEffect {
+  std::unique_ptr<Effect> effect;
+  int particle_set = kSpansParticleSets;
 };
 
 }  // namespace hlpm

@@ -14,21 +14,32 @@ double EnergyReading::balance_error() const {
   return (kinetic + potential + released + dissipated - initial - external_work) / scale;
 }
 
-Simulation::Simulation(Body body, std::vector<std::unique_ptr<Effect>> effects, std::vector<PrescribedMotion> motions,
+Simulation::Simulation(Body body, std::vector<PlacedEffect> effects, std::vector<PrescribedMotion> motions,
                        const SimulationOptions& options)
     : body_(std::move(body)),
-      effects_(std::move(effects)),
       motions_(std::move(motions)),
       options_(options),
       dt_(options.time_step),
       compression_(options.max_compression) {
-  order_effects_by_phase();
+  order_effects_by_phase(std::move(effects));
   allow_step_alone(options_.step_alone);
   initialise_state();
   broken_per_particle_.assign(body_.lattice.size(), 0);
   for (std::size_t m = 0; m < motions_.size(); ++m)
     if (!motions_[m].constant_velocity()) ramped_.push_back(m);
 }
+
+namespace {
+std::vector<PlacedEffect> spanning(std::vector<std::unique_ptr<Effect>> effects) {
+  std::vector<PlacedEffect> placed;
+  for (auto& e : effects) placed.push_back({std::move(e), kSpansParticleSets});
+  return placed;
+}
+}  // namespace
+
+Simulation::Simulation(Body body, std::vector<std::unique_ptr<Effect>> effects, std::vector<PrescribedMotion> motions,
+                       const SimulationOptions& options)
+    : Simulation(std::move(body), spanning(std::move(effects)), std::move(motions), options) {}
 
 void Simulation::set_ramp_velocities(bool record_previous) {
   State& s = state_;
@@ -62,21 +73,14 @@ bool Simulation::others_idle() const {
   return true;
 }
 
-void Simulation::order_effects_by_phase() {
-  std::vector<std::size_t> order(effects_.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return effects_[a]->phase() < effects_[b]->phase(); });
-  // The particle sets follow their effects; an effect without one spans sets (-1).
-  std::vector<std::unique_ptr<Effect>> effects;
-  std::vector<int> sets;
-  const std::vector<int>& given = options_.particle_sets;
-  for (std::size_t i : order) {
-    effects.push_back(std::move(effects_[i]));
-    sets.push_back(i < given.size() ? given[i] : -1);
+void Simulation::order_effects_by_phase(std::vector<PlacedEffect> effects) {
+  std::stable_sort(effects.begin(), effects.end(), [](const PlacedEffect& a, const PlacedEffect& b) {
+    return a.effect->phase() < b.effect->phase();
+  });
+  for (PlacedEffect& e : effects) {
+    effects_.push_back(std::move(e.effect));
+    particle_sets_.push_back(e.particle_set);
   }
-  effects_ = std::move(effects);
-  options_.particle_sets = std::move(sets);
 }
 
 void Simulation::initialise_state() {
@@ -296,7 +300,7 @@ bool Simulation::guard_compression() {
   if (options_.adaptive && needed < options_.compression_limit) {
     compression_ = std::min(options_.compression_limit, std::max(compression_ + 0.05, needed + 0.05));
     for (const auto& e : effects_) e->set_compression_allowance(compression_);
-    dt_ = options_.step_fraction * stable_time_step(effects_, options_.particle_sets);
+    dt_ = options_.step_fraction * stable_time_step(effects_, particle_sets_);
     ++step_changes_;
     return true;
   }

@@ -42,7 +42,6 @@ struct SimulationOptions {
   bool adaptive = false;
   double step_fraction = 1.0;
   double compression_limit = 0.5;
-  std::vector<int> particle_sets;  // per effect, for stable_time_step(effects, sets)
   // A simulation whose first effect can step alone (Effect::can_step_alone) does, while its
   // other effects are idle (Effect::idle_without_breaks); off, every
   // step takes the separate force, kick and drift passes. Both give the same bits (tested).
@@ -53,6 +52,9 @@ struct SimulationOptions {
 //   v(1/2) = v(0) + dt/2 a(0);  v(k+1/2) = v(k-1/2) + dt a(k);  r(k+1) = r(k) + dt v(k+1/2).
 class Simulation {
  public:
+  Simulation(Body body, std::vector<PlacedEffect> effects, std::vector<PrescribedMotion> motions,
+             const SimulationOptions& options);
+  // Effects that each may act on any particle (kSpansParticleSets).
   Simulation(Body body, std::vector<std::unique_ptr<Effect>> effects, std::vector<PrescribedMotion> motions,
              const SimulationOptions& options);
 
@@ -90,8 +92,9 @@ class Simulation {
   void restore(const Archive& a);
 
  private:
-  // Each step evaluates the effects phase by phase (EffectPhase), whatever order they came in.
-  void order_effects_by_phase();
+  // Each step evaluates the effects phase by phase (EffectPhase), whatever order they came in;
+  // effects_ and particle_sets_ take that order.
+  void order_effects_by_phase(std::vector<PlacedEffect> effects);
   void initialise_state();
   // True when it shortened the step.
   bool guard_compression();
@@ -108,6 +111,7 @@ class Simulation {
 
   Body body_;
   std::vector<std::unique_ptr<Effect>> effects_;
+  std::vector<int> particle_sets_;  // per effect, for the stable step (stable_time_step)
   std::vector<PrescribedMotion> motions_;
   SimulationOptions options_;
   double dt_;

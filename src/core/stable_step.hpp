@@ -12,12 +12,14 @@ namespace hlpm {
 // (the largest eigenvalue of a sum is at most the sum of the largest ones).
 double stable_time_step(const std::vector<std::unique_ptr<Effect>>& effects);
 
-// A tighter bound for bodies of several materials. particle_sets[e] >= 0 says that effect e
-// touches only the particles of that set (a material's own bonds and angular springs); -1 that
-// it spans sets (interface bonds, contact, damping). The mass-weighted stiffness of effects on
+// A tighter bound for bodies of several materials. particle_sets, one per effect: e's set
+// >= 0 says that it touches only the particles of that set (a material's own bonds and
+// angular springs); kSpansParticleSets that it spans sets (interface bonds, contact, damping). The mass-weighted stiffness of effects on
 // disjoint particle sets is block diagonal, so its largest eigenvalue is the largest block's:
 //   omega^2 <= max over sets (sum of that set's bounds) + sum of the spanning effects' bounds.
 double stable_time_step(const std::vector<std::unique_ptr<Effect>>& effects, const std::vector<int>& particle_sets);
+// The same bound for effects that carry their particle sets.
+double stable_time_step(const std::vector<PlacedEffect>& effects);
 
 // Eq. 21 as the paper states it: the single-spring limit 2/sqrt(k/m). Shown unsafe by a test.
 double single_bond_time_step(double stiffness, double mass);
