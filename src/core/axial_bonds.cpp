@@ -236,36 +236,45 @@ struct Contribution {
   int shift = 0, first = 0, last = 0;
 };
 
+// The six bond-force rows of one force component that a row's total is made of, from the
+// interior's first column: the bonds the particles own (E, NE, NW, subtracted) and those they
+// are the partners of (added).
+template <class T>
+struct SixRows {
+  const T *owned0, *owned1, *owned2, *partnered0, *partnered1, *partnered2;
+};
+
+// The state of a row's particles from its first interior column, and where their next state goes.
+struct RowState {
+  const double *x, *y, *vx, *vy, *inv_mass_x, *inv_mass_y;
+  double *x_next, *y_next, *vx_next, *vy_next;
+};
+
 // The interior of a row, where every contribution is in range: fx = (((((0 - o0) - o1) - o2) +
 // i0) + i1) + i2, the order gather_row adds them in (onto fx with Accumulate); with Advancing,
-// also the kick and drift of advance_row (the same expressions). Parameters, not struct
-// members, so that the vectoriser sees every stream's restrict.
+// also the row's kick and drift (KickDrift, as every stepping path). No iteration reads what
+// another writes (the next state goes to other arrays, the force rows are apart from fx), which
+// simd asserts: GCC would otherwise need more run-time alias checks than it makes. The streams
+// are copied into locals, so that no store can be taken to move them.
 template <bool Advancing, bool Accumulate, class T>
-std::int64_t gather_advance_loop(int n, const T* __restrict o0x, const T* __restrict o1x, const T* __restrict o2x,
-                                 const T* __restrict i0x, const T* __restrict i1x, const T* __restrict i2x,
-                                 const T* __restrict o0y, const T* __restrict o1y, const T* __restrict o2y,
-                                 const T* __restrict i0y, const T* __restrict i1y, const T* __restrict i2y,
-                                 double* __restrict gx, double* __restrict gy, const double* __restrict x,
-                                 const double* __restrict y, const double* __restrict vx, const double* __restrict vy,
-                                 const double* __restrict imx, const double* __restrict imy, double* __restrict xn,
-                                 double* __restrict yn, double* __restrict vxn, double* __restrict vyn, double h,
-                                 double dt, double vmax) {
+std::int64_t gather_advance_loop(int n, const SixRows<T>& fx_rows, const SixRows<T>& fy_rows, double* gx, double* gy,
+                                 const RowState& row, const KickDrift& leapfrog) {
+  const SixRows<T> fxr = fx_rows, fyr = fy_rows;
+  const RowState r = row;
+  const KickDrift step = leapfrog;
   std::int64_t runaway = 0;
+#pragma omp simd reduction(+ : runaway)
   for (int i = 0; i < n; ++i) {
     double u = Accumulate ? gx[i] : 0.0, w = Accumulate ? gy[i] : 0.0;
-    u -= o0x[i]; u -= o1x[i]; u -= o2x[i]; u += i0x[i]; u += i1x[i]; u += i2x[i];
-    w -= o0y[i]; w -= o1y[i]; w -= o2y[i]; w += i0y[i]; w += i1y[i]; w += i2y[i];
+    u -= fxr.owned0[i]; u -= fxr.owned1[i]; u -= fxr.owned2[i];
+    u += fxr.partnered0[i]; u += fxr.partnered1[i]; u += fxr.partnered2[i];
+    w -= fyr.owned0[i]; w -= fyr.owned1[i]; w -= fyr.owned2[i];
+    w += fyr.partnered0[i]; w += fyr.partnered1[i]; w += fyr.partnered2[i];
     gx[i] = u;
     gy[i] = w;
-    if constexpr (Advancing) {
-      const double p = vx[i] + h * u * imx[i];
-      const double q = vy[i] + h * w * imy[i];
-      vxn[i] = p;
-      vyn[i] = q;
-      xn[i] = x[i] + dt * p;
-      yn[i] = y[i] + dt * q;
-      runaway += static_cast<std::int64_t>(!(std::abs(p) <= vmax) | !(std::abs(q) <= vmax));
-    }
+    if constexpr (Advancing)
+      runaway += step(r.x[i], r.y[i], r.vx[i], r.vy[i], u, w, r.inv_mass_x[i], r.inv_mass_y[i], r.x_next[i],
+                      r.y_next[i], r.vx_next[i], r.vy_next[i]);
   }
   return runaway;
 }
@@ -275,19 +284,18 @@ void gather_advance_interior(const std::array<Contribution<T>, 6>& c, int c0, in
                              const State& s, std::size_t k0, Advance* a, bool accumulate) {
   const std::size_t k = k0 + static_cast<std::size_t>(c0);
   const int n = c1 - c0;
+  auto at = [&](std::size_t m, bool y) { return (y ? c[m].y : c[m].x) + (c0 - c[m].shift); };
+  const SixRows<T> fx_rows{at(0, false), at(1, false), at(2, false), at(3, false), at(4, false), at(5, false)};
+  const SixRows<T> fy_rows{at(0, true), at(1, true), at(2, true), at(3, true), at(4, true), at(5, true)};
+  RowState row{};
+  if (a)
+    row = {s.x.data() + k, s.y.data() + k, s.vx.data() + k, s.vy.data() + k,
+           s.inv_mass_x.data() + k, s.inv_mass_y.data() + k,
+           a->x_next + k, a->y_next + k, a->vx_next + k, a->vy_next + k};
   auto run = [&](auto advancing, auto onto) {
-    auto at = [&](std::size_t m, bool y) { return (y ? c[m].y : c[m].x) + (c0 - c[m].shift); };
-    if constexpr (decltype(advancing)::value)
-      a->runaway += gather_advance_loop<true, decltype(onto)::value, T>(
-          n, at(0, false), at(1, false), at(2, false), at(3, false), at(4, false), at(5, false), at(0, true),
-          at(1, true), at(2, true), at(3, true), at(4, true), at(5, true), fx + k, fy + k, s.x.data() + k,
-          s.y.data() + k, s.vx.data() + k, s.vy.data() + k, s.inv_mass_x.data() + k, s.inv_mass_y.data() + k,
-          a->x_next + k, a->y_next + k, a->vx_next + k, a->vy_next + k, a->kick, a->drift, a->vmax);
-    else
-      gather_advance_loop<false, decltype(onto)::value, T>(
-          n, at(0, false), at(1, false), at(2, false), at(3, false), at(4, false), at(5, false), at(0, true),
-          at(1, true), at(2, true), at(3, true), at(4, true), at(5, true), fx + k, fy + k, nullptr, nullptr,
-          nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, 0, 0, 0);
+    const std::int64_t runaway = gather_advance_loop<decltype(advancing)::value, decltype(onto)::value, T>(
+        n, fx_rows, fy_rows, fx + k, fy + k, row, a ? a->leapfrog : KickDrift{});
+    if constexpr (decltype(advancing)::value) a->runaway += runaway;
   };
   using yes = std::true_type;
   using no = std::false_type;
@@ -367,7 +375,10 @@ void AxialBonds::gather_row(int t, State& s, Advance* advance, bool accumulate, 
     }
     fx[k] = u;
     fy[k] = w;
-    if (advance) advance_row(s, *advance, k, 1);
+    if (advance)
+      advance->runaway += advance->leapfrog(s.x[k], s.y[k], s.vx[k], s.vy[k], u, w, s.inv_mass_x[k], s.inv_mass_y[k],
+                                            advance->x_next[k], advance->y_next[k], advance->vx_next[k],
+                                            advance->vy_next[k]);
   };
   if (c1 <= c0) {
     for (int col = 0; col < nx; ++col) edge_column(col);
@@ -459,35 +470,6 @@ void AxialBonds::step_alone(ForceContext& ctx, Advance* advance, bool onto) {
     }
   });
   finish_evaluation(ctx);
-}
-
-void AxialBonds::advance_row(const State& s, Advance& a, std::size_t k0, std::size_t n) {
-  const double* __restrict x = s.x.data() + k0;
-  const double* __restrict y = s.y.data() + k0;
-  const double* __restrict vx = s.vx.data() + k0;
-  const double* __restrict vy = s.vy.data() + k0;
-  const double* __restrict fx = s.fx.data() + k0;
-  const double* __restrict fy = s.fy.data() + k0;
-  const double* __restrict imx = s.inv_mass_x.data() + k0;
-  const double* __restrict imy = s.inv_mass_y.data() + k0;
-  double* __restrict xn = a.x_next + k0;
-  double* __restrict yn = a.y_next + k0;
-  double* __restrict vxn = a.vx_next + k0;
-  double* __restrict vyn = a.vy_next + k0;
-  const double h = a.kick, dt = a.drift, vmax = a.vmax;
-  std::int64_t runaway = 0;
-  // The leapfrog's kick and drift exactly as Simulation::step writes them, so both paths give
-  // the same bits.
-  for (std::size_t i = 0; i < n; ++i) {
-    const double u = vx[i] + h * fx[i] * imx[i];
-    const double w = vy[i] + h * fy[i] * imy[i];
-    vxn[i] = u;
-    vyn[i] = w;
-    xn[i] = x[i] + dt * u;
-    yn[i] = y[i] + dt * w;
-    runaway += static_cast<std::int64_t>(!(std::abs(u) <= vmax) | !(std::abs(w) <= vmax));
-  }
-  a.runaway += runaway;
 }
 
 void AxialBonds::finish_evaluation(ForceContext& ctx) {

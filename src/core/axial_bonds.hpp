@@ -96,7 +96,6 @@ class AxialBonds final : public Effect {
   // The rows(d, j) accessor of every row's bond forces, allocated on its first use.
   template <class T>
   auto every_row(ForceRows<T>& force_rows);
-  static void advance_row(const State& s, Advance& a, std::size_t k0, std::size_t n);
 
   // Break events and the compression flag of the evaluation just swept.
   void finish_evaluation(ForceContext& ctx);

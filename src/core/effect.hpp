@@ -7,6 +7,7 @@
 
 #include "core/archive.hpp"
 #include "core/lattice.hpp"
+#include "core/leapfrog.hpp"
 #include "core/state.hpp"
 
 namespace hlpm {
@@ -19,12 +20,11 @@ struct BreakEvent {
 };
 
 // The kick and drift of a step, for an effect that advances the state itself (step_alone):
-// v(k+1/2) = v(k-1/2) + kick a(k), r(k+1) = r(k) + drift v(k+1/2), written to the next arrays.
+// the simulation's leapfrog, written to the next arrays.
 struct Advance {
-  double kick = 0, drift = 0;  // s
-  double vmax = 0;             // cm/s: faster than this counts as a runaway
+  KickDrift leapfrog;
   double *x_next = nullptr, *y_next = nullptr, *vx_next = nullptr, *vy_next = nullptr;
-  std::int64_t runaway = 0;    // particles past vmax or not finite
+  std::int64_t runaway = 0;  // particles past the leapfrog's vmax or not finite
 };
 
 struct ForceContext {

@@ -128,82 +128,135 @@ void Simulation::apply_breaks() {
   broken_bonds_ += breaks_.size();
 }
 
+KickDrift Simulation::leapfrog() const {
+  // The kick spans half the step before and half the step after: dt with a fixed step, dt/2 at
+  // the first step (Eq. 18), the variable-step leapfrog's mean once the guard has shortened it.
+  return KickDrift{0.5 * (previous_dt_ + dt_), dt_, 0.5 * body_.lattice.spacing / dt_};
+}
+
 void Simulation::step(bool measure) {
-  State& s = state_;
-  const std::size_t n = s.size();
   breaks_.clear();
   // A ramped motion's particles take their half-step velocity now, before the forces: the pass
   // that steps alone drifts them with it too.
   if (!ramped_.empty()) set_ramp_velocities(true);
-  ForceContext ctx{s, breaks_, dt_};
-  double dissipated = 0;
-  // The bonds step alone (a plate's, a beam's until it breaks): forces, kick and drift in one
-  // pass into the next arrays, onto the forces of the Positions effects (a beam's rollers)
-  // evaluated first; a sample's step, or a step the guard shortens, takes the usual kick and
-  // drift below instead, from the state the pass left untouched.
-  // The effects after the bonds (contact on an intact lattice) add nothing unless a bond
-  // breaks; when one does, they add their forces to the pass's and the step takes the usual
-  // kick and drift.
-  const bool alone = stepping_alone_ && others_idle();
-  Advance advance;
-  if (alone) {
-    for (auto* a : {&next_x_, &next_y_, &next_vx_, &next_vy_})
-      if (a->size() != n) a->assign(n, 0.0);
-    advance.kick = 0.5 * (previous_dt_ + dt_);
-    advance.drift = dt_;
-    advance.vmax = 0.5 * body_.lattice.spacing / dt_;
-    advance.x_next = next_x_.data();
-    advance.y_next = next_y_.data();
-    advance.vx_next = next_vx_.data();
-    advance.vy_next = next_vy_.data();
-    if (bonds_ > 0) {
-      std::fill(s.fx.begin(), s.fx.end(), 0.0);
-      std::fill(s.fy.begin(), s.fy.end(), 0.0);
-      for (std::size_t i = 0; i < bonds_; ++i) {
-        effects_[i]->add_forces(ctx);
-        dissipated += effects_[i]->dissipated_last_step();
-      }
-    }
-    effects_[bonds_]->step_alone(ctx, measure ? nullptr : &advance, bonds_ > 0);
-    dissipated += effects_[bonds_]->dissipated_last_step();
-    if (!breaks_.empty())
-      for (std::size_t i = bonds_ + 1; i < effects_.size(); ++i) {
-        effects_[i]->add_forces(ctx);
-        dissipated += effects_[i]->dissipated_last_step();
-      }
-  } else {
-    std::fill(s.fx.begin(), s.fx.end(), 0.0);
-    std::fill(s.fy.begin(), s.fy.end(), 0.0);
-    for (const auto& e : effects_) {
-      e->add_forces(ctx);
-      dissipated += e->dissipated_last_step();
-    }
-  }
-  std::sort(breaks_.begin(), breaks_.end(), [](const BreakEvent& a, const BreakEvent& b) { return a.slot < b.slot; });
-  apply_breaks();
-
+  const Evaluation evaluation = evaluate(measure);
   const bool step_changed = guard_compression();
   // The shortened step's half-step velocity; the velocities before this step stay recorded.
   if (step_changed && !ramped_.empty()) set_ramp_velocities(false);
-  const bool advanced = alone && !measure && !step_changed && (bonds_ + 1 == effects_.size() || breaks_.empty());
+  book(measure);
+  // The pass's advance stands unless the guard shortened the step or a break woke effects
+  // after the bonds, whose forces it did not have.
+  const bool advanced =
+      evaluation.advanced && !step_changed && (bonds_ + 1 == effects_.size() || breaks_.empty());
+  const std::int64_t runaway = advanced ? take_next_state(evaluation) : advance();
+  if (runaway > 0) report_runaway(leapfrog().vmax);
+  dissipated_ += evaluation.dissipated;
+  state_.time += dt_;
+  previous_dt_ = dt_;
+  ++state_.step;
+}
 
+void Simulation::add_forces(std::size_t first, std::size_t last, ForceContext& ctx, double& dissipated) {
+  for (std::size_t i = first; i < last; ++i) {
+    effects_[i]->add_forces(ctx);
+    dissipated += effects_[i]->dissipated_last_step();
+  }
+}
+
+Simulation::Evaluation Simulation::evaluate(bool measure) {
+  State& s = state_;
+  ForceContext ctx{s, breaks_, dt_};
+  Evaluation out;
+  // The bonds step alone (a plate's, a beam's until it breaks): forces, kick and drift in one
+  // pass into the next arrays, onto the forces of the Positions effects (a beam's rollers)
+  // evaluated first; a sample's step, or a step the guard shortens, takes the usual kick and
+  // drift (advance) instead, from the state the pass left untouched.
+  // The effects after the bonds (contact on an intact lattice) add nothing unless a bond
+  // breaks; when one does, they add their forces to the pass's and the step takes the usual
+  // kick and drift.
+  if (stepping_alone_ && others_idle()) {
+    const std::size_t n = s.size();
+    for (auto* a : {&next_x_, &next_y_, &next_vx_, &next_vy_})
+      if (a->size() != n) a->assign(n, 0.0);
+    Advance advance{leapfrog(), next_x_.data(), next_y_.data(), next_vx_.data(), next_vy_.data(), 0};
+    if (bonds_ > 0) {
+      std::fill(s.fx.begin(), s.fx.end(), 0.0);
+      std::fill(s.fy.begin(), s.fy.end(), 0.0);
+      add_forces(0, bonds_, ctx, out.dissipated);
+    }
+    effects_[bonds_]->step_alone(ctx, measure ? nullptr : &advance, bonds_ > 0);
+    out.dissipated += effects_[bonds_]->dissipated_last_step();
+    if (!breaks_.empty()) add_forces(bonds_ + 1, effects_.size(), ctx, out.dissipated);
+    out.advanced = !measure;
+    out.runaway = advance.runaway;
+  } else {
+    std::fill(s.fx.begin(), s.fx.end(), 0.0);
+    std::fill(s.fy.begin(), s.fy.end(), 0.0);
+    add_forces(0, effects_.size(), ctx, out.dissipated);
+  }
+  std::sort(breaks_.begin(), breaks_.end(), [](const BreakEvent& a, const BreakEvent& b) { return a.slot < b.slot; });
+  apply_breaks();
+  return out;
+}
+
+void Simulation::book(bool measure) {
+  const State& s = state_;
   // Work of the prescribed motions by the trapezoid rule over the steps.
   double power = 0;
   for (const PrescribedMotion& pm : motions_) power += pm.power(s, s.time);
   if (s.step > 0) external_work_ += 0.5 * (last_power_ + power) * previous_dt_;
   last_power_ = power;
+  if (!measure) return;
+  energy_.time = s.time;
+  energy_.kinetic = kinetic_energy_at_step();
+  energy_.potential = potential_energy();
+  energy_.external_work = external_work_;
+  energy_.released = released_;
+  energy_.dissipated = dissipated_;
+  if (s.step == 0) energy_.initial = energy_.kinetic + energy_.potential;
+}
 
-  double ke_before = 0;
-  if (measure) {
-    ke_before = kinetic_energy();
-    energy_.time = s.time;
-    energy_.potential = potential_energy();
+double Simulation::kinetic_energy_at_step() const {
+  // Kinetic energy at the integer time as 1/2 m v(k-1/2) . v(k+1/2): with the leapfrog this
+  // makes the energy of a linear lattice an exact invariant, where the mean of the two
+  // half-step energies errs by O((omega dt)^2) on the fastest modes. At the first step v(0)
+  // itself is known. v(k+1/2) = v(k-1/2) + h a gives the product in one pass.
+  const State& s = state_;
+  const KickDrift step = leapfrog();
+  const double ke_before = kinetic_energy();
+  const double h = step.kick;
+  const double* __restrict vx = s.vx.data();
+  const double* __restrict vy = s.vy.data();
+  const double* __restrict fx = s.fx.data();
+  const double* __restrict fy = s.fy.data();
+  const double* __restrict imx = s.inv_mass_x.data();
+  const double* __restrict imy = s.inv_mass_y.data();
+  const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(s.size());
+  double cross = 0;
+  for (std::ptrdiff_t k = 0; k < count; ++k)
+    cross += s.mass[static_cast<std::size_t>(k)] * h * (vx[k] * fx[k] * imx[k] + vy[k] * fy[k] * imy[k]);
+  // ke_before saw a ramped particle's new half-step velocity v+ (as the kick leaves it); its
+  // share is 1/2 m v- . v+ (1/2 m v(0)^2 at the first step), from the velocity v- it had
+  // before this step.
+  double ramp_fix = 0;
+  std::size_t r = 0;
+  for (std::size_t m : ramped_) {
+    const PrescribedMotion& pm = motions_[m];
+    for (std::uint32_t k : pm.particles()) {
+      for (int c = 0; c < 2; ++c) {
+        if (!(c == 0 ? pm.holds_x() : pm.holds_y())) continue;
+        const double now = c == 0 ? step.kicked(vx[k], fx[k], imx[k]) : step.kicked(vy[k], fy[k], imy[k]);
+        const double before = ramp_previous_[r++];
+        ramp_fix += 0.5 * s.mass[k] * (s.step == 0 ? before * before - now * now : before * now - now * now);
+      }
+    }
   }
+  return (s.step == 0 ? ke_before : ke_before + 0.5 * cross) + ramp_fix;
+}
 
-  // Kick and drift. The kick spans half the step before and half the step after: dt with a
-  // fixed step, dt/2 at the first step (Eq. 18), and the variable-step leapfrog's mean when
-  // the guard has just shortened the step.
-  const double h = 0.5 * (previous_dt_ + dt_);
+std::int64_t Simulation::advance() {
+  State& s = state_;
+  const KickDrift step = leapfrog();
   double* __restrict x = s.x.data();
   double* __restrict y = s.y.data();
   double* __restrict vx = s.vx.data();
@@ -212,72 +265,23 @@ void Simulation::step(bool measure) {
   const double* __restrict fy = s.fy.data();
   const double* __restrict imx = s.inv_mass_x.data();
   const double* __restrict imy = s.inv_mass_y.data();
-  const double dt = dt_;
+  const std::size_t n = s.size();
   const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(n);
-  // The guard against a runaway state, every step: a velocity that is not finite or that
-  // carries a particle more than half a spacing in one step (the leapfrog has gone unstable
-  // long before) is counted in the same pass, which streams the arrays anyway.
-  const double vmax = 0.5 * body_.lattice.spacing / dt;
   std::int64_t runaway = 0;
-  if (advanced) {
-    std::swap(s.x, next_x_);
-    std::swap(s.y, next_y_);
-    std::swap(s.vx, next_vx_);
-    std::swap(s.vy, next_vy_);
-    runaway = advance.runaway;
-  } else if (measure) {
-    // Kinetic energy at the integer time as 1/2 m v(k-1/2) . v(k+1/2): with the leapfrog this
-    // makes the energy of a linear lattice an exact invariant, where the mean of the two
-    // half-step energies errs by O((omega dt)^2) on the fastest modes. At the first step v(0)
-    // itself is known. v(k+1/2) = v(k-1/2) + h a gives the product in one pass.
-    double cross = 0;
-    for (std::ptrdiff_t k = 0; k < count; ++k)
-      cross += s.mass[static_cast<std::size_t>(k)] * h * (vx[k] * fx[k] * imx[k] + vy[k] * fy[k] * imy[k]);
-    for (std::ptrdiff_t k = 0; k < count; ++k) {
-      vx[k] += h * fx[k] * imx[k];
-      vy[k] += h * fy[k] * imy[k];
-    }
-    // ke_before saw a ramped particle's new half-step velocity v+; its share is 1/2 m v- . v+
-    // (1/2 m v(0)^2 at the first step), from the velocity v- it had before this step.
-    double ramp_fix = 0;
-    std::size_t r = 0;
-    for (std::size_t m : ramped_) {
-      const PrescribedMotion& pm = motions_[m];
-      for (std::uint32_t k : pm.particles()) {
-        for (int c = 0; c < 2; ++c) {
-          if (!(c == 0 ? pm.holds_x() : pm.holds_y())) continue;
-          const double now = c == 0 ? vx[k] : vy[k], before = ramp_previous_[r++];
-          ramp_fix += 0.5 * s.mass[k] * (s.step == 0 ? before * before - now * now : before * now - now * now);
-        }
-      }
-    }
-    energy_.kinetic = (s.step == 0 ? ke_before : ke_before + 0.5 * cross) + ramp_fix;
-    energy_.external_work = external_work_;
-    energy_.released = released_;
-    energy_.dissipated = dissipated_;
-    if (s.step == 0) energy_.initial = energy_.kinetic + energy_.potential;
+  // simd: the outlined parallel body loses the restrict qualifiers the vectoriser needs.
 #pragma omp parallel for simd schedule(static) reduction(+ : runaway) if (parallel_worthwhile(n))
-    for (std::ptrdiff_t k = 0; k < count; ++k) {
-      x[k] += dt * vx[k];
-      y[k] += dt * vy[k];
-      runaway += static_cast<std::int64_t>(!(std::abs(vx[k]) <= vmax) | !(std::abs(vy[k]) <= vmax));
-    }
-  } else {
-    // simd: the outlined parallel body loses the restrict qualifiers the vectoriser needs.
-#pragma omp parallel for simd schedule(static) reduction(+ : runaway) if (parallel_worthwhile(n))
-    for (std::ptrdiff_t k = 0; k < count; ++k) {
-      vx[k] += h * fx[k] * imx[k];
-      vy[k] += h * fy[k] * imy[k];
-      x[k] += dt * vx[k];
-      y[k] += dt * vy[k];
-      runaway += static_cast<std::int64_t>(!(std::abs(vx[k]) <= vmax) | !(std::abs(vy[k]) <= vmax));
-    }
-  }
-  if (runaway > 0) report_runaway(vmax);
-  dissipated_ += dissipated;
-  s.time += dt_;
-  previous_dt_ = dt_;
-  ++s.step;
+  for (std::ptrdiff_t k = 0; k < count; ++k)
+    runaway += step(x[k], y[k], vx[k], vy[k], fx[k], fy[k], imx[k], imy[k], x[k], y[k], vx[k], vy[k]);
+  return runaway;
+}
+
+std::int64_t Simulation::take_next_state(const Evaluation& evaluation) {
+  State& s = state_;
+  std::swap(s.x, next_x_);
+  std::swap(s.y, next_y_);
+  std::swap(s.vx, next_vx_);
+  std::swap(s.vy, next_vy_);
+  return evaluation.runaway;
 }
 
 bool Simulation::guard_compression() {

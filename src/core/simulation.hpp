@@ -96,6 +96,27 @@ class Simulation {
   // effects_ and particle_sets_ take that order.
   void order_effects_by_phase(std::vector<PlacedEffect> effects);
   void initialise_state();
+  // What a step's evaluation leaves for its books and its advance.
+  struct Evaluation {
+    bool advanced = false;     // the bonds' pass also wrote the next state (step_alone)
+    std::int64_t runaway = 0;  // counted by that pass
+    double dissipated = 0;     // erg, by the effects over this step
+  };
+  // The leapfrog of the coming drift, at the current step.
+  KickDrift leapfrog() const;
+  // The forces of every effect at the current positions (with the bonds' single pass when they
+  // step alone, which without measure also writes the next state), and the breaks booked.
+  Evaluation evaluate(bool measure);
+  // Effects [first, last) add their forces; their dissipation is added to dissipated in order.
+  void add_forces(std::size_t first, std::size_t last, ForceContext& ctx, double& dissipated);
+  // The prescribed motions' work; with measure, the energies at the step's start time.
+  void book(bool measure);
+  // 1/2 m v(k-1/2) . v(k+1/2) summed, before the kick (docs/model.md 5).
+  double kinetic_energy_at_step() const;
+  // Kick and drift of every particle in place (KickDrift); the runaways.
+  std::int64_t advance();
+  // The next state the bonds' pass wrote becomes the state; the pass's runaways.
+  std::int64_t take_next_state(const Evaluation& evaluation);
   // True when it shortened the step.
   bool guard_compression();
   [[noreturn]] void report_runaway(double vmax) const;
