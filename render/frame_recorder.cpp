@@ -63,15 +63,8 @@ FrameRecorder::FrameRecorder(const FrameOptions& options, const Simulation& sim,
 
   const fs::path index = dir_ / "frames.csv";
   if (resume) {
-    const Archive& a = *resume;
-    index_bytes_ = static_cast<std::uintmax_t>(a.get_int("frames/index_bytes"));
-    written_ = taken_ = static_cast<std::size_t>(a.get_int("frames/count"));
-    next_frame_ = a.get_int("frames/next");
-    last_step_ = a.get_int("frames/last_step");
-    std::vector<double> c(9);
-    a.get("frames/last_crack", c);
-    last_crack_ = {c[0] != 0, c[1], c[2], c[3], c[4], c[5], static_cast<int>(c[6]), static_cast<int>(c[7]),
-                   static_cast<std::size_t>(c[8])};
+    restore_fields(*this, *resume, "frames/");
+    written_ = taken_;
     fs::resize_file(index, index_bytes_, ec);
     if (ec) throw RenderError(index.string() + ": cannot resume: " + ec.message());
     // Frames the stopped run wrote after its checkpoint are written again; none may outlive it.
@@ -218,19 +211,16 @@ void FrameRecorder::drain() const {
 
 void FrameRecorder::save(Archive& a) const {
   drain();
-  std::uintmax_t index_bytes = 0;
-  {
-    std::lock_guard lock(mutex_);
-    index_bytes = index_bytes_;
-  }
-  a.put_int("frames/index_bytes", static_cast<std::int64_t>(index_bytes));
-  a.put_int("frames/count", static_cast<std::int64_t>(taken_));
-  a.put_int("frames/next", next_frame_);
-  a.put_int("frames/last_step", last_step_);
-  const CrackReading& c = last_crack_;
-  a.put("frames/last_crack", std::vector<double>{c.main_crack ? 1.0 : 0.0, c.tip_x, c.tip_y, c.length_projected,
-                                                 c.length_path, c.roughness, static_cast<double>(c.microcracks_ahead),
-                                                 static_cast<double>(c.clusters), static_cast<double>(c.broken_bonds)});
+  std::lock_guard lock(mutex_);
+  save_fields(*this, a, "frames/");
+}
+
+void FrameRecorder::transfer(Transfer& t) {
+  t("index_bytes", index_bytes_);
+  t("count", taken_);
+  t("next", next_frame_);
+  t("last_step", last_step_);
+  t("last_crack", last_crack_);
 }
 
 void FrameRecorder::on_sample(const Sample& sample, const Simulation& sim) {

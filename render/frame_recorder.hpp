@@ -63,6 +63,8 @@ class FrameRecorder final : public RunObserver {
   void on_sample(const Sample& sample, const Simulation& sim) override;
   // Waits for the frames taken so far, so that a checkpoint counts only frames on disk.
   void save(Archive& a) const override;
+  // The fields save carries (index_bytes under the lock) and a resumed recorder restores.
+  void transfer(Transfer& t);
   // The final state, unless the last sample already showed it; then waits for every frame.
   void finish(const Simulation& sim);
 

@@ -49,6 +49,7 @@ add_library(hlpm_io STATIC
   io/gnuplot.cpp
   io/run_directory.cpp
   io/csv_writer.cpp
+  io/csv_table.cpp
   io/run_recorder.cpp
   io/load_recorder.cpp
   io/crack_list.cpp

@@ -56,6 +56,10 @@ hlpm_test(test_compare SOURCES compare/test_compare.cpp compare/test_tolerances.
 hlpm_test(test_study SOURCES study/test_study.cpp LIBS hlpm_study)
 hlpm_test(test_hard SOURCES hard/test_hard_cases.cpp LIBS hlpm_scene)
 hlpm_test(test_snapshots SOURCES snapshots/test_checkpoint.cpp LIBS hlpm_scene hlpm_io)
+# Checkpoint fields by name and the one CSV reader; the builders assemble() composes; render.
+hlpm_test(test_io SOURCES io/test_archive.cpp io/test_csv_table.cpp LIBS hlpm_scene hlpm_io)
+hlpm_test(test_builders SOURCES scene/test_builders.cpp LIBS hlpm_scene)
+hlpm_test(test_render_command SOURCES cli/test_render_command.cpp LIBS hlpm_scene)
 # ParaView (pvpython, from python3-paraview) reads snapshots.xdmf as a user's ParaView does.
 hlpm_test(test_paraview SOURCES snapshots/test_paraview.cpp LIBS hlpm_scene)
 # GCC 12 warns falsely on "literal" + std::string (GCC bug 105329); this file builds its

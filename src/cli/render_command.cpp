@@ -3,12 +3,11 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include "cli/commands.hpp"
 #include "cli/frame_options.hpp"
+#include "io/csv_table.hpp"
 #include "io/snapshot_reader.hpp"
 #include "render/frame_recorder.hpp"
 #include "render/module_loader.hpp"
@@ -23,29 +22,25 @@ namespace {
 
 struct CrackRow {
   std::optional<std::array<double, 2>> tip;  // cm, when there was a main crack
-  double tip_x = 0;
   std::size_t broken_bonds = 0;
 };
 
-// The crack_tip.csv row nearest to t (s): the crack the run's frame at that time showed.
+// The crack_tip.csv row nearest to t (s): the crack the run's frame at that time showed. A row
+// without a tip (empty cells) is a time before the main crack.
 CrackRow crack_at(const fs::path& csv, double t) {
-  std::ifstream in(csv);
-  std::string line;
+  const CsvTable table = read_csv(csv);
+  const std::size_t time = table.require_column("time_ms"), tip_x = table.require_column("tip_x_cm"),
+                    tip_y = table.require_column("tip_y_cm"), broken = table.require_column("broken_bonds");
   CrackRow best_row;
-  if (!std::getline(in, line)) return best_row;
   double best = INFINITY;
-  while (std::getline(in, line)) {
-    std::vector<double> v;
-    std::istringstream row(line);
-    for (std::string cell; std::getline(row, cell, ',');) v.push_back(std::strtod(cell.c_str(), nullptr));
-    if (v.size() < 7) continue;
-    const double d = std::abs(v[0] * 1e-3 - t);
+  for (const auto& row : table.rows) {
+    if (!row[time]) continue;
+    const double d = std::abs(*row[time] * 1e-3 - t);
     if (d >= best) continue;
     best = d;
-    const bool tip = std::isfinite(v[1]) && std::isfinite(v[2]);
-    best_row.tip = tip ? std::optional(std::array<double, 2>{v[1], v[2]}) : std::nullopt;
-    best_row.tip_x = tip ? v[1] : 0.0;
-    best_row.broken_bonds = static_cast<std::size_t>(v[6]);
+    const bool tip = row[tip_x] && row[tip_y] && std::isfinite(*row[tip_x]) && std::isfinite(*row[tip_y]);
+    best_row.tip = tip ? std::optional(std::array<double, 2>{*row[tip_x], *row[tip_y]}) : std::nullopt;
+    best_row.broken_bonds = row[broken] ? static_cast<std::size_t>(*row[broken]) : 0;
   }
   return best_row;
 }
@@ -56,7 +51,8 @@ int render_command(const RenderOptions& options) {
   const fs::path dir = options.run;
   const fs::path scene_file = dir / "scene.toml";
   const fs::path h5 = dir / "snapshots.h5";
-  for (const fs::path& p : {scene_file, h5})
+  const fs::path crack_csv = dir / "crack_tip.csv";
+  for (const fs::path& p : {scene_file, h5, crack_csv})
     if (!fs::exists(p)) {
       std::cerr << "hlpm: " << p.string() << ": missing (a run directory with snapshots is needed)\n";
       return kExitBadInput;
@@ -107,7 +103,7 @@ int render_command(const RenderOptions& options) {
     in.particle_radius = 0.5 * sim.body().lattice.spacing;
     in.time = snap.time;
     in.title = frames->title;
-    const CrackRow crack = crack_at(dir / "crack_tip.csv", snap.time);
+    const CrackRow crack = crack_at(crack_csv, snap.time);
     in.tip = crack.tip;
     in.fit_bounds = bounds;
     if (frames->settings.bonds) {
@@ -116,7 +112,10 @@ int render_command(const RenderOptions& options) {
     }
     // The caption the run's frames carry, so a frame drawn again matches the run's own.
     char caption[160];
-    std::snprintf(caption, sizeof caption, "tip x = %.2f cm   %zu broken bonds", crack.tip_x, crack.broken_bonds);
+    if (crack.tip)
+      std::snprintf(caption, sizeof caption, "tip x = %.2f cm   %zu broken bonds", (*crack.tip)[0], crack.broken_bonds);
+    else
+      std::snprintf(caption, sizeof caption, "no main crack   %zu broken bonds", crack.broken_bonds);
     in.caption = caption;
 
     auto renderer = render::load_frame_renderer(frames->settings);

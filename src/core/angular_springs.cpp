@@ -355,18 +355,11 @@ double AngularSprings::max_frequency_squared() const {
   return 1.5 * 27.0 * stiffness_ / (r0 * min_mass_ * shrink * shrink);
 }
 
-void AngularSprings::save(Archive& a, const std::string& prefix) const {
-  for (std::size_t t = 0; t < 2; ++t)
-    for (std::size_t c = 0; c < 3; ++c) a.put(prefix + "alive_" + std::to_string(t) + std::to_string(c), alive_[t][c]);
-  a.put(prefix + "max_compression", max_compression_);
-  a.put_int(prefix + "spring_count", static_cast<std::int64_t>(spring_count_));
-}
-
-void AngularSprings::restore(const Archive& a, const std::string& prefix) {
-  for (std::size_t t = 0; t < 2; ++t)
-    for (std::size_t c = 0; c < 3; ++c) a.get(prefix + "alive_" + std::to_string(t) + std::to_string(c), alive_[t][c]);
-  max_compression_ = a.get_double(prefix + "max_compression");
-  spring_count_ = static_cast<std::size_t>(a.get_int(prefix + "spring_count"));
+void AngularSprings::transfer(Transfer& t) {
+  for (std::size_t tri = 0; tri < 2; ++tri)
+    for (std::size_t c = 0; c < 3; ++c) t("alive_" + std::to_string(tri) + std::to_string(c), alive_[tri][c]);
+  t("max_compression", max_compression_);
+  t("spring_count", spring_count_);
 }
 
 }  // namespace hlpm

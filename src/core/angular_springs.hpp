@@ -39,8 +39,7 @@ class AngularSprings final : public Effect {
   double dissipated_last_step() const override { return released_last_; }
   double max_frequency_squared() const override;
   void set_compression_allowance(double c) override { max_compression_ = c; }
-  void save(Archive& a, const std::string& prefix) const override;
-  void restore(const Archive& a, const std::string& prefix) override;
+  void transfer(Transfer& t) override;
 
   std::size_t spring_count() const { return spring_count_; }
   std::size_t intact_count() const;

@@ -543,24 +543,14 @@ double AxialBonds::max_frequency_squared() const {
   return 6.0 * k / min_mass_;
 }
 
-void AxialBonds::save(Archive& a, const std::string& prefix) const {
+void AxialBonds::transfer(Transfer& t) {
   for (int d = 0; d < kDirections; ++d) {
-    a.put(prefix + "alive_" + std::to_string(d), alive_[d]);
-    a.put(prefix + "status_" + std::to_string(d), status_[d]);
+    t("alive_" + std::to_string(d), alive_[d]);
+    t("status_" + std::to_string(d), status_[d]);
   }
-  a.put(prefix + "max_compression", max_compression_);
-  a.put_int(prefix + "over_compressed", over_compressed_ ? 1 : 0);
-  a.put(prefix + "sampled_min_ratio", sampled_min_ratio_);
-}
-
-void AxialBonds::restore(const Archive& a, const std::string& prefix) {
-  for (int d = 0; d < kDirections; ++d) {
-    a.get(prefix + "alive_" + std::to_string(d), alive_[d]);
-    a.get(prefix + "status_" + std::to_string(d), status_[d]);
-  }
-  max_compression_ = a.get_double(prefix + "max_compression");
-  over_compressed_ = a.get_int(prefix + "over_compressed") != 0;
-  sampled_min_ratio_ = a.get_double(prefix + "sampled_min_ratio");
+  t("max_compression", max_compression_);
+  t("over_compressed", over_compressed_);
+  t("sampled_min_ratio", sampled_min_ratio_);
 }
 
 void AxialBonds::append_intact_bonds(std::vector<std::uint32_t>& ends) const {

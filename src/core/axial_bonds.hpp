@@ -41,10 +41,9 @@ class AxialBonds final : public Effect {
   void set_compression_allowance(double c) override { max_compression_ = c; }
   double min_length_ratio(const State& s) const override;
   double sampled_min_length_ratio() const override { return sampled_min_ratio_; }
-  void save(Archive& a, const std::string& prefix) const override;
+  void transfer(Transfer& t) override;
   void append_intact_bonds(std::vector<std::uint32_t>& ends) const override;
   std::string describe_particle(const State& s, std::size_t k) const override;
-  void restore(const Archive& a, const std::string& prefix) override;
 
   const BondLaw& law() const { return law_; }
   Precision precision() const { return precision_; }

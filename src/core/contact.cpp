@@ -246,28 +246,24 @@ double Contact::max_frequency_squared() const {
 
 // The neighbour lists are saved as built: rebuilt at another state they could list the pairs
 // in another order, and the sum of the forces would differ in the last bits.
-void Contact::save(Archive& a, const std::string& prefix) const {
-  for (int d = 0; d < kDirections; ++d) a.put(prefix + "bonded_" + std::to_string(d), bonded_[d]);
-  a.put(prefix + "open", open_);
-  a.put(prefix + "candidates", candidates_);
-  a.put_int(prefix + "stale", stale_ ? 1 : 0);
-  a.put(prefix + "candidate_begin", begin_);
-  a.put(prefix + "neighbours", neighbours_);
-  a.put(prefix + "bond_slot", bond_slot_);
-  a.put(prefix + "candidate_x_built", x_built_);
-  a.put(prefix + "candidate_y_built", y_built_);
-  a.put_int(prefix + "rebuilds", static_cast<std::int64_t>(rebuilds_));
-  a.put_int(prefix + "built", built_ ? 1 : 0);
-}
-
-void Contact::restore(const Archive& a, const std::string& prefix) {
-  for (int d = 0; d < kDirections; ++d) a.get(prefix + "bonded_" + std::to_string(d), bonded_[d]);
-  a.get(prefix + "open", open_);
+void Contact::transfer(Transfer& t) {
+  for (int d = 0; d < kDirections; ++d) t("bonded_" + std::to_string(d), bonded_[d]);
+  t("open", open_);
+  t("candidates", candidates_, Length::Any);
+  t("stale", stale_);
+  t("candidate_begin", begin_, Length::Any);
+  t("neighbours", neighbours_, Length::Any);
+  t("bond_slot", bond_slot_, Length::Any);
+  t("candidate_x_built", x_built_, Length::Any);
+  t("candidate_y_built", y_built_, Length::Any);
+  t("rebuilds", rebuilds_);
+  t("built", built_);
+  if (!t.restoring()) return;
+  // What follows from the fields: the open count, and the candidates' marks (active: open, or
+  // a neighbour of an open one), as rebuild() sets them.
   open_count_ = static_cast<std::size_t>(std::count(open_.begin(), open_.end(), std::uint8_t{1}));
-  for (std::uint32_t k : candidates_) is_candidate_[k] = 0;
-  a.get(prefix + "candidates", candidates_, true);
+  std::fill(is_candidate_.begin(), is_candidate_.end(), std::uint8_t{0});
   for (std::uint32_t k : candidates_) is_candidate_[k] = kEdge;
-  // Which of them are active follows from the open marks, as rebuild() sets them.
   std::array<std::uint32_t, 6> other{}, slot{};
   for (std::uint32_t k : candidates_) {
     if (!open_[k]) continue;
@@ -276,14 +272,6 @@ void Contact::restore(const Archive& a, const std::string& prefix) {
     for (int q = 0; q < count; ++q)
       if (stiffness_[other[static_cast<std::size_t>(q)]] != 0.0) is_candidate_[other[static_cast<std::size_t>(q)]] = kActive;
   }
-  stale_ = a.get_int(prefix + "stale") != 0;
-  a.get(prefix + "candidate_begin", begin_, true);
-  a.get(prefix + "neighbours", neighbours_, true);
-  a.get(prefix + "bond_slot", bond_slot_, true);
-  a.get(prefix + "candidate_x_built", x_built_, true);
-  a.get(prefix + "candidate_y_built", y_built_, true);
-  rebuilds_ = static_cast<std::size_t>(a.get_int(prefix + "rebuilds"));
-  built_ = a.get_int(prefix + "built") != 0;
 }
 
 }  // namespace hlpm

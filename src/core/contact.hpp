@@ -41,8 +41,7 @@ class Contact final : public Effect {
   double potential_energy(const State& s) const override;
   double max_frequency_squared() const override;
   bool idle_without_breaks() const override { return open_count_ == 0; }
-  void save(Archive& a, const std::string& prefix) const override;
-  void restore(const Archive& a, const std::string& prefix) override;
+  void transfer(Transfer& t) override;
 
   std::size_t rebuilds() const { return rebuilds_; }
   std::size_t candidate_count() const { return candidates_.size(); }

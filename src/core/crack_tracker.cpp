@@ -269,42 +269,18 @@ std::vector<CrackRecord> CrackTracker::cracks() const {
   return out;
 }
 
-void CrackTracker::save(Archive& a) const {
-  a.put("tracker/particle_node", particle_node_);
-  std::vector<double> points;
-  points.reserve(2 * points_.size());
-  for (const Point& p : points_) {
-    points.push_back(p.along);
-    points.push_back(p.across);
-  }
-  a.put("tracker/points", points);
-  a.put("tracker/times", times_);
-  a.put("tracker/end_materials", end_materials_);
-  a.put_int("tracker/notched", notched_ ? 1 : 0);
-  a.put("tracker/parent", sets_.parents());
-  std::vector<std::int64_t> bonds(bonds_.begin(), bonds_.end());
-  a.put("tracker/bonds", bonds);
-  a.put("tracker/lost_directions", lost_);
-  a.put_int("tracker/main_node", main_node_);
-  a.put_int("tracker/broken", static_cast<std::int64_t>(broken_));
-}
-
-void CrackTracker::restore(const Archive& a) {
-  a.get("tracker/particle_node", particle_node_);
-  std::vector<double> points;
-  a.get("tracker/points", points, true);
-  points_.resize(points.size() / 2);
-  for (std::size_t i = 0; i < points_.size(); ++i) points_[i] = {points[2 * i], points[2 * i + 1]};
-  a.get("tracker/times", times_, true);
-  a.get("tracker/end_materials", end_materials_, true);
-  notched_ = a.get_int("tracker/notched") != 0;
-  a.get("tracker/parent", sets_.parents(), true);
-  std::vector<std::int64_t> bonds;
-  a.get("tracker/bonds", bonds, true);
-  bonds_.assign(bonds.begin(), bonds.end());
-  a.get("tracker/lost_directions", lost_);
-  main_node_ = static_cast<std::int32_t>(a.get_int("tracker/main_node"));
-  broken_ = static_cast<std::size_t>(a.get_int("tracker/broken"));
+void CrackTracker::transfer(Transfer& t) {
+  Transfer tracker = t.nested("tracker");
+  tracker("particle_node", particle_node_);
+  tracker.records("points", points_, &Point::along, &Point::across);
+  tracker("times", times_, Length::Any);
+  tracker("end_materials", end_materials_, Length::Any);
+  tracker("notched", notched_);
+  tracker("parent", sets_.parents(), Length::Any);
+  tracker("bonds", bonds_, Length::Any);
+  tracker("lost_directions", lost_);
+  tracker("main_node", main_node_);
+  tracker("broken", broken_);
 }
 
 }  // namespace hlpm

@@ -22,6 +22,18 @@ struct CrackReading {
   int microcracks_ahead = 0;     // other clusters reaching beyond the tip
   int clusters = 0;              // all clusters of broken bonds, the main crack included
   std::size_t broken_bonds = 0;  // every bond broken so far (notch bonds never count)
+
+  void transfer(Transfer& t) {
+    t("main_crack", main_crack);
+    t("tip_x", tip_x);
+    t("tip_y", tip_y);
+    t("length_projected", length_projected);
+    t("length_path", length_path);
+    t("roughness", roughness);
+    t("microcracks_ahead", microcracks_ahead);
+    t("clusters", clusters);
+    t("broken_bonds", broken_bonds);
+  }
 };
 
 // One crack of the run (cracks.csv): a cluster of broken bonds, in the reference configuration.
@@ -63,8 +75,10 @@ class CrackTracker {
   // Distance from the mouth to the far edge of the body along the direction, cm.
   double far_edge() const { return far_edge_; }
 
-  void save(Archive& a) const;
-  void restore(const Archive& a);
+  void save(Archive& a) const { save_fields(*this, a); }
+  void restore(const Archive& a) { restore_fields(*this, a); }
+  // The fields save and restore carry, under "tracker/".
+  void transfer(Transfer& t);
 
  private:
   struct Point {

@@ -67,9 +67,9 @@ class Effect {
   // The same, as found by the last potential_energy() (a sample), without another scan.
   virtual double sampled_min_length_ratio() const { return 1.0; }
   // What this effect carries from one step to the next (broken bonds, neighbour lists, the
-  // compression allowance), under names that begin with prefix. An effect whose forces depend
-  // only on the state needs neither.
-  virtual void save(Archive&, const std::string& /*prefix*/) const {}
+  // compression allowance), saved and restored by the same list (Transfer). An effect whose
+  // forces depend only on the state has none.
+  virtual void transfer(Transfer&) {}
   // True while this effect adds no force unless a bond breaks in the evaluation (contact on an
   // intact lattice): the bonds may then step alone, the step redone as usual if one breaks.
   virtual bool idle_without_breaks() const { return false; }
@@ -88,7 +88,6 @@ class Effect {
   virtual void append_intact_bonds(std::vector<std::uint32_t>& /*ends*/) const {}
   // This effect's bonds at particle k, for a failure report ("" when it has none there).
   virtual std::string describe_particle(const State&, std::size_t /*k*/) const { return {}; }
-  virtual void restore(const Archive&, const std::string& /*prefix*/) {}
 };
 
 // The particle set an effect alone acts on, for the stable step's bound (stable_step.hpp): a

@@ -48,45 +48,13 @@ class CrackHistory {
     }
   }
 
-  void save(Archive& a) const {
-    const RunSummary& r = summary;
-    put_optional(a, "loop/crack_initiation_time", r.crack_initiation_time);
-    put_optional(a, "loop/first_break_time", r.first_break_time);
-    put_optional(a, "loop/cut_through_time", r.cut_through_time);
-    put_optional(a, "loop/grip_force_drop_time", r.grip_force_drop_time);
-    put_optional(a, "loop/mean_crack_speed", r.mean_crack_speed);
-    a.put("loop/summary", std::vector<double>{r.max_crack_speed, r.roughness, r.peak_grip_force,
-                                              r.max_abs_balance_error, r.min_bond_length_ratio, r.end_time});
-    a.put_int("loop/microcracks_max", r.microcracks_max);
-    a.put("loop/times", times_);
-    a.put("loop/lengths", lengths_);
-    a.put_int("loop/initiated", initiated_ ? 1 : 0);
-    a.put("loop/initiation", std::vector<double>{initiation_length_, initiation_time_});
-  }
-
-  void restore(const Archive& a) {
-    RunSummary& r = summary;
-    r.crack_initiation_time = get_optional(a, "loop/crack_initiation_time");
-    r.first_break_time = get_optional(a, "loop/first_break_time");
-    r.cut_through_time = get_optional(a, "loop/cut_through_time");
-    r.grip_force_drop_time = get_optional(a, "loop/grip_force_drop_time");
-    r.mean_crack_speed = get_optional(a, "loop/mean_crack_speed");
-    std::vector<double> v(6);
-    a.get("loop/summary", v);
-    r.max_crack_speed = v[0];
-    r.roughness = v[1];
-    r.peak_grip_force = v[2];
-    r.max_abs_balance_error = v[3];
-    r.min_bond_length_ratio = v[4];
-    r.end_time = v[5];
-    r.microcracks_max = static_cast<int>(a.get_int("loop/microcracks_max"));
-    a.get("loop/times", times_, true);
-    a.get("loop/lengths", lengths_, true);
-    initiated_ = a.get_int("loop/initiated") != 0;
-    std::vector<double> init(2);
-    a.get("loop/initiation", init);
-    initiation_length_ = init[0];
-    initiation_time_ = init[1];
+  void transfer(Transfer& t) {
+    t("summary", summary);
+    t("times", times_, Length::Any);
+    t("lengths", lengths_, Length::Any);
+    t("initiated", initiated_);
+    t("initiation_length", initiation_length_);
+    t("initiation_time", initiation_time_);
   }
 
   RunSummary summary;
@@ -98,6 +66,23 @@ class CrackHistory {
   bool initiated_ = false;
   double initiation_length_ = 0;  // cm, at the first sample after initiation
   double initiation_time_ = 0;
+};
+
+// The run loop's own schedule between two steps.
+struct Schedule {
+  double end_time = 0;         // s, earlier once the stop condition is met
+  double next_sample = 0;      // s
+  bool stop_scheduled = false;
+  std::size_t main_bonds_before = 0;  // the main crack's bonds after the last step
+  double next_checkpoint = 0;  // s
+
+  void transfer(Transfer& t) {
+    t("end_time", end_time);
+    t("next_sample", next_sample);
+    t("stop_scheduled", stop_scheduled);
+    t("main_bonds_before", main_bonds_before);
+    t("next_checkpoint", next_checkpoint);
+  }
 };
 
 double grip_force(const Simulation& sim) {
@@ -122,24 +107,19 @@ RunSummary run(Simulation& sim, CrackTracker& tracker, const RunControl& control
 RunSummary run(Simulation& sim, CrackTracker& tracker, const RunControl& control, RunObserver& observer,
                const RunExtras& extras) {
   CrackHistory history(control, sim.body().lattice.spacing, tracker.far_edge());
-  double end_time = control.end_time;
-  double next_sample = sim.state().time;
-  bool stop_scheduled = false;
-  std::size_t main_bonds_before = 0;
+  Schedule plan;
+  plan.end_time = control.end_time;
+  plan.next_sample = sim.state().time;
+  plan.next_checkpoint = sim.state().time + extras.checkpoint_interval;
   const bool checkpointing = extras.checkpoints != nullptr;
   const bool periodic = checkpointing && extras.checkpoint_interval > 0;
-  double next_checkpoint = sim.state().time + extras.checkpoint_interval;
 
   if (extras.resume) {
     const Archive& a = *extras.resume;
     sim.restore(a);
     tracker.restore(a);
-    history.restore(a);
-    end_time = a.get_double("loop/end_time");
-    next_sample = a.get_double("loop/next_sample");
-    stop_scheduled = a.get_int("loop/stop_scheduled") != 0;
-    main_bonds_before = static_cast<std::size_t>(a.get_int("loop/main_bonds_before"));
-    next_checkpoint = a.get_double("loop/next_checkpoint");
+    restore_fields(history, a, "loop/");
+    restore_fields(plan, a, "loop/");
   }
 
   // The whole run between two steps; the periodic schedule is saved as it stands after this
@@ -149,12 +129,8 @@ RunSummary run(Simulation& sim, CrackTracker& tracker, const RunControl& control
     if (failed) a.put_int("failed", 1);
     sim.save(a);
     tracker.save(a);
-    history.save(a);
-    a.put("loop/end_time", end_time);
-    a.put("loop/next_sample", next_sample);
-    a.put_int("loop/stop_scheduled", stop_scheduled ? 1 : 0);
-    a.put_int("loop/main_bonds_before", static_cast<std::int64_t>(main_bonds_before));
-    a.put("loop/next_checkpoint", next_checkpoint);
+    save_fields(history, a, "loop/");
+    save_fields(plan, a, "loop/");
     observer.save(a);
     extras.checkpoints->write(a);
   };
@@ -166,24 +142,24 @@ RunSummary run(Simulation& sim, CrackTracker& tracker, const RunControl& control
     const double t = sim.state().time;
     const double margin = 1e-3 * sim.time_step();
     const bool interrupted = extras.stop_requested && extras.stop_requested->load(std::memory_order_relaxed);
-    const bool last = t >= end_time - margin || interrupted;
-    if (periodic && !last && t >= next_checkpoint - margin) {
-      while (next_checkpoint <= t + margin) next_checkpoint += extras.checkpoint_interval;
+    const bool last = t >= plan.end_time - margin || interrupted;
+    if (periodic && !last && t >= plan.next_checkpoint - margin) {
+      while (plan.next_checkpoint <= t + margin) plan.next_checkpoint += extras.checkpoint_interval;
       checkpoint(false);
     }
     // Interrupted: the checkpoint holds the run as it stood, before the extra final sample
     // below, so a resumed run goes on exactly as one never stopped.
     if (checkpointing && interrupted) checkpoint(false);
-    const bool measure = t >= next_sample - margin || last;
+    const bool measure = t >= plan.next_sample - margin || last;
     const std::int64_t k = sim.state().step;
     sim.step(measure);
     for (const BreakEvent& e : sim.last_breaks()) tracker.add(e);
     if (!sim.last_breaks().empty()) observer.on_breaks(sim.last_breaks(), sim);
     const std::size_t main_bonds = tracker.main_crack_bonds();
-    history.add_breaks(sim.last_breaks(), main_bonds > main_bonds_before);
-    main_bonds_before = main_bonds;
+    history.add_breaks(sim.last_breaks(), main_bonds > plan.main_bonds_before);
+    plan.main_bonds_before = main_bonds;
     if (!measure) return true;
-    while (next_sample <= t + margin) next_sample += control.sample_interval;
+    while (plan.next_sample <= t + margin) plan.next_sample += control.sample_interval;
     for (const auto& e : sim.effects())
       history.summary.min_bond_length_ratio =
           std::min(history.summary.min_bond_length_ratio, e->sampled_min_length_ratio());
@@ -212,11 +188,11 @@ RunSummary run(Simulation& sim, CrackTracker& tracker, const RunControl& control
       throw SimulationFailure(msg.str());
     }
 
-    if (!stop_scheduled && s.crack.main_crack &&
+    if (!plan.stop_scheduled && s.crack.main_crack &&
         ((control.stop_tip_x && s.crack.tip_x >= *control.stop_tip_x) ||
          (control.stop_tip_y && s.crack.tip_y >= *control.stop_tip_y))) {
-      stop_scheduled = true;
-      end_time = std::min(end_time, t + control.stop_delay);
+      plan.stop_scheduled = true;
+      plan.end_time = std::min(plan.end_time, t + control.stop_delay);
     }
     return !last;
   };

@@ -50,6 +50,25 @@ struct RunSummary {
   int step_changes = 0;  // times the compression guard shortened the step
   double final_dt = 0;   // s
   std::string failure;  // set when the run stopped on a SimulationFailure
+
+  void transfer(Transfer& t) {
+    t("crack_initiation_time", crack_initiation_time);
+    t("first_break_time", first_break_time);
+    t("cut_through_time", cut_through_time);
+    t("grip_force_drop_time", grip_force_drop_time);
+    t("mean_crack_speed", mean_crack_speed);
+    t("max_crack_speed", max_crack_speed);
+    t("roughness", roughness);
+    t("microcracks_max", microcracks_max);
+    t("peak_grip_force", peak_grip_force);
+    t("max_abs_balance_error", max_abs_balance_error);
+    t("min_bond_length_ratio", min_bond_length_ratio);
+    t("steps", steps);
+    t("end_time", end_time);
+    t("step_changes", step_changes);
+    t("final_dt", final_dt);
+    t("failure", failure);
+  }
 };
 
 class RunObserver {
@@ -59,7 +78,8 @@ class RunObserver {
   // The bonds broken by each step that broke any, in slot order (sim is after the step).
   virtual void on_breaks(const std::vector<BreakEvent>&, const Simulation&) {}
   // What a resumed run needs to continue this observer's outputs (how much of each file
-  // belongs to the run so far, counters). An observer restores it when it is built.
+  // belongs to the run so far, counters). An observer lists these fields in a transfer() that
+  // saves them here and restores them when it is built from the archive.
   virtual void save(Archive&) const {}
 };
 

@@ -359,66 +359,25 @@ void Simulation::report_runaway(double vmax) const {
   throw SimulationFailure(msg.str());
 }
 
-namespace {
-std::string effect_prefix(std::size_t i, const Effect& e) { return "effects/" + std::to_string(i) + "_" + e.name() + "/"; }
-}  // namespace
-
-void Simulation::save(Archive& a) const {
-  a.put("state/x", state_.x);
-  a.put("state/y", state_.y);
-  a.put("state/vx", state_.vx);
-  a.put("state/vy", state_.vy);
-  a.put("state/fx", state_.fx);
-  a.put("state/fy", state_.fy);
-  a.put("state/mass", state_.mass);
-  a.put("state/inv_mass_x", state_.inv_mass_x);
-  a.put("state/inv_mass_y", state_.inv_mass_y);
-  a.put("state/time", state_.time);
-  a.put_int("state/step", state_.step);
-  a.put("simulation/dt", dt_);
-  a.put("simulation/previous_dt", previous_dt_);
-  a.put("simulation/compression", compression_);
-  a.put_int("simulation/step_changes", step_changes_);
-  a.put("simulation/broken_per_particle", broken_per_particle_);
-  a.put_int("simulation/broken_bonds", static_cast<std::int64_t>(broken_bonds_));
-  a.put("simulation/max_fracture_density", max_fracture_density_);
-  a.put("simulation/energy", std::vector<double>{energy_.time, energy_.kinetic, energy_.potential,
-                                                 energy_.external_work, energy_.released, energy_.dissipated,
-                                                 energy_.initial});
-  a.put("simulation/external_work", external_work_);
-  a.put("simulation/last_power", last_power_);
-  a.put("simulation/released", released_);
-  a.put("simulation/dissipated", dissipated_);
-  for (std::size_t i = 0; i < effects_.size(); ++i) effects_[i]->save(a, effect_prefix(i, *effects_[i]));
-}
-
-void Simulation::restore(const Archive& a) {
-  a.get("state/x", state_.x);
-  a.get("state/y", state_.y);
-  a.get("state/vx", state_.vx);
-  a.get("state/vy", state_.vy);
-  a.get("state/fx", state_.fx);
-  a.get("state/fy", state_.fy);
-  a.get("state/mass", state_.mass);
-  a.get("state/inv_mass_x", state_.inv_mass_x);
-  a.get("state/inv_mass_y", state_.inv_mass_y);
-  state_.time = a.get_double("state/time");
-  state_.step = a.get_int("state/step");
-  dt_ = a.get_double("simulation/dt");
-  previous_dt_ = a.get_double("simulation/previous_dt");
-  compression_ = a.get_double("simulation/compression");
-  step_changes_ = static_cast<int>(a.get_int("simulation/step_changes"));
-  a.get("simulation/broken_per_particle", broken_per_particle_);
-  broken_bonds_ = static_cast<std::size_t>(a.get_int("simulation/broken_bonds"));
-  max_fracture_density_ = a.get_double("simulation/max_fracture_density");
-  std::vector<double> e(7);
-  a.get("simulation/energy", e);
-  energy_ = EnergyReading{e[0], e[1], e[2], e[3], e[4], e[5], e[6]};
-  external_work_ = a.get_double("simulation/external_work");
-  last_power_ = a.get_double("simulation/last_power");
-  released_ = a.get_double("simulation/released");
-  dissipated_ = a.get_double("simulation/dissipated");
-  for (std::size_t i = 0; i < effects_.size(); ++i) effects_[i]->restore(a, effect_prefix(i, *effects_[i]));
+void Simulation::transfer(Transfer& t) {
+  t("state", state_);
+  Transfer sim = t.nested("simulation");
+  sim("dt", dt_);
+  sim("previous_dt", previous_dt_);
+  sim("compression", compression_);
+  sim("step_changes", step_changes_);
+  sim("broken_per_particle", broken_per_particle_);
+  sim("broken_bonds", broken_bonds_);
+  sim("max_fracture_density", max_fracture_density_);
+  sim("energy", energy_);
+  sim("external_work", external_work_);
+  sim("last_power", last_power_);
+  sim("released", released_);
+  sim("dissipated", dissipated_);
+  for (std::size_t i = 0; i < effects_.size(); ++i) {
+    Transfer effect = t.nested("effects/" + std::to_string(i) + "_" + effects_[i]->name());
+    effects_[i]->transfer(effect);
+  }
 }
 
 }  // namespace hlpm

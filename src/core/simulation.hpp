@@ -31,6 +31,15 @@ struct EnergyReading {
   // (kinetic + potential + released + dissipated - initial - work) / the larger of the
   // work and the initial energy.
   double balance_error() const;
+  void transfer(Transfer& t) {
+    t("time", time);
+    t("kinetic", kinetic);
+    t("potential", potential);
+    t("external_work", external_work);
+    t("released", released);
+    t("dissipated", dissipated);
+    t("initial", initial);
+  }
 };
 
 struct SimulationOptions {
@@ -87,9 +96,11 @@ class Simulation {
   // Everything a later step depends on: the state, the step and its history, the energy
   // bookkeeping and each effect's own state. A simulation assembled from the same scene and
   // restored continues bitwise as the saved one would have.
-  void save(Archive& a) const;
-  // Throws Archive::Mismatch when the archive is of another body.
-  void restore(const Archive& a);
+  void save(Archive& a) const { save_fields(*this, a); }
+  // Throws Archive::Mismatch, naming the field, when the archive is of another body.
+  void restore(const Archive& a) { restore_fields(*this, a); }
+  // The fields save and restore carry: the state, the step's history, the books, each effect's.
+  void transfer(Transfer& t);
 
  private:
   // Each step evaluates the effects phase by phase (EffectPhase), whatever order they came in;

@@ -2,6 +2,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/archive.hpp"
+
 namespace hlpm {
 
 // The dynamic state, one flat array per component so the loops stream through memory.
@@ -21,6 +23,20 @@ struct State {
   std::size_t size() const { return x.size(); }
   void resize(std::size_t n) {
     for (auto* a : {&x, &y, &vx, &vy, &fx, &fy, &mass, &inv_mass_x, &inv_mass_y}) a->assign(n, 0.0);
+  }
+  // Checkpoints: every array at its built size (another size is another body).
+  void transfer(Transfer& t) {
+    t("x", x);
+    t("y", y);
+    t("vx", vx);
+    t("vy", vy);
+    t("fx", fx);
+    t("fy", fy);
+    t("mass", mass);
+    t("inv_mass_x", inv_mass_x);
+    t("inv_mass_y", inv_mass_y);
+    t("time", time);
+    t("step", step);
   }
 };
 

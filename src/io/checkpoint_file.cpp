@@ -14,7 +14,9 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kFormat = "hlpm checkpoint";
-constexpr std::int64_t kVersion = 1;
+// 2: each part's fields under its own names (Transfer); version 1 packed several fields into
+// one array by position and is refused.
+constexpr std::int64_t kVersion = 2;
 
 void sync_file(const fs::path& path) {
   const int fd = ::open(path.c_str(), O_RDONLY);
@@ -84,7 +86,8 @@ Archive read_checkpoint(const fs::path& path, CheckpointHeader& header) {
     throw h5::Error(path.string() + ": not an hlpm checkpoint");
   if (f.int_attribute("/", "version") != kVersion)
     throw h5::Error(path.string() + ": checkpoint version " + std::to_string(f.int_attribute("/", "version")) +
-                    ", this hlpm reads version " + std::to_string(kVersion));
+                    ", this hlpm reads version " + std::to_string(kVersion) +
+                    ": resume it with the hlpm that wrote it, or run the scene again");
   header.scene_hash = f.string_attribute("/", "scene_hash");
   header.scene_path = f.string_attribute("/", "scene_path");
   header.options_json = f.string_attribute("/", "options");

@@ -10,6 +10,8 @@
 #include <optional>
 #include <sstream>
 
+#include "io/csv_table.hpp"
+
 namespace hlpm::io {
 
 namespace fs = std::filesystem;
@@ -83,62 +85,14 @@ void flatten(const json& j, const std::string& prefix, std::map<std::string, jso
   }
 }
 
-struct Csv {
-  std::vector<std::string> header;
-  std::vector<std::vector<std::optional<double>>> rows;  // empty cells are nullopt
-  int column(const std::string& name) const {
-    for (std::size_t i = 0; i < header.size(); ++i)
-      if (header[i] == name) return static_cast<int>(i);
-    return -1;
-  }
-};
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cell;
-  std::istringstream s(line);
-  while (std::getline(s, cell, ',')) out.push_back(cell);
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
-}
-
-// A line without its end: LF, or CRLF as spreadsheets and Python's csv module write (RFC 4180).
-bool read_line(std::istream& in, std::string& line) {
-  if (!std::getline(in, line)) return false;
-  if (!line.empty() && line.back() == '\r') line.pop_back();
-  return true;
-}
-
-Csv read_csv(const fs::path& p) {
+// A run's CSV by its header; a file that does not read is bad input.
+CsvTable read_table(const fs::path& p) {
   require_file(p);
-  std::ifstream in(p);
-  Csv csv;
-  std::string line;
-  if (!read_line(in, line)) throw CompareInputError(p.string() + ": empty");
-  csv.header = split(line);
-  int n = 1;
-  while (read_line(in, line)) {
-    ++n;
-    if (line.empty()) continue;
-    const auto cells = split(line);
-    if (cells.size() != csv.header.size())
-      throw CompareInputError(p.string() + ":" + std::to_string(n) + ": " + std::to_string(cells.size()) +
-                              " cells, the header has " + std::to_string(csv.header.size()));
-    std::vector<std::optional<double>> row;
-    for (const auto& c : cells) {
-      if (c.empty()) {
-        row.emplace_back();
-        continue;
-      }
-      char* end = nullptr;
-      const double v = std::strtod(c.c_str(), &end);
-      if (end == c.c_str() || *end != '\0')
-        throw CompareInputError(p.string() + ":" + std::to_string(n) + ": not a number: " + c);
-      row.emplace_back(v);
-    }
-    csv.rows.push_back(std::move(row));
+  try {
+    return read_csv(p);
+  } catch (const CsvError& e) {
+    throw CompareInputError(e.what());
   }
-  return csv;
 }
 
 double lattice_spacing(const fs::path& run) {
@@ -229,8 +183,8 @@ void compare_summary(const fs::path& run, const fs::path& ref, const CompareTole
 }
 
 void compare_crack_tip(const fs::path& run, const fs::path& ref, const CompareTolerances& tol, Outcome& out) {
-  const Csv a = read_csv(run / "crack_tip.csv");
-  const Csv b = read_csv(ref / "crack_tip.csv");
+  const CsvTable a = read_table(run / "crack_tip.csv");
+  const CsvTable b = read_table(ref / "crack_tip.csv");
   if (a.header != b.header) throw CompareInputError("crack_tip.csv: the run's and the reference's columns differ");
   const int t = a.column("time_ms"), x = a.column("tip_x_cm"), y = a.column("tip_y_cm");
   if (t < 0 || x < 0 || y < 0) throw CompareInputError("crack_tip.csv: no time_ms, tip_x_cm or tip_y_cm column");
@@ -254,7 +208,7 @@ void compare_crack_tip(const fs::path& run, const fs::path& ref, const CompareTo
       worst_time = rb[ti].value_or(0);
     }
   }
-  auto initiation = [&](const Csv& c) -> std::optional<double> {
+  auto initiation = [&](const CsvTable& c) -> std::optional<double> {
     for (const auto& r : c.rows)
       if (r[xi] && r[yi]) return r[ti];
     return std::nullopt;
@@ -308,7 +262,7 @@ void compare_load(const fs::path& run, const fs::path& ref, const CompareToleran
     return;
   }
   if (ha != hb) throw CompareInputError("load_displacement.csv: only in the " + std::string(ha ? "run" : "reference"));
-  const Csv a = read_csv(fa), b = read_csv(fb);
+  const CsvTable a = read_table(fa), b = read_table(fb);
   if (a.header != b.header) throw CompareInputError("load_displacement.csv: the run's and the reference's columns differ");
   json cols = json::array();
   bool ok = true;

@@ -106,10 +106,20 @@ void CsvWriter::close() {
   if (rc != 0) throw std::runtime_error(path_.string() + ": close failed: " + std::strerror(errno));
 }
 
+void CsvWriter::transfer(Transfer& t) {
+  std::size_t bytes = complete_;
+  t("bytes", bytes);
+  if (t.restoring() && bytes != complete_)
+    throw Archive::Mismatch("checkpoint: " + path_.string() + " was continued from " + std::to_string(complete_) +
+                            " bytes, the checkpoint holds " + std::to_string(bytes));
+}
+
 CsvWriter open_run_csv(const std::filesystem::path& path, const std::vector<std::string>& columns,
-                       const Archive* resume, const std::string& key) {
+                       const Archive* resume, const std::string& field) {
   if (!resume) return CsvWriter(path, columns);
-  return CsvWriter(path, columns, static_cast<std::uintmax_t>(resume->get_int(key)));
+  std::size_t bytes = 0;
+  Transfer::restore_from(*resume, field + "/")("bytes", bytes);
+  return CsvWriter(path, columns, static_cast<std::uintmax_t>(bytes));
 }
 
 }  // namespace hlpm

@@ -27,6 +27,9 @@ class CsvWriter {
   void close();
   const std::filesystem::path& path() const { return path_; }
   std::uintmax_t bytes() const { return complete_; }  // the header and the complete rows
+  // Checkpoints: the file's length; restored, it must be the one the writer was opened at
+  // (open_run_csv reads it first).
+  void transfer(Transfer& t);
 
  private:
   void write(const std::string& line);
@@ -38,10 +41,10 @@ class CsvWriter {
   bool failed_ = false;
 };
 
-// A run's CSV file: created new, or, resuming, continued from the byte count the checkpoint
-// keeps under key.
+// A run's CSV file: created new, or, resuming, continued from the length the checkpoint keeps
+// for the writer saved as field (its transfer under that name).
 CsvWriter open_run_csv(const std::filesystem::path& path, const std::vector<std::string>& columns,
-                       const Archive* resume, const std::string& key);
+                       const Archive* resume, const std::string& field);
 
 // Shortest text that reads back as the same double; "nan" for NaN.
 std::string format_number(double v);

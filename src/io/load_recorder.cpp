@@ -17,8 +17,7 @@ std::vector<std::string> load_displacement_columns(const std::vector<std::string
 LoadRecorder::LoadRecorder(const std::filesystem::path& dir, const Simulation& sim, const LoadSetup& load,
                            std::vector<std::string> material_names, std::vector<bool> material_brittle,
                            const Archive* resume)
-    : csv_(open_run_csv(dir / "load_displacement.csv", load_displacement_columns(material_names), resume,
-                        "load/csv_bytes")),
+    : csv_(open_run_csv(dir / "load_displacement.csv", load_displacement_columns(material_names), resume, "load/csv")),
       load_(load),
       names_(std::move(material_names)),
       brittle_(std::move(material_brittle)) {
@@ -34,55 +33,29 @@ LoadRecorder::LoadRecorder(const std::filesystem::path& dir, const Simulation& s
     support_x0_.push_back(s.x[p]);
     support_y0_.push_back(s.y[p]);
   }
-  if (!resume) return;
-  const Archive& a = *resume;
-  std::vector<std::int64_t> broken(broken_.size());
-  a.get("load/broken", broken);
-  broken_.assign(broken.begin(), broken.end());
-  interface_broken_ = static_cast<std::size_t>(a.get_int("load/interface_broken"));
-  a.get("load/particle_node", particle_node_);
-  a.get("load/parent", sets_.parents(), true);
-  a.get("load/brittle_origin", brittle_origin_, true);
-  a.get("load/layer_bond", layer_bond_, true);
-  entered_ = a.get_int("load/entered") != 0;
-  has_sample_ = a.get_int("load/has_sample") != 0;
-  std::vector<double> v(7);
-  a.get("load/values", v);
-  peak_load_ = v[0];
-  peak_displacement_ = v[1];
-  work_ = v[2];
-  sampled_area_ = v[3];
-  last_load_ = v[4];
-  last_displacement_ = v[5];
-  std::vector<double> f;
-  a.get("load/filter", f, true);
-  for (std::size_t i = 0; i + 1 < f.size(); i += 2) window_.push_back({f[i], f[i + 1]});
-  std::vector<double> pf(2);
-  a.get("load/peak_filtered", pf);
-  peak_filtered_ = pf[0];
-  peak_filtered_time_ = pf[1];
-  std::vector<double> fb;
-  if (a.has("load/first_break")) a.get("load/first_break", fb, true);
-  if (fb.size() == 3) first_break_ = std::array<double, 3>{fb[0], fb[1], fb[2]};
+  if (resume) restore_fields(*this, *resume, "load/");
 }
 
-void LoadRecorder::save(Archive& a) const {
-  a.put_int("load/csv_bytes", static_cast<std::int64_t>(csv_.bytes()));
-  a.put("load/broken", std::vector<std::int64_t>(broken_.begin(), broken_.end()));
-  a.put_int("load/interface_broken", static_cast<std::int64_t>(interface_broken_));
-  a.put("load/particle_node", particle_node_);
-  a.put("load/parent", sets_.parents());
-  a.put("load/brittle_origin", brittle_origin_);
-  a.put("load/layer_bond", layer_bond_);
-  a.put_int("load/entered", entered_ ? 1 : 0);
-  a.put_int("load/has_sample", has_sample_ ? 1 : 0);
-  a.put("load/values", std::vector<double>{peak_load_, peak_displacement_, work_, sampled_area_, last_load_,
-                                           last_displacement_, 0.0});
-  std::vector<double> f;
-  for (const auto& w : window_) f.insert(f.end(), {w[0], w[1]});
-  a.put("load/filter", f);
-  a.put("load/peak_filtered", std::vector<double>{peak_filtered_, peak_filtered_time_});
-  if (first_break_) a.put("load/first_break", std::vector<double>((*first_break_).begin(), (*first_break_).end()));
+void LoadRecorder::transfer(Transfer& t) {
+  t("csv", csv_);
+  t("broken", broken_);
+  t("interface_broken", interface_broken_);
+  t("particle_node", particle_node_);
+  t("parent", sets_.parents(), Length::Any);
+  t("brittle_origin", brittle_origin_, Length::Any);
+  t("layer_bond", layer_bond_, Length::Any);
+  t("entered", entered_);
+  t("has_sample", has_sample_);
+  t("peak_load", peak_load_);
+  t("peak_displacement", peak_displacement_);
+  t("work", work_);
+  t("sampled_area", sampled_area_);
+  t("last_load", last_load_);
+  t("last_displacement", last_displacement_);
+  t("filter", window_);
+  t("peak_filtered", peak_filtered_);
+  t("peak_filtered_time", peak_filtered_time_);
+  t("first_break", first_break_);
 }
 
 double LoadRecorder::support_reaction(const Simulation& sim) const {

@@ -29,7 +29,8 @@ class LoadRecorder final : public RunObserver {
                std::vector<std::string> material_names, std::vector<bool> material_brittle,
                const Archive* resume = nullptr);
   void on_sample(const Sample& s, const Simulation& sim) override;
-  void save(Archive& a) const override;
+  void save(Archive& a) const override { save_fields(*this, a, "load/"); }
+  void transfer(Transfer& t);
   void on_breaks(const std::vector<BreakEvent>& breaks, const Simulation& sim) override;
   void close() { csv_.close(); }
 

@@ -23,15 +23,15 @@ const std::vector<std::string>& energy_columns() {
 }
 
 RunRecorder::RunRecorder(const std::filesystem::path& dir, const Archive* resume)
-    : crack_(open_run_csv(dir / "crack_tip.csv", crack_tip_columns(), resume, "recorder/crack_tip_bytes")),
-      energy_(open_run_csv(dir / "energy.csv", energy_columns(), resume, "recorder/energy_bytes")) {
-  if (resume) samples_ = static_cast<std::size_t>(resume->get_int("recorder/samples"));
+    : crack_(open_run_csv(dir / "crack_tip.csv", crack_tip_columns(), resume, "recorder/crack_tip")),
+      energy_(open_run_csv(dir / "energy.csv", energy_columns(), resume, "recorder/energy")) {
+  if (resume) restore_fields(*this, *resume, "recorder/");
 }
 
-void RunRecorder::save(Archive& a) const {
-  a.put_int("recorder/crack_tip_bytes", static_cast<std::int64_t>(crack_.bytes()));
-  a.put_int("recorder/energy_bytes", static_cast<std::int64_t>(energy_.bytes()));
-  a.put_int("recorder/samples", static_cast<std::int64_t>(samples_));
+void RunRecorder::transfer(Transfer& t) {
+  t("crack_tip", crack_);
+  t("energy", energy_);
+  t("samples", samples_);
 }
 
 void RunRecorder::on_sample(const Sample& s, const Simulation&) {

@@ -22,7 +22,8 @@ class RunRecorder final : public RunObserver {
   // With resume, continues the files of a stopped run from the checkpoint's rows.
   explicit RunRecorder(const std::filesystem::path& dir, const Archive* resume = nullptr);
   void on_sample(const Sample& s, const Simulation& sim) override;
-  void save(Archive& a) const override;
+  void save(Archive& a) const override { save_fields(*this, a, "recorder/"); }
+  void transfer(Transfer& t);
   void close();
   const Sample& last() const { return last_; }
   bool has_sample() const { return samples_ > 0; }

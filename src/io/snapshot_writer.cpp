@@ -91,17 +91,7 @@ SnapshotWriter::SnapshotWriter(const fs::path& dir, const Simulation& sim, doubl
   break_time_.assign(bond_pairs_.size() / 2, std::numeric_limits<double>::quiet_NaN());
   const fs::path path = dir / "snapshots.h5";
   const fs::path temporary = dir / "snapshots.h5.tmp";
-  if (resume) {
-    const Archive& a = *resume;
-    a.get("snapshots/break_time", break_time_);
-    a.get("snapshots/times", times_, true);
-    a.get("snapshots/steps", steps_, true);
-    a.get("snapshots/pair_offsets", pair_offsets_, true);
-    a.get("snapshots/pair_counts", pair_counts_, true);
-    pair_rows_ = a.get_int("snapshots/pair_rows");
-    next_ = a.get_int("snapshots/next");
-    breaks_changed_ = a.get_int("snapshots/breaks_changed") != 0;
-  }
+  if (resume) restore_fields(*this, *resume, "snapshots/");
   // The file is built under a temporary name and renamed into place once it opens, so a run
   // stopped while it is made leaves no snapshots.h5 rather than one that does not open.
   try {
@@ -312,14 +302,18 @@ void SnapshotWriter::write_views() const {
 
 void SnapshotWriter::save(Archive& a) const {
   sync();
-  a.put("snapshots/break_time", break_time_);
-  a.put("snapshots/times", times_);
-  a.put("snapshots/steps", steps_);
-  a.put("snapshots/pair_offsets", pair_offsets_);
-  a.put("snapshots/pair_counts", pair_counts_);
-  a.put_int("snapshots/pair_rows", pair_rows_);
-  a.put_int("snapshots/next", next_);
-  a.put_int("snapshots/breaks_changed", breaks_changed_ ? 1 : 0);
+  save_fields(*this, a, "snapshots/");
+}
+
+void SnapshotWriter::transfer(Transfer& t) {
+  t("break_time", break_time_);
+  t("times", times_, Length::Any);
+  t("steps", steps_, Length::Any);
+  t("pair_offsets", pair_offsets_, Length::Any);
+  t("pair_counts", pair_counts_, Length::Any);
+  t("pair_rows", pair_rows_);
+  t("next", next_);
+  t("breaks_changed", breaks_changed_);
 }
 
 void SnapshotWriter::close() {

@@ -51,6 +51,8 @@ class SnapshotWriter final : public RunObserver {
   void on_breaks(const std::vector<BreakEvent>& breaks, const Simulation& sim) override;
   // Also brings the file and the XDMF up to date: a checkpoint's snapshots are on the disk.
   void save(Archive& a) const override;
+  // The fields save carries and a resumed writer restores, under "snapshots/".
+  void transfer(Transfer& t);
   void close();
 
   std::size_t snapshots() const { return times_.size(); }
