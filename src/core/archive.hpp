@@ -108,7 +108,11 @@ class Transfer {
   void operator()(const std::string& name, std::vector<T>& values, Length length = Length::AsBuilt) {
     // A count per item (std::size_t) is kept as int64, the archive's integer.
     using Stored = std::conditional_t<std::is_same_v<T, std::size_t>, std::int64_t, T>;
-    if (!restoring()) return out_->put(prefix_ + name, std::vector<Stored>(values.begin(), values.end()));
+    if (!restoring()) {
+      if constexpr (std::is_same_v<Stored, T>) out_->put(prefix_ + name, values);
+      else out_->put(prefix_ + name, std::vector<Stored>(values.begin(), values.end()));
+      return;
+    }
     const std::vector<Stored>& v = read<Stored>(name, length == Length::AsBuilt ? values.size() : kAnyLength);
     values.assign(v.begin(), v.end());
   }

@@ -76,6 +76,17 @@ struct Schedule {
   std::size_t main_bonds_before = 0;  // the main crack's bonds after the last step
   double next_checkpoint = 0;  // s
 
+  // The stop condition: once the main crack's tip reaches the scene's x (or y), the run ends
+  // the stop delay later.
+  void stop_after_tip(const Sample& s, const RunControl& control) {
+    if (stop_scheduled || !s.crack.main_crack) return;
+    if ((control.stop_tip_x && s.crack.tip_x >= *control.stop_tip_x) ||
+        (control.stop_tip_y && s.crack.tip_y >= *control.stop_tip_y)) {
+      stop_scheduled = true;
+      end_time = std::min(end_time, s.time + control.stop_delay);
+    }
+  }
+
   void transfer(Transfer& t) {
     t("end_time", end_time);
     t("next_sample", next_sample);
@@ -84,6 +95,21 @@ struct Schedule {
     t("next_checkpoint", next_checkpoint);
   }
 };
+
+// The guard against a state that stayed finite but lost its energy: a step that carried bonds
+// far past the compression range in one drift (the adaptive step shortens the steps after it,
+// not that one) can multiply the energy and still look like a run.
+void check_energy_balance(const Sample& s, const RunControl& control, double min_ratio, int step_changes) {
+  if (!(control.max_energy_error > 0 && std::abs(s.energy.balance_error()) > control.max_energy_error)) return;
+  std::ostringstream msg;
+  msg << "step " << s.step << " (t = " << s.time * 1e3 << " ms): the energy balance error is "
+      << s.energy.balance_error() << ", past time.max_energy_error = " << control.max_energy_error
+      << " (shortest bond seen at a sample r/r0 = " << min_ratio << ", " << step_changes
+      << " step changes so far); likely cause: a motion so violent that one step compressed bonds far past "
+      << "the range the step was computed for: lower time.step_fraction or raise time.max_compression (both "
+      << "shorten the step)";
+  throw SimulationFailure(msg.str());
+}
 
 double grip_force(const Simulation& sim) {
   if (sim.motions().empty()) return 0.0;
@@ -174,26 +200,8 @@ RunSummary run(Simulation& sim, CrackTracker& tracker, const RunControl& control
     s.grip_force = grip_force(sim);
     history.add(s);
     observer.on_sample(s, sim);
-    // The guard against a state that stayed finite but lost its energy: a step that carried
-    // bonds far past the compression range in one drift (the adaptive step shortens the steps
-    // after it, not that one) can multiply the energy and still look like a run.
-    if (control.max_energy_error > 0 && std::abs(s.energy.balance_error()) > control.max_energy_error) {
-      std::ostringstream msg;
-      msg << "step " << k << " (t = " << t * 1e3 << " ms): the energy balance error is " << s.energy.balance_error()
-          << ", past time.max_energy_error = " << control.max_energy_error << " (shortest bond seen at a sample r/r0 = "
-          << history.summary.min_bond_length_ratio << ", " << sim.step_changes()
-          << " step changes so far); likely cause: a motion so violent that one step compressed bonds far past "
-          << "the range the step was computed for: lower time.step_fraction or raise time.max_compression (both "
-          << "shorten the step)";
-      throw SimulationFailure(msg.str());
-    }
-
-    if (!plan.stop_scheduled && s.crack.main_crack &&
-        ((control.stop_tip_x && s.crack.tip_x >= *control.stop_tip_x) ||
-         (control.stop_tip_y && s.crack.tip_y >= *control.stop_tip_y))) {
-      plan.stop_scheduled = true;
-      plan.end_time = std::min(plan.end_time, t + control.stop_delay);
-    }
+    check_energy_balance(s, control, history.summary.min_bond_length_ratio, sim.step_changes());
+    plan.stop_after_tip(s, control);
     return !last;
   };
 
