@@ -50,11 +50,12 @@ hlpm_test(test_beam SOURCES
   beam/test_virtual_test.cpp
   beam/test_beam_run.cpp
   beam/test_beam_theory.cpp
+  beam/test_beam_physics.cpp
   LIBS hlpm_scene hlpm_io nlohmann_json::nlohmann_json)
 hlpm_test(test_compare SOURCES compare/test_compare.cpp compare/test_tolerances.cpp compare/test_reference_properties.cpp
   LIBS hlpm_render hlpm_scene nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 hlpm_test(test_study SOURCES study/test_study.cpp LIBS hlpm_study)
-hlpm_test(test_hard SOURCES hard/test_hard_cases.cpp LIBS hlpm_scene)
+hlpm_test(test_hard SOURCES hard/test_hard_cases.cpp hard/test_crushing.cpp LIBS hlpm_scene nlohmann_json::nlohmann_json)
 hlpm_test(test_snapshots SOURCES snapshots/test_checkpoint.cpp LIBS hlpm_scene hlpm_io)
 # Checkpoint fields by name and the one CSV reader; the builders assemble() composes; render.
 hlpm_test(test_io SOURCES io/test_archive.cpp io/test_csv_table.cpp LIBS hlpm_scene hlpm_io)
@@ -84,8 +85,10 @@ endforeach()
 hlpm_test(test_sweep SOURCES sweep/test_sweep.cpp LIBS hlpm_sweep hlpm_scene)
 
 # Every input in tests/fuzz/corpus/ (what make fuzz found, and inputs written to reach the
-# loader's edges) through the fuzz target, built without libFuzzer.
+# loader's edges) through the fuzz target, built without libFuzzer, against the outcome
+# tests/fuzz/expected.txt records for it.
 add_executable(fuzz_replay fuzz/replay.cpp fuzz/fuzz_scene.cpp)
 target_link_libraries(fuzz_replay PRIVATE hlpm_scene hlpm_warnings)
-add_test(NAME "fuzz corpus replays through the scene loader" COMMAND fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
+add_test(NAME "fuzz corpus replays through the scene loader" COMMAND fuzz_replay
+  --expected ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/expected.txt ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
 set_tests_properties("fuzz corpus replays through the scene loader" PROPERTIES TIMEOUT ${HLPM_TEST_TIMEOUT})

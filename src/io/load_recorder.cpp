@@ -40,6 +40,7 @@ void LoadRecorder::transfer(Transfer& t) {
   t("csv", csv_);
   t("broken", broken_);
   t("interface_broken", interface_broken_);
+  t("compressive_broken", compressive_broken_);
   t("particle_node", particle_node_);
   t("parent", sets_.parents(), Length::Any);
   t("brittle_origin", brittle_origin_, Length::Any);
@@ -84,6 +85,7 @@ void LoadRecorder::on_breaks(const std::vector<BreakEvent>& breaks, const Simula
     const bool inside = ma == mb;
     if (inside) ++broken_[static_cast<std::size_t>(ma)];
     else ++interface_broken_;
+    if (e.compressive) ++compressive_broken_;
 
     const int node = sets_.add();
     brittle_origin_.push_back(inside && brittle_[static_cast<std::size_t>(ma)] ? 1 : 0);
@@ -171,6 +173,7 @@ void LoadRecorder::add_to_summary(nlohmann::ordered_json& j) const {
   nlohmann::ordered_json by;
   for (std::size_t m = 0; m < names_.size(); ++m) by[names_[m]] = broken_[m];
   j["broken_bonds_by_material"] = by;
+  j["compressive_broken_bonds"] = compressive_broken_;
   j["interface_broken_bonds"] = interface_broken_;
   j["crack_entered_layer"] = entered_;
 }
