@@ -188,3 +188,37 @@ TEST_CASE("archive: a checkpoint of the positional layout (version 1) is refused
   CheckpointHeader header;
   CHECK_THROWS_WITH(read_checkpoint(file, header), Catch::Contains("checkpoint version 1, this hlpm reads version 2"));
 }
+
+TEST_CASE("archive: every field the run loop saves, its resume reads", "[archive][checkpoint]") {
+  const Scene scene = parse_scene(read_file(fs::path(source_dir()) / "experiments" / "ci" / "ci_plate_brittle.toml"),
+                                  "plate.toml");
+  struct Keep final : CheckpointSink {
+    Archive last;
+    void write(const Archive& a) override { last = a; }
+  } sink;
+  struct Quiet final : RunObserver {
+    void on_sample(const Sample&, const Simulation&) override {}
+  } quiet;
+  // Past initiation (1.6 ms), so that the crack history's optional times are set.
+  Assembly a = assemble(scene);
+  RunControl control = a.control;
+  control.end_time = 1.8e-3;
+  RunExtras extras;
+  extras.checkpoints = &sink;
+  extras.checkpoint_interval = 1.7e-3;
+  run(*a.simulation, *a.tracker, control, quiet, extras);
+  REQUIRE(sink.last.has("loop/summary/crack_initiation_time.set"));
+  CHECK(sink.last.get<std::int64_t>("loop/summary/crack_initiation_time.set") == std::vector<std::int64_t>{1});
+  std::size_t loop_fields = 0;
+  for (const auto& [name, array] : sink.last.arrays()) {
+    if (name.rfind("loop/", 0) != 0) continue;
+    ++loop_fields;
+    INFO(name);
+    Assembly b = assemble(scene);
+    const Archive lacking = without(sink.last, name);
+    RunExtras resume;
+    resume.resume = &lacking;
+    CHECK_THROWS_WITH(run(*b.simulation, *b.tracker, control, quiet, resume), Catch::Contains("'" + name + "'"));
+  }
+  CHECK(loop_fields > 20);
+}
