@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/body.hpp"
+#include "core/bond_failure.hpp"
 #include "core/bond_law.hpp"
 #include "core/bond_scatter.hpp"
 #include "core/effect.hpp"
@@ -55,6 +56,9 @@ class AxialBonds final : public Effect {
   bool scattered() const { return !break2_[0].empty(); }
   // The tensile break length of the bond in slot (d, k), cm: its own with scatter.
   double break_length(int d, std::size_t k) const;
+  // The law's state of the bond in slot (d, k): the cohesive law's largest strain reached
+  // (docs/model.md 3.7); 0 for a law without a history.
+  double history(int d, std::size_t k) const;
 
  private:
   // The bond forces on the partners, of every row (add_forces, which may split rows between
@@ -71,19 +75,17 @@ class AxialBonds final : public Effect {
 
   std::size_t local(std::size_t k) const { return k - base_; }
   void record_breaks(const State& s, std::vector<BreakEvent>& out, double time);
-  // Calls f(kernel, rows) with the law's kernel and force rows of the simulation's precision,
-  // each with and without per-bond break lengths: the loops are compiled for each combination.
+  // Calls f(failure, kernel, rows) with the group's failure test, the law's kernel and the force
+  // rows, all in the simulation's precision: the loops are compiled for each combination.
   template <class F>
   void with_kernel(F&& f);
+  // Calls f(failure) with the failure test of this group's bonds in precision T: the law's
+  // tensile limit or each bond's own, and the compressive limit where the law has one.
+  template <class T, class Law, class F>
+  void with_failure(const Law& law, F&& f) const;
   // The bonds of owner row j through the law's kernel; rows(d, j) gives the row's force arrays.
-  template <bool Scattered, class Kernel, class Rows>
-  void sweep_row(const Kernel& kernel, const State& s, int j, Rows&& rows);
-  // Calls f(std::true_type) with per-bond break lengths, f(std::false_type) without.
-  template <class F>
-  void with_limit(F&& f) const {
-    if (scattered()) f(std::true_type{});
-    else f(std::false_type{});
-  }
+  template <class Failure, class Kernel, class Rows>
+  void sweep_row(const Failure& failure, const Kernel& kernel, const State& s, int j, Rows&& rows);
   // The total force on the particles of row t from the swept rows t and t-1 (rows(d, j) gives
   // them), into fx, fy (onto what they hold, with accumulate) in one pass; with advance, also
   // the row's kick and drift (step_alone).
@@ -96,12 +98,21 @@ class AxialBonds final : public Effect {
   template <class T>
   auto every_row(ForceRows<T>& force_rows);
 
-  // Break events and the compression flag of the evaluation just swept.
+  // Break events, the compression flag and the dissipated energy of the evaluation just swept.
   void finish_evaluation(ForceContext& ctx);
+  void allocate_history();  // for a law with a history only
+  // The history arrays of precision T; the energy row j's bonds have dissipated by their
+  // histories, and its booking after a sweep in which grew of its histories grew.
+  template <class T>
+  std::array<std::vector<T>, kDirections>& history_rows();
+  double dissipated_in_row(int j) const;
+  void book_dissipation(int j, int grew);
+  double history_of(int d, std::size_t l) const;  // by local slot; 0 without a history
+  double bond_energy(int d, std::size_t l, double r) const;  // the stored energy of a bond at length r, erg
   // Calls visit(direction, owner, partner, local slot) for every bond slot of owner row j.
   template <class Visit>
   void for_each_bond_of_row(int j, Visit&& visit) const;
-  // Calls visit(k, partner, length) for every intact bond, in slot order.
+  // Calls visit(direction, local slot, length) for every intact bond, in slot order.
   template <class Visit>
   void for_each_intact(const State& s, Visit&& visit) const;
 
@@ -124,6 +135,12 @@ class AxialBonds final : public Effect {
   // bond's displacement, and |rest vector|^2 - r0^2 (0 but for rounding).
   std::array<std::array<double, 2>, kDirections> rest_vector_{};
   std::array<float, kDirections> rest_mismatch_{};
+  // The law's per-bond history (docs/model.md 3.7) in the loop's precision: empty for a law
+  // without one. Per owner row: what its bonds have dissipated, erg, and what the last
+  // evaluation added to it.
+  std::array<std::vector<double>, kDirections> history_;
+  std::array<std::vector<float>, kDirections> history_single_;
+  std::vector<double> row_dissipated_, row_dissipating_;
   ForceRows<double> rows_double_;
   ForceRows<float> rows_single_;
   std::vector<int> row_breaks_;

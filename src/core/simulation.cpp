@@ -196,6 +196,9 @@ Simulation::Evaluation Simulation::evaluate(bool measure) {
   }
   std::sort(breaks_.begin(), breaks_.end(), [](const BreakEvent& a, const BreakEvent& b) { return a.slot < b.slot; });
   apply_breaks();
+  // The damage of softening bonds in reaching these positions, booked with this step's reading
+  // as a break's released energy is.
+  dissipated_ += ctx.dissipated;
   return out;
 }
 

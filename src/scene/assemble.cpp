@@ -9,6 +9,7 @@
 #include "core/angular_springs.hpp"
 #include "core/axial_bonds.hpp"
 #include "core/calibration.hpp"
+#include "core/overloaded.hpp"
 #include "core/stable_step.hpp"
 #include "core/units.hpp"
 #include "scene/builders.hpp"
@@ -24,21 +25,36 @@ Material material_from_spec(const MaterialSpec& spec, double spacing_cm) {
   // docs/model.md 3.3: "lattice-exact" calibrates the bonds with a scaled modulus and keeps the
   // failure strains; a material given by G keeps its G (its nominal E is what G gives).
   const bool exact = spec.calibration == Calibration::LatticeExact;
-  double E_nominal = 0;
-  if (const auto* lj = std::get_if<LennardJonesSpec>(&spec.law)) {
-    E_nominal = lj->youngs_modulus_GPa ? *lj->youngs_modulus_GPa * units::dyn_per_cm2_per_GPa
-                                       : lennard_jones_from_G(lj->p, lj->q, spacing_cm, *lj->G).youngs_modulus();
-    const double E_bond = exact ? lattice_exact_bond_modulus(E_nominal, spec.poisson_ratio) : E_nominal;
-    m.law = lj->G && !exact ? lennard_jones_from_G(lj->p, lj->q, spacing_cm, *lj->G)
-                            : lennard_jones_from_modulus(lj->p, lj->q, spacing_cm, E_bond);
-  } else {
-    const auto& lb = std::get<LinearBrittleSpec>(spec.law);
-    E_nominal = lb.youngs_modulus_GPa * units::dyn_per_cm2_per_GPa;
-    const double E_bond = exact ? lattice_exact_bond_modulus(E_nominal, spec.poisson_ratio) : E_nominal;
-    const double scale = E_bond / E_nominal;
-    m.law = linear_brittle_from_modulus(spacing_cm, E_bond, lb.tensile_strength_MPa * units::dyn_per_cm2_per_MPa * scale,
-                                        lb.compressive_strength_MPa * units::dyn_per_cm2_per_MPa * scale);
-  }
+  const double E_nominal = std::visit(
+      Overloaded{
+          [&](const LennardJonesSpec& lj) {
+            const double E = lj.youngs_modulus_GPa ? *lj.youngs_modulus_GPa * units::dyn_per_cm2_per_GPa
+                                                   : lennard_jones_from_G(lj.p, lj.q, spacing_cm, *lj.G).youngs_modulus();
+            const double E_bond = exact ? lattice_exact_bond_modulus(E, spec.poisson_ratio) : E;
+            m.law = lj.G && !exact ? lennard_jones_from_G(lj.p, lj.q, spacing_cm, *lj.G)
+                                   : lennard_jones_from_modulus(lj.p, lj.q, spacing_cm, E_bond);
+            return E;
+          },
+          [&](const LinearBrittleSpec& lb) {
+            const double E = lb.youngs_modulus_GPa * units::dyn_per_cm2_per_GPa;
+            const double E_bond = exact ? lattice_exact_bond_modulus(E, spec.poisson_ratio) : E;
+            const double scale = E_bond / E;
+            m.law = linear_brittle_from_modulus(spacing_cm, E_bond, lb.tensile_strength_MPa * units::dyn_per_cm2_per_MPa * scale,
+                                                lb.compressive_strength_MPa * units::dyn_per_cm2_per_MPa * scale);
+            return E;
+          },
+          [&](const CohesiveSpec& c) {
+            // docs/model.md 3.7: the strains as for the linear law; the bond's share of G_F
+            // whatever the calibration.
+            const double E = c.youngs_modulus_GPa * units::dyn_per_cm2_per_GPa;
+            const double E_bond = exact ? lattice_exact_bond_modulus(E, spec.poisson_ratio) : E;
+            const double scale = E_bond / E;
+            const double W = bond_fracture_energy(c.fracture_energy_J_m2 * units::erg_per_cm2_per_J_per_m2, spacing_cm);
+            m.law = cohesive_from_modulus(spacing_cm, E_bond, c.tensile_strength_MPa * units::dyn_per_cm2_per_MPa * scale,
+                                          c.compressive_strength_MPa * units::dyn_per_cm2_per_MPa * scale, W);
+            return E;
+          }},
+      spec.law);
   if (spec.disorder) {
     BondScatter sc;
     sc.kind = spec.disorder->distribution == "normal" ? BondScatter::Kind::Normal : BondScatter::Kind::Weibull;
@@ -86,7 +102,8 @@ LinearBrittleLaw interface_law(const Material& a, const Material& b, const Inter
   LinearBrittleLaw law;
   law.r0 = r0;
   law.S0 = o.stiffness > 0 ? o.stiffness : 2.0 * sa * sb / (sa + sb);
-  auto tension_failure_force = [](const Material& m) { return std::abs(m.law.force(m.law.break_length())); };
+  // The tensile failure force of a half is its law's peak (a cohesive half softens past it).
+  auto tension_failure_force = [](const Material& m) { return std::abs(m.law.force(m.law.peak_length())); };
   const double tension = std::min(tension_failure_force(a), tension_failure_force(b));
   law.rt = o.failure_strain > 0 ? r0 * (1.0 + o.failure_strain) : r0 + tension / law.S0;
   double compression = std::numeric_limits<double>::infinity();
@@ -213,10 +230,7 @@ Assembly assemble(const Scene& scene) {
   }
   run.add(build_damping(scene));
 
-  for (const Material& mat : body.materials) {
-    out.material_names.push_back(mat.name);
-    out.material_brittle.push_back(mat.law.elastic_brittle());
-  }
+  for (const Material& mat : body.materials) out.material_names.push_back(mat.name);
   for (const PlacedEffect& e : run.effects) out.effect_names.push_back(e.effect->name());
   for (const PrescribedMotion& m : run.motions) out.effect_names.push_back("prescribed_motion(" + m.name() + ")");
   out.stable_time_step = stable_time_step(run.effects);

@@ -2,7 +2,7 @@
 // The builders assemble() composes: one function per feature of a scene, each building its
 // feature from the scene's tables and the body in one call (as Box2D builds each body, shape
 // or joint from its definition) and returning all that the feature adds to the run as one
-// value. A new feature is a new builder and one line in assemble() (docs/development.md).
+// value. A new feature is a new builder and one line in assemble() (docs/developing.md).
 #include <array>
 #include <cstddef>
 #include <cstdint>
