@@ -1,7 +1,9 @@
 # The solver core: knows nothing of files, scenes or rendering.
 add_library(hlpm_core STATIC
   core/lattice.cpp
-  core/bond_law.cpp
+  core/lennard_jones_law.cpp
+  core/linear_brittle_law.cpp
+  core/cohesive_law.cpp
   core/bond_scatter.cpp
   core/materials.cpp
   core/body.cpp
@@ -35,6 +37,10 @@ add_library(hlpm_scene STATIC
   scene/toml_reader.cpp
   scene/scene_loader.cpp
   scene/assemble.cpp
+  scene/edges.cpp
+  scene/build_supports.cpp
+  scene/build_loads.cpp
+  scene/build_run.cpp
   scene/virtual_test.cpp
 )
 target_include_directories(hlpm_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -45,6 +51,7 @@ add_library(hlpm_io STATIC
   io/gnuplot.cpp
   io/run_directory.cpp
   io/csv_writer.cpp
+  io/csv_table.cpp
   io/run_recorder.cpp
   io/load_recorder.cpp
   io/crack_list.cpp

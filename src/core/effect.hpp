@@ -1,11 +1,13 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "core/archive.hpp"
 #include "core/lattice.hpp"
+#include "core/leapfrog.hpp"
 #include "core/state.hpp"
 
 namespace hlpm {
@@ -22,18 +24,20 @@ struct BreakEvent {
 };
 
 // The kick and drift of a step, for an effect that advances the state itself (step_alone):
-// v(k+1/2) = v(k-1/2) + kick a(k), r(k+1) = r(k) + drift v(k+1/2), written to the next arrays.
+// the simulation's leapfrog, written to the next arrays.
 struct Advance {
-  double kick = 0, drift = 0;  // s
-  double vmax = 0;             // cm/s: faster than this counts as a runaway
+  KickDrift leapfrog;
   double *x_next = nullptr, *y_next = nullptr, *vx_next = nullptr, *vy_next = nullptr;
-  std::int64_t runaway = 0;    // particles past vmax or not finite
+  std::int64_t runaway = 0;  // particles past the leapfrog's vmax or not finite
 };
 
 struct ForceContext {
   State& state;
   std::vector<BreakEvent>& breaks;  // effects append the bonds they broke
   double dt = 0;                    // s, the step that follows this evaluation
+  // Energy dissipated in reaching these positions (the damage of softening bonds), erg: booked
+  // with this step's reading, as a break's released energy is.
+  double dissipated = 0;
 };
 
 // When an effect's forces are evaluated within a step. Effects whose forces depend on the
@@ -70,9 +74,9 @@ class Effect {
   // The same, as found by the last potential_energy() (a sample), without another scan.
   virtual double sampled_min_length_ratio() const { return 1.0; }
   // What this effect carries from one step to the next (broken bonds, neighbour lists, the
-  // compression allowance), under names that begin with prefix. An effect whose forces depend
-  // only on the state needs neither.
-  virtual void save(Archive&, const std::string& /*prefix*/) const {}
+  // compression allowance), saved and restored by the same list (Transfer). An effect whose
+  // forces depend only on the state has none.
+  virtual void transfer(Transfer&) {}
   // True while this effect adds no force unless a bond breaks in the evaluation (contact on an
   // intact lattice): the bonds may then step alone, the step redone as usual if one breaks.
   virtual bool idle_without_breaks() const { return false; }
@@ -91,7 +95,17 @@ class Effect {
   virtual void append_intact_bonds(std::vector<std::uint32_t>& /*ends*/) const {}
   // This effect's bonds at particle k, for a failure report ("" when it has none there).
   virtual std::string describe_particle(const State&, std::size_t /*k*/) const { return {}; }
-  virtual void restore(const Archive&, const std::string& /*prefix*/) {}
+};
+
+// The particle set an effect alone acts on, for the stable step's bound (stable_step.hpp): a
+// material's index for its own bonds and springs, kSpansParticleSets for an effect that acts
+// across materials (interface bonds, contact, rigid tools, damping).
+inline constexpr int kSpansParticleSets = -1;
+
+// An effect as a builder hands it to a simulation: with the particle set it acts on.
+struct PlacedEffect {
+  std::unique_ptr<Effect> effect;
+  int particle_set = kSpansParticleSets;
 };
 
 }  // namespace hlpm
