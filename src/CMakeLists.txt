@@ -70,15 +70,17 @@ add_library(hlpm_run STATIC run/run_service.cpp)
 target_include_directories(hlpm_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hlpm_run PUBLIC hlpm_io hlpm_scene hlpm_frames PRIVATE hlpm_warnings)
 
-# The accuracy/cost study: a scene over time-step fractions and lattice spacings.
-add_library(hlpm_study STATIC study/study.cpp)
-target_include_directories(hlpm_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hlpm_study PUBLIC hlpm_run PRIVATE hlpm_warnings)
-
-# Parameter sweeps: a scene over values of its keys, a run directory each, and their table.
-add_library(hlpm_sweep STATIC sweep/sweep.cpp)
+# Parameter sweeps: a scene over values of its keys, a run directory each, and their table;
+# the pool that runs a study's runs and the reporting (CSV, markdown, gnuplot) of both.
+add_library(hlpm_sweep STATIC sweep/sweep.cpp sweep/report.cpp sweep/pool.cpp)
 target_include_directories(hlpm_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hlpm_sweep PUBLIC hlpm_io nlohmann_json::nlohmann_json PRIVATE tomlplusplus::tomlplusplus hlpm_warnings)
+
+# The accuracy/cost study: a scene over time-step fractions and lattice spacings, in-process,
+# on the sweep's pool and reporting.
+add_library(hlpm_study STATIC study/study.cpp)
+target_include_directories(hlpm_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hlpm_study PUBLIC hlpm_run hlpm_sweep PRIVATE hlpm_warnings)
 
 add_library(hlpm_cli_lib STATIC
   cli/commands.cpp

@@ -3,14 +3,12 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <mutex>
 #include <optional>
-#include <thread>
 
 #include "cli/commands.hpp"
 #include "cli/progress.hpp"
@@ -20,6 +18,7 @@
 #include "scene/scene_loader.hpp"
 #include "cli/stop_signal.hpp"
 #include "study/study.hpp"
+#include "sweep/pool.hpp"
 
 namespace hlpm::cli {
 
@@ -42,18 +41,16 @@ class ShareDone final : public RunObserver {
   double end_;
 };
 
-// The study's runs, `jobs` at a time, the largest (in particle-steps) first, each on `threads`
-// threads; the results in the plan's order, the same whatever the order they ran in (a run's
-// outputs do not depend on its thread count or on other runs). With one job a run shows its
-// own progress; with more, the study prints a line every 10 s.
+// The study's runs on the sweep's pool, `jobs` at a time, the largest (in particle-steps)
+// first, each on `threads` threads; the results in the plan's order, the same whatever the order
+// they ran in (a run's outputs do not depend on its thread count or on other runs). With one job
+// a run shows its own progress; with more, the study prints a line every 10 s.
 class StudyRuns {
  public:
   StudyRuns(const std::vector<study::Case>& cases, const std::vector<double>& predicted,
             const std::vector<std::size_t>& particles, const fs::path& dir, bool quiet)
       : cases_(cases), predicted_(predicted), particles_(particles), dir_(dir), quiet_(quiet),
-        share_(cases.size()), results_(cases.size()) {
-    for (std::size_t i = 0; i < cases.size(); ++i) order_.push_back(i);
-    std::stable_sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) { return predicted[a] > predicted[b]; });
+        share_(cases.size()), started_(cases.size(), false), results_(cases.size()) {
     for (double p : predicted) total_ += p;
   }
 
@@ -61,17 +58,15 @@ class StudyRuns {
   // could not be written).
   bool run(int jobs, int threads, std::string& error) {
     start_ = Clock::now();
-    if (jobs == 1) {
-      work(threads, true);
-    } else {
-      std::vector<std::thread> lanes;
-      for (int j = 0; j < jobs; ++j) lanes.emplace_back([this, threads] { work(threads, false); });
-      std::unique_lock lock(mutex_);
-      while (!changed_.wait_for(lock, std::chrono::seconds(10), [&] { return lanes_done_ == jobs; }))
-        if (!quiet_) print_share();
-      lock.unlock();
-      for (std::thread& t : lanes) t.join();
-    }
+    sweep::PoolTasks tasks;
+    tasks.run = [this, jobs, threads](std::size_t i) { return run_one(i, threads, jobs == 1); };
+    tasks.stopping = [] { return stop_requested().load(); };
+    if (!quiet_)
+      tasks.tick = [this] {
+        std::lock_guard lock(mutex_);
+        print_share();
+      };
+    sweep::run_pool(sweep::dearest_first(predicted_), jobs, tasks);
     error = error_;
     return error_.empty();
   }
@@ -86,44 +81,38 @@ class StudyRuns {
   double runs_seconds() const { return runs_seconds_; }
 
  private:
-  void work(int threads, bool own_progress) {
+  bool run_one(std::size_t i, int threads, bool own_progress) {
     omp_set_num_threads(threads);
-    for (;;) {
-      std::size_t i = 0;
-      {
-        std::lock_guard lock(mutex_);
-        if (next_ == order_.size() || !error_.empty() || stop_requested().load()) break;
-        i = order_[next_++];
-        if (!quiet_) print_start(i);
-      }
-      const study::Case& c = cases_[i];
-      const double end = c.scene.time.end_ms * units::s_per_ms;
-      Progress progress(end, particles_[i], quiet_ || !own_progress);
-      ShareDone share(share_[i], end);
-      RunObserver* watcher = own_progress ? static_cast<RunObserver*>(&progress) : &share;
-      std::optional<study::CaseResult> r;
-      std::string failed;
-      try {
-        r = study::run_case(c, dir_ / "runs" / c.id, watcher, &stop_requested());
-      } catch (const std::exception& e) {
-        failed = c.id + ": " + e.what();
-      }
-      progress.finish();
+    {
       std::lock_guard lock(mutex_);
-      if (!failed.empty()) {
-        if (error_.empty()) error_ = failed;
-        break;
-      }
-      if (stop_requested().load()) break;  // an interrupted run is not a result
-      done_ += predicted_[i];
-      runs_seconds_ += r->wall_s;
-      if (!quiet_) print_end(i, *r);
-      if (!r->failure.empty()) std::fprintf(stderr, "hlpm: %s: simulation failed: %s\n", c.id.c_str(), r->failure.c_str());
-      results_[i] = std::move(r);
+      started_[i] = true;
+      if (!quiet_) print_start(i);
     }
+    const study::Case& c = cases_[i];
+    const double end = c.scene.time.end_ms * units::s_per_ms;
+    Progress progress(end, particles_[i], quiet_ || !own_progress);
+    ShareDone share(share_[i], end);
+    RunObserver* watcher = own_progress ? static_cast<RunObserver*>(&progress) : &share;
+    std::optional<study::CaseResult> r;
+    std::string failed;
+    try {
+      r = study::run_case(c, dir_ / "runs" / c.id, watcher, &stop_requested());
+    } catch (const std::exception& e) {
+      failed = c.id + ": " + e.what();
+    }
+    progress.finish();
     std::lock_guard lock(mutex_);
-    ++lanes_done_;
-    changed_.notify_all();
+    if (!failed.empty()) {
+      if (error_.empty()) error_ = failed;
+      return false;
+    }
+    if (stop_requested().load()) return false;  // an interrupted run is not a result
+    done_ += predicted_[i];
+    runs_seconds_ += r->wall_s;
+    if (!quiet_) print_end(i, *r);
+    if (!r->failure.empty()) std::fprintf(stderr, "hlpm: %s: simulation failed: %s\n", c.id.c_str(), r->failure.c_str());
+    results_[i] = std::move(r);
+    return true;
   }
 
   void print_start(std::size_t i) const {
@@ -147,9 +136,8 @@ class StudyRuns {
   void print_share() const {
     double done = done_;
     int running = 0;
-    for (std::size_t k = 0; k < next_; ++k) {
-      const std::size_t i = order_[k];
-      if (results_[i]) continue;
+    for (std::size_t i = 0; i < cases_.size(); ++i) {
+      if (!started_[i] || results_[i]) continue;
       done += share_[i].load() * predicted_[i];
       ++running;
     }
@@ -163,15 +151,12 @@ class StudyRuns {
   const std::vector<std::size_t>& particles_;
   fs::path dir_;
   bool quiet_;
-  std::vector<std::size_t> order_;  // largest first
   double total_ = 0;
   Clock::time_point start_;
   std::vector<std::atomic<double>> share_;  // of each run, while it runs
 
   std::mutex mutex_;
-  std::condition_variable changed_;
-  std::size_t next_ = 0;  // into order_
-  int lanes_done_ = 0;
+  std::vector<bool> started_;
   double done_ = 0, runs_seconds_ = 0;
   std::string error_;
   std::vector<std::optional<study::CaseResult>> results_;

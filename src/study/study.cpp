@@ -19,6 +19,7 @@
 #include "io/run_recorder.hpp"
 #include "run/run_service.hpp"
 #include "scene/assemble.hpp"
+#include "sweep/report.hpp"
 
 namespace hlpm::study {
 
@@ -42,13 +43,13 @@ bool on_row(double y, double y0, double pitch) {
 
 }  // namespace
 
-Scene refine_scene(const Scene& scene, int n, std::vector<std::string>* notes) {
-  if (n < 1) throw std::invalid_argument("refinement must be a whole number >= 1");
-  Scene r = scene;
-  const double nd = static_cast<double>(n);
-  r.lattice.spacing_cm = scene.lattice.spacing_cm / nd;
-  // Each law keeps its material on the finer lattice: a LJ material given by G (which depends on
-  // r0) is given its E instead; the other laws' keys do not depend on r0.
+namespace {
+
+void refine_spacing(Scene& r, const Scene& scene, int n, std::vector<std::string>*) {
+  r.lattice.spacing_cm = scene.lattice.spacing_cm / static_cast<double>(n);
+}
+
+void refine_materials(Scene& r, const Scene& scene, int, std::vector<std::string>*) {
   for (MaterialSpec& m : r.materials)
     std::visit(Overloaded{[&](LennardJonesSpec& lj) {
                             if (!lj.G) return;
@@ -58,11 +59,26 @@ Scene refine_scene(const Scene& scene, int n, std::vector<std::string>* notes) {
                           },
                           [](LinearBrittleSpec&) {}, [](CohesiveSpec&) {}},
                m.law);
-  // Stiffnesses in dyn/cm are S0-like (E r0): the same E on a finer lattice has 1/n of them.
-  r.interface.stiffness_dyn_per_cm = scene.interface.stiffness_dyn_per_cm / nd;
-  r.contact.stiffness_dyn_per_cm = scene.contact.stiffness_dyn_per_cm / nd;
-  if (n == 1) return r;
+}
 
+void refine_interface(Scene& r, const Scene& scene, int n, std::vector<std::string>*) {
+  r.interface.stiffness_dyn_per_cm = scene.interface.stiffness_dyn_per_cm / static_cast<double>(n);
+}
+
+void refine_contact(Scene& r, const Scene& scene, int n, std::vector<std::string>*) {
+  r.contact.stiffness_dyn_per_cm = scene.contact.stiffness_dyn_per_cm / static_cast<double>(n);
+}
+
+void refine_supports(Scene& r, const Scene& scene, int n, std::vector<std::string>*) {
+  for (std::size_t i = 0; i < r.supports.size(); ++i)
+    r.supports[i].stiffness_dyn_per_cm = scene.supports[i].stiffness_dyn_per_cm / static_cast<double>(n);
+}
+
+// A horizontal notch on a row of the finer lattice moves half a row pitch towards the body's
+// centre (a notch must lie between two rows). The crack mouth default (the first notch) moves
+// with it; an explicit mouth stays where the scene put it.
+void refine_notches(Scene& r, const Scene& scene, int n, std::vector<std::string>* notes) {
+  if (n == 1) return;
   double y0 = 1e300, y1 = -1e300;
   for (const RegionSpec& g : scene.regions) {
     if (g.hole) continue;
@@ -80,23 +96,41 @@ Scene refine_scene(const Scene& scene, int n, std::vector<std::string>* notes) {
                              ? y - 0.5 * pitch
                              : y + 0.5 * pitch;
     notch.from_cm[1] = notch.to_cm[1] = moved;
-    if (notes) {
-      std::string note = "r0/";
-      note.append(std::to_string(n))
-          .append(": notch ")
-          .append(std::to_string(i + 1))
-          .append(" at y = ")
-          .append(fmt(y, 6))
-          .append(" cm lies on a row of the finer lattice; moved half a row pitch to y = ")
-          .append(fmt(moved, 6))
-          .append(" cm (")
-          .append(fmt(std::abs(moved - y), 3))
-          .append(" cm)");
-      notes->push_back(note);
-    }
+    if (notes)
+      notes->push_back("r0/" + std::to_string(n) + ": notch " + std::to_string(i + 1) + " at y = " + fmt(y, 6) +
+                       " cm lies on a row of the finer lattice; moved half a row pitch to y = " + fmt(moved, 6) +
+                       " cm (" + fmt(std::abs(moved - y), 3) + " cm)");
   }
-  // The notch moved, so the crack mouth default (the first notch) moves with it; an explicit
-  // mouth stays where the scene put it.
+}
+
+}  // namespace
+
+// The one table of refinement (docs/verification.md, "how each key scales"). A stiffness in
+// dyn/cm stands for an S0 = E r0 (a bond's, a contact pair's, a tool's penalty spring on one
+// particle): the same E on a lattice n times finer, whose particles are r0/n thick, has 1/n of
+// it. A support's stiffness is one of them: its default is the stiffest S0 the tool touches,
+// which falls with 1/n by itself, so a value the scene sets falls with it, and the tool keeps its
+// stiffness relative to the bonds it presses on.
+const std::vector<RefinementRule>& refinement_rules() {
+  static const std::vector<RefinementRule> rules{
+      {"lattice.spacing_cm", "r0 / n", "the refinement itself", refine_spacing},
+      {"material.G (LJ)", "replaced by the E it gives at the scene's r0",
+       "G depends on r0 (S0-like); E and (p, q) are the material, and the loader recalibrates G, H for r0/n",
+       refine_materials},
+      {"interface.stiffness_dyn_per_cm", "1 / n", "an interface bond's S0 = E r0", refine_interface},
+      {"contact.stiffness_dyn_per_cm", "1 / n", "a contact pair's S0 = E r0", refine_contact},
+      {"support.stiffness_dyn_per_cm", "1 / n",
+       "a tool's penalty spring on one particle, by default the touched S0 = E r0", refine_supports},
+      {"notch.from_cm[1], notch.to_cm[1] (horizontal)", "moved r0/n sqrt(3)/4 towards the centre if on a row",
+       "a notch must lie between two rows of the finer lattice", refine_notches},
+  };
+  return rules;
+}
+
+Scene refine_scene(const Scene& scene, int n, std::vector<std::string>* notes) {
+  if (n < 1) throw std::invalid_argument("refinement must be a whole number >= 1");
+  Scene r = scene;
+  for (const RefinementRule& rule : refinement_rules()) rule.apply(r, scene, n, notes);
   return r;
 }
 
@@ -303,6 +337,12 @@ struct Analysis {
   std::vector<std::vector<Value>> values;   // [metric][case]
   std::vector<std::vector<Error>> errors;   // [metric][case]
   std::vector<std::size_t> reference_of;    // per case: its axis's reference case
+
+  std::size_t metric(const std::string& key) const {
+    for (std::size_t m = 0; m < metrics.size(); ++m)
+      if (metrics[m].key == key) return m;
+    throw std::logic_error("study: no metric " + key);
+  }
 };
 
 Analysis analyse(const Scene& scene, const StudyOptions& options, const std::vector<Case>& cases,
@@ -460,6 +500,10 @@ std::string md_value(const Value& v, int digits = 5) {
   return "(" + fmt((*v)[0], digits) + ", " + fmt((*v)[1], digits) + ")";
 }
 
+bool has_precision_axis(const std::vector<Case>& cases) {
+  return std::any_of(cases.begin(), cases.end(), [](const Case& c) { return c.axis == "precision"; });
+}
+
 std::string case_label(const Case& c) {
   if (c.axis == "precision") return "dt " + fraction_text(c.step_fraction) + " single";
   return c.axis == "dt" ? "dt " + fraction_text(c.step_fraction) : "r0/" + std::to_string(c.refinement);
@@ -491,141 +535,139 @@ std::vector<std::size_t> pareto(const std::vector<std::size_t>& idx, const std::
   return front;
 }
 
-}  // namespace
-
-std::string write_study(const fs::path& dir, const Scene& scene, const StudyOptions& options,
-                        const std::vector<Case>& cases, const std::vector<CaseResult>& results,
-                        const std::vector<std::string>& notes) {
-  const Analysis an = analyse(scene, options, cases, results);
-  const std::size_t n = cases.size();
-
-  // study.csv: wall_s is the last column and nothing else depends on the clock.
-  std::ostringstream csv;
-  csv << "case,axis,step_fraction,refinement,spacing_cm,reference,status,particles,bonds,steps,particle_steps,dt_s,"
-         "step_changes,end_time_ms,initiation_time_ms,initiation_error_ms,initiation_error_rel";
+// study.csv: wall_s is the last column and nothing else depends on the clock.
+report::Table study_table(const Analysis& an, const std::vector<Case>& cases, const std::vector<CaseResult>& results) {
+  report::Table t;
+  t.header = {"case", "axis", "step_fraction", "refinement", "spacing_cm", "reference", "status", "particles", "bonds",
+              "steps", "particle_steps", "dt_s", "step_changes", "end_time_ms", "initiation_time_ms",
+              "initiation_error_ms", "initiation_error_rel"};
   for (const Metric& m : an.metrics)
-    if (m.tip_time_ms) csv << ",tip_error_cm_at_" << format_number(*m.tip_time_ms) << "ms";
-  csv << ",mean_crack_speed_m_per_s,mean_crack_speed_error_m_per_s,mean_crack_speed_error_rel,broken_bonds,"
-         "broken_bonds_scaled,broken_bonds_error,broken_bonds_error_rel,peak_force_N,peak_force_N_per_cm,"
-         "peak_force_error_N_per_cm,peak_force_error_rel,energy_balance_error,max_energy_balance_error,"
-         "energy_balance_error_before_break,precision,wall_s\n";
-  auto metric = [&](const std::string& key) {
-    for (std::size_t m = 0; m < an.metrics.size(); ++m)
-      if (an.metrics[m].key == key) return m;
-    throw std::logic_error("study: no metric " + key);
-  };
-  const std::size_t m_init = metric("initiation_time"), m_speed = metric("mean_crack_speed"),
-                    m_broken = metric("broken_bonds"), m_peak = metric("peak_force");
-  for (std::size_t i = 0; i < n; ++i) {
+    if (m.tip_time_ms) t.header.push_back("tip_error_cm_at_" + format_number(*m.tip_time_ms) + "ms");
+  for (const char* h : {"mean_crack_speed_m_per_s", "mean_crack_speed_error_m_per_s", "mean_crack_speed_error_rel",
+                        "broken_bonds", "broken_bonds_scaled", "broken_bonds_error", "broken_bonds_error_rel",
+                        "peak_force_N", "peak_force_N_per_cm", "peak_force_error_N_per_cm", "peak_force_error_rel",
+                        "energy_balance_error", "max_energy_balance_error", "energy_balance_error_before_break",
+                        "precision", "wall_s"})
+    t.header.emplace_back(h);
+  const std::size_t m_init = an.metric("initiation_time"), m_speed = an.metric("mean_crack_speed"),
+                    m_broken = an.metric("broken_bonds"), m_peak = an.metric("peak_force");
+  const auto opt = [](const std::optional<double>& v) { return v ? format_number(*v) : std::string("none"); };
+  for (std::size_t i = 0; i < cases.size(); ++i) {
     const Case& c = cases[i];
     const CaseResult& r = results[i];
-    auto opt = [](const std::optional<double>& v) { return v ? format_number(*v) : std::string("none"); };
-    csv << c.id << ',' << c.axis << ',' << format_number(c.step_fraction) << ',' << c.refinement << ','
-        << format_number(c.spacing_cm) << ',' << (c.reference ? 1 : 0) << ',' << r.status << ',' << r.particles << ','
-        << r.bonds << ',' << r.steps << ',' << static_cast<long long>(r.particles) * r.steps << ','
-        << format_number(r.dt_s) << ',' << r.step_changes << ',' << format_number(r.end_time_ms) << ','
-        << opt(r.initiation_ms) << ',' << cell(an.errors[m_init][i], false) << ',' << cell(an.errors[m_init][i], true);
+    const auto errors = [&](std::size_t m) { return std::vector{cell(an.errors[m][i], false), cell(an.errors[m][i], true)}; };
+    std::vector<std::string> row{c.id, c.axis, format_number(c.step_fraction), std::to_string(c.refinement),
+                                 format_number(c.spacing_cm), c.reference ? "1" : "0", r.status,
+                                 std::to_string(r.particles), std::to_string(r.bonds), std::to_string(r.steps),
+                                 std::to_string(static_cast<long long>(r.particles) * r.steps), format_number(r.dt_s),
+                                 std::to_string(r.step_changes), format_number(r.end_time_ms), opt(r.initiation_ms)};
+    const auto append = [&](std::vector<std::string> cells) { row.insert(row.end(), cells.begin(), cells.end()); };
+    append(errors(m_init));
     for (std::size_t m = 0; m < an.metrics.size(); ++m)
-      if (an.metrics[m].tip_time_ms) csv << ',' << cell(an.errors[m][i], false);
-    csv << ',' << opt(r.mean_speed_m_per_s) << ',' << cell(an.errors[m_speed][i], false) << ','
-        << cell(an.errors[m_speed][i], true) << ',' << r.broken_bonds << ',' << format_number((*an.values[m_broken][i])[0])
-        << ',' << cell(an.errors[m_broken][i], false) << ',' << cell(an.errors[m_broken][i], true) << ','
-        << format_number(r.peak_force_N) << ',' << format_number((*an.values[m_peak][i])[0]) << ','
-        << cell(an.errors[m_peak][i], false) << ',' << cell(an.errors[m_peak][i], true) << ','
-        << format_number(r.balance_error) << ',' << format_number(r.max_balance_error) << ','
-        << format_number(r.pre_fracture_balance_error) << ',' << precision_name(c.precision) << ','
-        << format_number(r.wall_s) << '\n';
+      if (an.metrics[m].tip_time_ms) row.push_back(cell(an.errors[m][i], false));
+    row.push_back(opt(r.mean_speed_m_per_s));
+    append(errors(m_speed));
+    append({std::to_string(r.broken_bonds), format_number((*an.values[m_broken][i])[0])});
+    append(errors(m_broken));
+    append({format_number(r.peak_force_N), format_number((*an.values[m_peak][i])[0])});
+    append(errors(m_peak));
+    append({format_number(r.balance_error), format_number(r.max_balance_error),
+            format_number(r.pre_fracture_balance_error), precision_name(c.precision), format_number(r.wall_s)});
+    t.rows.push_back(std::move(row));
   }
-  write_file_atomically(dir / "study.csv", csv.str());
+  return t;
+}
 
-  // Plots: each error against wall time, the axes apart, the Pareto front marked.
+// The series of one quantity's plot: each axis's runs with their labels, and the front.
+std::vector<std::string> error_series(const Scene& scene, const std::string& key, const std::vector<std::string>& axes_shown,
+                                      bool front_drawn) {
+  struct Style {
+    const char* axis;
+    const char* points;
+    const char* colour;
+    const char* label_offset;
+  };
+  static const Style styles[] = {{"dt", "pt 7", "#1f77b4", "0,1"}, {"r0", "pt 5", "#d62728", "0,-1"},
+                                 {"precision", "pt 9", "#2ca02c", "0,1"}};
+  const std::string dt_title = "time step fractions at r0 = " + fmt(scene.lattice.spacing_cm) + " cm";
+  std::vector<std::string> parts;
+  for (const Style& s : styles) {
+    if (std::find(axes_shown.begin(), axes_shown.end(), s.axis) == axes_shown.end()) continue;
+    const std::string dat = "plots/" + key + "_" + s.axis + ".dat";
+    const std::string axis = s.axis;
+    const std::string title = axis == "dt"   ? dt_title
+                              : axis == "r0" ? "lattice refined at step fraction " + fmt(scene.time.step_fraction)
+                                             : "single precision, " + dt_title;
+    parts.push_back(report::series(dat, std::string("using 1:2 with points ") + s.points + " ps 1.6 lc rgb '" + s.colour +
+                                            "' title " + gnuplot_quoted(title)));
+    parts.push_back(report::series(dat, std::string("using 1:2:3 with labels offset char ") + s.label_offset +
+                                            " tc rgb '" + s.colour + "' notitle"));
+  }
+  if (front_drawn)
+    parts.push_back(report::series("plots/" + key + "_pareto.dat",
+                                   "using 1:2 with linespoints lw 2 dt 2 pt 6 ps 2.6 lc rgb 'black' title 'Pareto front'"));
+  return parts;
+}
+
+// Plots: each error against wall time, the axes apart, the Pareto front marked. Writes the data
+// files and returns study.gp's text; fronts[m] and pngs[m] are each quantity's front and plot.
+std::string study_plots(const fs::path& dir, const Scene& scene, const Analysis& an, const std::vector<Case>& cases,
+                        const std::vector<CaseResult>& results, std::vector<std::vector<std::size_t>>& fronts,
+                        std::vector<std::string>& pngs) {
   fs::create_directories(dir / "plots");
-  std::ostringstream gp;
-  gp << gnuplot_preamble("study.gp")
-     << "set grid\nset key top right box opaque\nset xlabel 'wall time of the run (s)'\n";
-  std::vector<std::string> pngs;
-  std::vector<std::vector<std::size_t>> fronts(an.metrics.size());
+  std::string gp = gnuplot_preamble("study.gp") + "set grid\nset key top right box opaque\nset xlabel 'wall time of the run (s)'\n";
+  fronts.assign(an.metrics.size(), {});
   for (std::size_t m = 0; m < an.metrics.size(); ++m) {
     const Metric& mt = an.metrics[m];
-    std::vector<std::size_t> shown;
+    const std::vector<Error>& errs = an.errors[m];
+    std::vector<std::string> axes_shown;
     std::size_t zero = 0;
     for (const std::string axis : {"dt", "r0", "precision"}) {
-      std::ostringstream dat;
-      dat << "# wall_s error label (" << mt.title << ", " << axis << " axis)\n";
-      for (std::size_t i = 0; i < n; ++i) {
-        if (cases[i].axis != axis || an.errors[m][i].kind != Error::Number) continue;
-        if (!(an.errors[m][i].abs > 0)) {
+      report::DataFile dat{"wall_s error label (" + mt.title + ", " + axis + " axis)", {{}}};
+      for (std::size_t i = 0; i < cases.size(); ++i) {
+        if (cases[i].axis != axis || errs[i].kind != Error::Number) continue;
+        if (!(errs[i].abs > 0)) {
           ++zero;
           continue;
         }
-        shown.push_back(i);
-        dat << format_number(results[i].wall_s) << ' ' << format_number(an.errors[m][i].abs) << " \""
-            << case_label(cases[i]) << "\"\n";
+        if (std::find(axes_shown.begin(), axes_shown.end(), axis) == axes_shown.end()) axes_shown.push_back(axis);
+        dat.blocks[0].push_back(format_number(results[i].wall_s) + ' ' + format_number(errs[i].abs) + " \"" +
+                                case_label(cases[i]) + "\"");
       }
-      write_file_atomically(dir / "plots" / (mt.key + "_" + axis + ".dat"), dat.str());
+      write_file_atomically(dir / "plots" / (mt.key + "_" + axis + ".dat"), dat.text());
     }
     // The front over every run with an error, zeros included (a run with error 0 beats every
     // slower one); the log axis cannot draw a zero, so the drawn front holds the positive ones.
     std::vector<std::size_t> candidates;
-    for (std::size_t i = 0; i < n; ++i)
-      if (an.errors[m][i].kind == Error::Number) candidates.push_back(i);
-    fronts[m] = pareto(candidates, an.errors[m], results);
-    std::ostringstream front;
-    front << "# wall_s error: the Pareto front (no run both faster and more accurate)\n";
+    for (std::size_t i = 0; i < cases.size(); ++i)
+      if (errs[i].kind == Error::Number) candidates.push_back(i);
+    fronts[m] = pareto(candidates, errs, results);
+    report::DataFile front{"wall_s error: the Pareto front (no run both faster and more accurate)", {{}}};
     for (std::size_t i : fronts[m])
-      if (an.errors[m][i].abs > 0)
-        front << format_number(results[i].wall_s) << ' ' << format_number(an.errors[m][i].abs) << '\n';
-    write_file_atomically(dir / "plots" / (mt.key + "_pareto.dat"), front.str());
+      if (errs[i].abs > 0) front.blocks[0].push_back(format_number(results[i].wall_s) + ' ' + format_number(errs[i].abs));
+    write_file_atomically(dir / "plots" / (mt.key + "_pareto.dat"), front.text());
 
-    const std::string png = "error_" + mt.key + ".png";
-    pngs.push_back(png);
-    std::string ylabel = mt.own ? mt.title + " (|value|, exact: 0)" : "error in " + mt.title + " (" + mt.unit + ")";
-    gp << "\nset output " << gnuplot_quoted(png) << "\nset ylabel " << gnuplot_quoted(ylabel) << "\nset title "
-       << gnuplot_quoted(scene.name + ": " + mt.title +
-                 (zero ? " (" + std::to_string(zero) + " run(s) with error 0 not shown)" : std::string()))
-       << "\n";
-    bool any_dt = false, any_r0 = false, any_single = false;
-    for (std::size_t i : shown) (cases[i].axis == "dt" ? any_dt : cases[i].axis == "r0" ? any_r0 : any_single) = true;
-    if (shown.empty()) {
-      gp << "unset logscale\nset xrange [0:1]\nset yrange [0:1]\nunset key\n"
+    pngs.push_back("error_" + mt.key + ".png");
+    const std::string ylabel = mt.own ? mt.title + " (|value|, exact: 0)" : "error in " + mt.title + " (" + mt.unit + ")";
+    gp += "\nset output " + gnuplot_quoted(pngs.back()) + "\nset ylabel " + gnuplot_quoted(ylabel) + "\nset title " +
+          gnuplot_quoted(scene.name + ": " + mt.title +
+                         (zero ? " (" + std::to_string(zero) + " run(s) with error 0 not shown)" : std::string())) +
+          "\n";
+    if (axes_shown.empty()) {
+      gp += "unset logscale\nset xrange [0:1]\nset yrange [0:1]\nunset key\n"
             "set label 1 'no run with a positive error to plot (see study.md)' at 0.5,0.5 center\n"
             "plot 2 notitle\nunset label 1\nset xrange [*:*]\nset yrange [*:*]\nset key top right box opaque\n";
       continue;
     }
-    gp << "set logscale xy\nset offsets graph 0.05, graph 0.05, graph 0.1, graph 0.1\nplot ";
-    std::vector<std::string> parts;
-    const std::string dt_title = "time step fractions at r0 = " + fmt(scene.lattice.spacing_cm) + " cm";
-    const std::string r0_title = "lattice refined at step fraction " + fmt(scene.time.step_fraction);
-    if (any_dt) {
-      parts.push_back(gnuplot_quoted("plots/" + mt.key + "_dt.dat") + " using 1:2 with points pt 7 ps 1.6 lc rgb '#1f77b4' title " +
-                      gnuplot_quoted(dt_title));
-      parts.push_back(gnuplot_quoted("plots/" + mt.key + "_dt.dat") +
-                      " using 1:2:3 with labels offset char 0,1 tc rgb '#1f77b4' notitle");
-    }
-    if (any_r0) {
-      parts.push_back(gnuplot_quoted("plots/" + mt.key + "_r0.dat") + " using 1:2 with points pt 5 ps 1.6 lc rgb '#d62728' title " +
-                      gnuplot_quoted(r0_title));
-      parts.push_back(gnuplot_quoted("plots/" + mt.key + "_r0.dat") +
-                      " using 1:2:3 with labels offset char 0,-1 tc rgb '#d62728' notitle");
-    }
-    if (any_single) {
-      parts.push_back(gnuplot_quoted("plots/" + mt.key + "_precision.dat") +
-                      " using 1:2 with points pt 9 ps 1.6 lc rgb '#2ca02c' title " +
-                      gnuplot_quoted("single precision, time step fractions at r0 = " + fmt(scene.lattice.spacing_cm) + " cm"));
-      parts.push_back(gnuplot_quoted("plots/" + mt.key + "_precision.dat") +
-                      " using 1:2:3 with labels offset char 0,1 tc rgb '#2ca02c' notitle");
-    }
-    const bool front_drawn = std::any_of(fronts[m].begin(), fronts[m].end(),
-                                         [&](std::size_t i) { return an.errors[m][i].abs > 0; });
-    if (front_drawn)
-      parts.push_back(gnuplot_quoted("plots/" + mt.key + "_pareto.dat") +
-                    " using 1:2 with linespoints lw 2 dt 2 pt 6 ps 2.6 lc rgb 'black' title 'Pareto front'");
-    for (std::size_t k = 0; k < parts.size(); ++k) gp << (k ? ", \\\n     " : "") << parts[k];
-    gp << "\nunset logscale\nset offsets 0,0,0,0\n";
+    const bool front_drawn = std::any_of(fronts[m].begin(), fronts[m].end(), [&](std::size_t i) { return errs[i].abs > 0; });
+    gp += "set logscale xy\nset offsets graph 0.05, graph 0.05, graph 0.1, graph 0.1\n" +
+          report::plot_command(error_series(scene, mt.key, axes_shown, front_drawn)) +
+          "\nunset logscale\nset offsets 0,0,0,0\n";
   }
-  write_file_atomically(dir / "study.gp", gp.str());
+  return gp;
+}
 
-  // study.md
+std::string md_head(const Scene& scene, const std::vector<Case>& cases, const std::vector<CaseResult>& results) {
   std::ostringstream md;
   md << "# Accuracy and cost: " << scene.name << "\n\n";
   md << "Scene `" << scene.source_path << "`, r0 = " << fmt(scene.lattice.spacing_cm) << " cm, step fraction "
@@ -640,7 +682,7 @@ std::string write_study(const fs::path& dir, const Scene& scene, const StudyOpti
     if (c.axis == "r0") md << " r0/" << c.refinement << " (" << fmt(c.spacing_cm) << " cm)";
   md << " at the scene's step fraction (so dt falls with r0); the reference is the finest. The geometry keeps its"
         " cm, materials keep E and (p, q) (G, H recalibrated for each r0), the thickness is r0.\n";
-  if (std::any_of(cases.begin(), cases.end(), [](const Case& c) { return c.axis == "precision"; })) {
+  if (has_precision_axis(cases)) {
     md << "- **precision axis**: single-precision bond forces (docs/model.md 2.1) at step fractions";
     for (const Case& c : cases)
       if (c.axis == "precision") md << ' ' << fraction_text(c.step_fraction);
@@ -656,98 +698,124 @@ std::string write_study(const fs::path& dir, const Scene& scene, const StudyOpti
      << " per cm of thickness (the thickness is r0, so forces scale with r0), and each run's own final energy"
         " balance error. Percentages are relative errors. **missing**: the event happened in one of the two runs"
         " only; -: the reference itself, or an event in neither.\n\n";
+  return md.str();
+}
 
-  md << "| run | particles | steps | particle-steps | wall s | initiation ms | error";
+// The runs' table. Its rows carry the energy balance error before the first break as one
+// cell more than the header names.
+report::Table md_runs(const Analysis& an, const std::vector<Case>& cases, const std::vector<CaseResult>& results) {
+  report::Table t;
+  t.header = {"run", "particles", "steps", "particle-steps", "wall s", "initiation ms", "error"};
   for (const Metric& m : an.metrics)
-    if (m.tip_time_ms) md << " | tip at " << fmt(*m.tip_time_ms) << " ms";
-  md << " | mean speed m/s | error | broken bonds (scaled) | error | peak N/cm | error | balance error |\n|---";
-  for (std::size_t k = 0; k < an.metrics.size() + 8; ++k) md << "|---";
-  md << "|\n";
-  for (std::size_t i = 0; i < n; ++i) {
+    if (m.tip_time_ms) t.header.push_back("tip at " + fmt(*m.tip_time_ms) + " ms");
+  for (const char* h : {"mean speed m/s", "error", "broken bonds (scaled)", "error", "peak N/cm", "error", "balance error"})
+    t.header.emplace_back(h);
+  const std::size_t m_init = an.metric("initiation_time"), m_speed = an.metric("mean_crack_speed"),
+                    m_broken = an.metric("broken_bonds"), m_peak = an.metric("peak_force");
+  for (std::size_t i = 0; i < cases.size(); ++i) {
     const Case& c = cases[i];
     const CaseResult& r = results[i];
-    md << "| " << case_label(c) << (c.reference ? " (ref)" : "") << (r.status != "completed" ? " " + r.status : "")
-       << " | " << r.particles << " | " << r.steps << " | " << fmt(static_cast<double>(r.particles) * static_cast<double>(r.steps), 3)
-       << " | " << fmt(r.wall_s, 3) << " | " << md_value(an.values[m_init][i]) << " | "
-       << md_error(an.errors[m_init][i], "ms");
+    std::vector<std::string> row{
+        case_label(c) + (c.reference ? " (ref)" : "") + (r.status != "completed" ? " " + r.status : ""),
+        std::to_string(r.particles), std::to_string(r.steps),
+        fmt(static_cast<double>(r.particles) * static_cast<double>(r.steps), 3), fmt(r.wall_s, 3),
+        md_value(an.values[m_init][i]), md_error(an.errors[m_init][i], "ms")};
     for (std::size_t m = 0; m < an.metrics.size(); ++m)
-      if (an.metrics[m].tip_time_ms) md << " | " << md_error(an.errors[m][i], "cm");
-    md << " | " << md_value(an.values[m_speed][i], 4) << " | " << md_error(an.errors[m_speed][i], "") << " | "
-       << r.broken_bonds;
-    if (c.refinement != 1) md << " (" << fmt((*an.values[m_broken][i])[0], 4) << ")";
-    md << " | " << md_error(an.errors[m_broken][i], "") << " | " << md_value(an.values[m_peak][i], 4) << " | "
-       << md_error(an.errors[m_peak][i], "") << " | " << fmt(r.balance_error, 3) << " | "
-       << fmt(r.pre_fracture_balance_error, 3) << " |\n";
+      if (an.metrics[m].tip_time_ms) row.push_back(md_error(an.errors[m][i], "cm"));
+    row.push_back(md_value(an.values[m_speed][i], 4));
+    row.push_back(md_error(an.errors[m_speed][i], ""));
+    row.push_back(std::to_string(r.broken_bonds) +
+                  (c.refinement != 1 ? " (" + fmt((*an.values[m_broken][i])[0], 4) + ")" : std::string()));
+    row.push_back(md_error(an.errors[m_broken][i], ""));
+    row.push_back(md_value(an.values[m_peak][i], 4));
+    row.push_back(md_error(an.errors[m_peak][i], ""));
+    row.push_back(fmt(r.balance_error, 3));
+    row.push_back(fmt(r.pre_fracture_balance_error, 3));
+    t.rows.push_back(std::move(row));
   }
+  return t;
+}
 
-  md << "\n## Observed orders\n\n"
-        "From the errors against the reference of successive runs, p = log(e1/e2)/log(h1/h2) (h: the step fraction,"
-        " or r0); with the finest run as the reference, the last pair is biased upwards (for a true order 2 and halving"
-        " steps it reads log2(5) = 2.32, for order 1 log2(3) = 1.58). From successive differences of three runs,"
-        " p = log(|u1-u2|/|u2-u3|)/log(h1/h2), which needs no reference. The energy balance errors are the runs' own"
-        " errors (exactly 0 for the exact solution), so their orders come from the errors directly. Quantities set"
-        " by discrete events (a bond breaks at one step or the next, a tip sits on one bond or its neighbour) change"
-        " in jumps of a step or of a bond: their orders mean something only where the errors fall steadily.\n\n"
-        "| quantity | dt: from errors | dt: from differences | r0: from errors | r0: from differences |\n"
-        "|---|---|---|---|---|\n";
-  auto join = [](const std::vector<std::string>& v) {
+std::string md_orders(const Analysis& an, const std::vector<Case>& cases, const std::vector<CaseResult>& results) {
+  std::string md =
+      "\n## Observed orders\n\n"
+      "From the errors against the reference of successive runs, p = log(e1/e2)/log(h1/h2) (h: the step fraction,"
+      " or r0); with the finest run as the reference, the last pair is biased upwards (for a true order 2 and halving"
+      " steps it reads log2(5) = 2.32, for order 1 log2(3) = 1.58). From successive differences of three runs,"
+      " p = log(|u1-u2|/|u2-u3|)/log(h1/h2), which needs no reference. The energy balance errors are the runs' own"
+      " errors (exactly 0 for the exact solution), so their orders come from the errors directly. Quantities set"
+      " by discrete events (a bond breaks at one step or the next, a tip sits on one bond or its neighbour) change"
+      " in jumps of a step or of a bond: their orders mean something only where the errors fall steadily.\n\n";
+  const auto join = [](const std::vector<std::string>& v) {
     if (v.empty()) return std::string("-");
     std::string s;
     for (std::size_t k = 0; k < v.size(); ++k) s.append(k ? "; " : "").append(v[k]);
     return s;
   };
+  report::Table t;
+  t.header = {"quantity", "dt: from errors", "dt: from differences", "r0: from errors", "r0: from differences"};
   for (std::size_t m = 0; m < an.metrics.size(); ++m) {
     const Orders dt = orders(an, m, cases, results, "dt"), r0 = orders(an, m, cases, results, "r0");
-    md << "| " << an.metrics[m].title << " | " << join(dt.from_reference) << " | " << join(dt.from_differences) << " | "
-       << join(r0.from_reference) << " | " << join(r0.from_differences) << " |\n";
+    t.rows.push_back({an.metrics[m].title, join(dt.from_reference), join(dt.from_differences), join(r0.from_reference),
+                      join(r0.from_differences)});
   }
+  return md + t.markdown();
+}
 
-  if (std::any_of(cases.begin(), cases.end(), [](const Case& c) { return c.axis == "precision"; })) {
-    md << "\n## Precision\n\nEach single-precision run beside the double-precision run of the same step: their errors"
-          " against the dt reference, the difference between the two (what single precision itself costs in"
-          " accuracy), and the wall times. Single precision is worth having where its difference is below the"
-          " double run's error, the time step's own.\n\n"
-          "| step | quantity | double: error | single: error | single - double | double wall s | single wall s | speed-up |\n"
-          "|---|---|---|---|---|---|---|---|\n";
-    for (std::size_t i = 0; i < n; ++i) {
-      if (cases[i].axis != "precision") continue;
-      const std::optional<std::size_t> twin = double_twin(cases, i);
-      std::vector<std::size_t> shown{metric("initiation_time")};
-      for (std::size_t m = an.metrics.size(); m-- > 0;)
-        if (an.metrics[m].tip_time_ms) {
-          shown.push_back(m);  // the last tip time: the longest crack
-          break;
-        }
-      shown.push_back(metric("peak_force"));
-      shown.push_back(metric("broken_bonds"));
-      for (const std::size_t m : shown) {
-        // The double twin may sit on the r0 axis: its error here is against the dt reference too.
-        const std::size_t ref = an.reference_of[i];
-        const Metric& mt = an.metrics[m];
-        Error failed;
-        failed.kind = Error::Failed;
-        const auto both_completed = [&](std::size_t a, std::size_t b) {
-          return results[a].status == "completed" && results[b].status == "completed";
-        };
-        const std::string twin_error =
-            !twin ? "-" : *twin == ref ? "- (the reference)"
-                  : md_error(both_completed(*twin, ref) ? error_between(an.values[m][*twin], an.values[m][ref], mt.relative)
-                                                        : failed,
-                             mt.unit);
-        const std::string diff =
-            !twin ? "-"
-                  : md_error(both_completed(i, *twin) ? error_between(an.values[m][i], an.values[m][*twin], false)
-                                                      : failed,
-                             mt.unit);
-        md << "| " << fraction_text(cases[i].step_fraction) << " | " << mt.title << " | " << twin_error << " | "
-           << md_error(an.errors[m][i], mt.unit) << " | " << diff << " | "
-           << (twin ? fmt(results[*twin].wall_s, 3) : std::string("-")) << " | " << fmt(results[i].wall_s, 3) << " | "
-           << (twin && results[i].wall_s > 0 ? fmt(results[*twin].wall_s / results[i].wall_s, 3) : std::string("-"))
-           << " |\n";
-      }
+// One row of the precision table: quantity m of single-precision run i beside its double twin.
+std::vector<std::string> precision_row(const Analysis& an, const std::vector<Case>& cases,
+                                       const std::vector<CaseResult>& results, std::size_t i, std::size_t m) {
+  const std::optional<std::size_t> twin = double_twin(cases, i);
+  // The double twin may sit on the r0 axis: its error here is against the dt reference too.
+  const std::size_t ref = an.reference_of[i];
+  const Metric& mt = an.metrics[m];
+  Error failed;
+  failed.kind = Error::Failed;
+  const auto both_completed = [&](std::size_t a, std::size_t b) {
+    return results[a].status == "completed" && results[b].status == "completed";
+  };
+  const std::string twin_error =
+      !twin ? "-" : *twin == ref ? "- (the reference)"
+            : md_error(both_completed(*twin, ref) ? error_between(an.values[m][*twin], an.values[m][ref], mt.relative)
+                                                  : failed,
+                       mt.unit);
+  const std::string diff =
+      !twin ? "-"
+            : md_error(both_completed(i, *twin) ? error_between(an.values[m][i], an.values[m][*twin], false) : failed,
+                       mt.unit);
+  return {fraction_text(cases[i].step_fraction), mt.title, twin_error, md_error(an.errors[m][i], mt.unit), diff,
+          twin ? fmt(results[*twin].wall_s, 3) : std::string("-"), fmt(results[i].wall_s, 3),
+          twin && results[i].wall_s > 0 ? fmt(results[*twin].wall_s / results[i].wall_s, 3) : std::string("-")};
+}
+
+std::string md_precision(const Analysis& an, const std::vector<Case>& cases, const std::vector<CaseResult>& results) {
+  if (!has_precision_axis(cases)) return "";
+  report::Table t;
+  t.header = {"step", "quantity", "double: error", "single: error", "single - double", "double wall s", "single wall s",
+              "speed-up"};
+  // The initiation, the last tip time (the longest crack), the peak force, the broken bonds.
+  std::vector<std::size_t> shown{an.metric("initiation_time")};
+  for (std::size_t m = an.metrics.size(); m-- > 0;)
+    if (an.metrics[m].tip_time_ms) {
+      shown.push_back(m);
+      break;
     }
-  }
+  shown.push_back(an.metric("peak_force"));
+  shown.push_back(an.metric("broken_bonds"));
+  for (std::size_t i = 0; i < cases.size(); ++i)
+    if (cases[i].axis == "precision")
+      for (const std::size_t m : shown) t.rows.push_back(precision_row(an, cases, results, i, m));
+  return "\n## Precision\n\nEach single-precision run beside the double-precision run of the same step: their errors"
+         " against the dt reference, the difference between the two (what single precision itself costs in"
+         " accuracy), and the wall times. Single precision is worth having where its difference is below the"
+         " double run's error, the time step's own.\n\n" +
+         t.markdown();
+}
 
+std::string md_tail(const Analysis& an, const std::vector<Case>& cases, const std::vector<CaseResult>& results,
+                    const std::vector<std::vector<std::size_t>>& fronts, const std::vector<std::string>& pngs,
+                    const std::vector<std::string>& notes) {
+  std::ostringstream md;
   md << "\n## Pareto fronts\n\nFor each quantity, the runs no other run beats in both wall time and error (over every"
         " axis, each against its own reference; wall times are this machine's, so the fronts are too):\n\n";
   for (std::size_t m = 0; m < an.metrics.size(); ++m) {
@@ -763,7 +831,7 @@ std::string write_study(const fs::path& dir, const Scene& scene, const StudyOpti
     for (const std::string& note : notes) md << "- " << note << "\n";
   }
   bool failed = false;
-  for (std::size_t i = 0; i < n; ++i)
+  for (std::size_t i = 0; i < cases.size(); ++i)
     if (!results[i].failure.empty()) {
       if (!failed) md << "\n## Failed runs\n\n";
       failed = true;
@@ -771,14 +839,26 @@ std::string write_study(const fs::path& dir, const Scene& scene, const StudyOpti
     }
   md << "\nEach run's own outputs (crack_tip.csv, energy.csv, summary.json, load_displacement.csv for a load) are in"
         " `runs/<run>/`.\n";
-  write_file_atomically(dir / "study.md", md.str());
+  return md.str();
+}
 
-  const std::string err = run_gnuplot(dir, "study.gp");
-  if (!err.empty()) return err + "; study.csv and study.md are written, the plots are not (run `gnuplot study.gp` in " +
-                            dir.string() + ")";
-  for (const std::string& png : pngs)
-    if (!fs::exists(dir / png)) return "gnuplot did not write " + png;
-  return std::to_string(pngs.size()) + " plots";
+}  // namespace
+
+std::string write_study(const fs::path& dir, const Scene& scene, const StudyOptions& options,
+                        const std::vector<Case>& cases, const std::vector<CaseResult>& results,
+                        const std::vector<std::string>& notes) {
+  const Analysis an = analyse(scene, options, cases, results);
+  write_file_atomically(dir / "study.csv", study_table(an, cases, results).csv());
+  std::vector<std::vector<std::size_t>> fronts;
+  std::vector<std::string> pngs;
+  write_file_atomically(dir / "study.gp", study_plots(dir, scene, an, cases, results, fronts, pngs));
+  write_file_atomically(dir / "study.md", md_head(scene, cases, results) + md_runs(an, cases, results).markdown() +
+                                              md_orders(an, cases, results) + md_precision(an, cases, results) +
+                                              md_tail(an, cases, results, fronts, pngs, notes));
+  const std::string err = report::draw(dir, "study.gp", pngs,
+                                      "; study.csv and study.md are written, the plots are not (run `gnuplot study.gp` in " +
+                                          dir.string() + ")");
+  return err.empty() ? std::to_string(pngs.size()) + " plots" : err;
 }
 
 }  // namespace hlpm::study

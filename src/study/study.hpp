@@ -27,13 +27,19 @@ struct StudyOptions {
 };
 
 // The scene on a lattice n times finer with the same geometry in cm: spacing r0/n; regions,
-// notches, supports and loads keep their cm (rows were turned into cm by the loader); a
-// material given by G is given by the E it has at the scene's r0, so E and (p, q) stay fixed
-// and G, H are recalibrated for r0/n; stiffnesses given in dyn/cm (S0 = E r0) scale with 1/n.
-// A horizontal notch that would lie on a row of the finer lattice is moved half a row pitch
-// towards the body's centre (a notch must lie between two rows); each such move is described
-// in notes.
+// notches, supports and loads keep their cm (rows were turned into cm by the loader); the keys
+// that depend on r0 change by refinement_rules(), every other key keeps its value. Each notch
+// moved is described in notes.
 Scene refine_scene(const Scene& scene, int n, std::vector<std::string>* notes);
+
+// One row of the table of how the keys that depend on r0 change on a lattice n times finer.
+struct RefinementRule {
+  const char* key;   // as a scene names it
+  const char* rule;  // what it becomes
+  const char* why;
+  void (*apply)(Scene& refined, const Scene& scene, int n, std::vector<std::string>* notes);
+};
+const std::vector<RefinementRule>& refinement_rules();
 
 struct Case {
   std::string id;       // names its run directory: dt0.8_r0x1, dt0.8_r0x1_single

@@ -13,6 +13,7 @@
 #include "io/csv_writer.hpp"
 #include "io/gnuplot.hpp"
 #include "io/run_directory.hpp"
+#include "sweep/report.hpp"
 
 namespace hlpm::sweep {
 
@@ -387,125 +388,149 @@ Plan plan_from_json(const nlohmann::json& j) {
   return p;
 }
 
-std::string collect(const fs::path& dir, const Plan& plan) {
-  const auto& names = metric_names();
+namespace {
+
+// The runs of a plan and their groups: the points that differ only in their seed, in plan order.
+struct Collection {
+  const Plan& plan;
   std::vector<RunRecord> records;
-  for (const Point& p : plan.points) records.push_back(read_run(dir / "runs" / p.id));
+  std::size_t per = 1, groups = 0;
+  std::vector<std::vector<std::size_t>> steps;  // each group's step on each axis
 
-  // sweep.csv: nothing in it depends on the clock or the machine.
-  std::vector<std::string> keys;
-  for (const Axis& a : plan.axes)
-    for (const std::string& k : a.keys) keys.push_back(k);
-  std::ostringstream csv;
-  csv << "run";
-  for (const std::string& k : keys) csv << ',' << k;
-  if (plan.seeds > 0) csv << ",seed";
-  csv << ",status";
-  for (const std::string& m : names) csv << ',' << m;
-  csv << '\n';
-  std::map<std::string, int> counts;
-  double wall_sum = 0;
-  for (std::size_t i = 0; i < plan.points.size(); ++i) {
-    const Point& p = plan.points[i];
-    const RunRecord& r = records[i];
-    ++counts[r.status];
-    wall_sum += r.wall_time_s;
-    csv << p.id;
-    for (const Setting& s : p.settings) csv << ',' << format_number(s.value);
-    if (plan.seeds > 0) csv << ',' << *p.seed;
-    csv << ',' << r.status;
-    for (const auto& v : r.metrics) csv << ',' << csv_cell(v);
-    csv << '\n';
+  Collection(const fs::path& dir, const Plan& p) : plan(p) {
+    for (const Point& pt : plan.points) records.push_back(read_run(dir / "runs" / pt.id));
+    per = plan.seeds > 0 ? static_cast<std::size_t>(plan.seeds) : 1;
+    groups = plan.points.size() / per;
+    // Each group's step on each axis, from its first point's settings.
+    steps.resize(groups);
+    for (std::size_t g = 0; g < groups; ++g) {
+      const Point& pt = plan.points[g * per];
+      std::size_t k = 0;
+      for (const Axis& a : plan.axes) {
+        const auto& vals = a.values[0];
+        steps[g].push_back(static_cast<std::size_t>(std::find(vals.begin(), vals.end(), pt.settings[k].value) - vals.begin()));
+        k += a.keys.size();
+      }
+    }
   }
-  write_file_atomically(dir / "sweep.csv", csv.str());
 
-  // Groups: the points that differ only in their seed, in plan order.
-  const std::size_t per = plan.seeds > 0 ? static_cast<std::size_t>(plan.seeds) : 1;
-  const std::size_t groups = plan.points.size() / per;
-  auto group_stats = [&](std::size_t g, std::size_t m) {
+  Stats group_stats(std::size_t g, std::size_t m) const {
     std::vector<double> v;
     for (std::size_t s = 0; s < per; ++s) {
       const RunRecord& r = records[g * per + s];
       if (r.status == "completed" && r.metrics[m]) v.push_back(*r.metrics[m]);
     }
     return stats_of(v);
-  };
-  // Each group's step on each axis, from its first point's settings.
-  std::vector<std::vector<std::size_t>> steps(groups);
-  for (std::size_t g = 0; g < groups; ++g) {
-    const Point& p = plan.points[g * per];
-    std::size_t k = 0;
-    for (const Axis& a : plan.axes) {
-      const auto& vals = a.values[0];
-      steps[g].push_back(static_cast<std::size_t>(std::find(vals.begin(), vals.end(), p.settings[k].value) - vals.begin()));
-      k += a.keys.size();
+  }
+};
+
+// sweep.csv: nothing in it depends on the clock or the machine.
+report::Table sweep_table(const Collection& c) {
+  report::Table t;
+  t.header = {"run"};
+  for (const Axis& a : c.plan.axes)
+    for (const std::string& k : a.keys) t.header.push_back(k);
+  if (c.plan.seeds > 0) t.header.emplace_back("seed");
+  t.header.emplace_back("status");
+  for (const std::string& m : metric_names()) t.header.push_back(m);
+  for (std::size_t i = 0; i < c.plan.points.size(); ++i) {
+    const Point& p = c.plan.points[i];
+    std::vector<std::string> row{p.id};
+    for (const Setting& s : p.settings) row.push_back(format_number(s.value));
+    if (c.plan.seeds > 0) row.push_back(std::to_string(*p.seed));
+    row.push_back(c.records[i].status);
+    for (const auto& v : c.records[i].metrics) row.push_back(csv_cell(v));
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
+// The data file of metric m against key k of axis a: a block a series, the groups that share
+// every other axis's step (zipped axes step together: one series). Returns the series' titles,
+// and whether any point has a value.
+bool axis_data(const Collection& c, std::size_t a, std::size_t k, std::size_t m, report::DataFile& dat,
+               std::vector<std::string>& titles) {
+  const Plan& plan = c.plan;
+  const Axis& axis = plan.axes[a];
+  const std::string& name = metric_names()[m];
+  std::map<std::vector<std::size_t>, std::vector<std::size_t>> series;
+  for (std::size_t g = 0; g < c.groups; ++g) {
+    auto other = plan.zip ? std::vector<std::size_t>{} : c.steps[g];
+    if (!plan.zip) other.erase(other.begin() + static_cast<long>(a));
+    series[other].push_back(g);
+  }
+  dat.comment = axis.keys[k] + " mean sd min max n (" + name + ", over seeds)";
+  bool any = false;
+  for (const auto& [other, gs] : series) {
+    std::string title;
+    for (std::size_t b = 0, oa = 0; b < plan.axes.size() && !plan.zip; ++b) {
+      if (b == a) continue;
+      if (plan.axes[b].values[0].size() < 2) {
+        ++oa;
+        continue;
+      }
+      title += (title.empty() ? "" : ", ") + plan.axes[b].keys[0] + " = " + id_number(plan.axes[b].values[0][other[oa++]]);
+    }
+    titles.push_back(title.empty() ? name : title);
+    dat.blocks.emplace_back();
+    for (std::size_t g : gs) {
+      const Stats s = c.group_stats(g, m);
+      std::string line = format_number(axis.values[k][c.steps[g][a]]) + ' ';
+      if (s.n == 0) {
+        dat.blocks.back().push_back(line + "NaN NaN NaN NaN 0");
+        continue;
+      }
+      any = true;
+      dat.blocks.back().push_back(line + format_number(s.mean) + ' ' + format_number(s.sd) + ' ' + format_number(s.min) +
+                                  ' ' + format_number(s.max) + ' ' + std::to_string(s.n));
     }
   }
+  return any;
+}
 
+// plots/*.dat and sweep.gp's text: each metric against each swept key with its values; the PNGs
+// it draws into pngs.
+std::string sweep_plots(const fs::path& dir, const Collection& c, std::vector<std::string>& pngs) {
+  const auto& names = metric_names();
   fs::create_directories(dir / "plots");
-  std::ostringstream gp;
-  gp << gnuplot_preamble("sweep.gp")
-     << "set grid\nset key top left box opaque\nset offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\n";
-  std::vector<std::string> pngs;
-  for (std::size_t a = 0; a < plan.axes.size(); ++a) {
-    const Axis& axis = plan.axes[a];
+  std::string gp = gnuplot_preamble("sweep.gp") +
+                   "set grid\nset key top left box opaque\nset offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\n";
+  for (std::size_t a = 0; a < c.plan.axes.size(); ++a) {
+    const Axis& axis = c.plan.axes[a];
     if (axis.values[0].size() < 2) continue;  // a key held at one value is no axis to plot against
-    for (std::size_t k = 0; k < axis.keys.size(); ++k) {
-      // Series: the groups that share every other axis's step.
-      std::map<std::vector<std::size_t>, std::vector<std::size_t>> series;
-      // Zipped axes step together: one series.
-      for (std::size_t g = 0; g < groups; ++g) {
-        auto other = plan.zip ? std::vector<std::size_t>{} : steps[g];
-        if (!plan.zip) other.erase(other.begin() + static_cast<long>(a));
-        series[other].push_back(g);
-      }
+    for (std::size_t k = 0; k < axis.keys.size(); ++k)
       for (std::size_t m = 0; m < names.size(); ++m) {
         const std::string base = names[m] + "__" + id_key(axis.keys[k]);
-        std::ostringstream dat;
-        dat << "# " << axis.keys[k] << " mean sd min max n (" << names[m] << ", over seeds)\n";
+        report::DataFile dat;
         std::vector<std::string> titles;
-        bool any = false;
-        for (const auto& [other, gs] : series) {
-          std::string title;
-          for (std::size_t b = 0, oa = 0; b < plan.axes.size() && !plan.zip; ++b) {
-            if (b == a) continue;
-            if (plan.axes[b].values[0].size() < 2) {
-              ++oa;
-              continue;
-            }
-            title += (title.empty() ? "" : ", ") + plan.axes[b].keys[0] + " = " + id_number(plan.axes[b].values[0][other[oa++]]);
-          }
-          if (!titles.empty()) dat << "\n\n";
-          titles.push_back(title.empty() ? names[m] : title);
-          for (std::size_t g : gs) {
-            const Stats s = group_stats(g, m);
-            dat << format_number(axis.values[k][steps[g][a]]) << ' ';
-            if (s.n == 0) {
-              dat << "NaN NaN NaN NaN 0\n";
-              continue;
-            }
-            any = true;
-            dat << format_number(s.mean) << ' ' << format_number(s.sd) << ' ' << format_number(s.min) << ' '
-                << format_number(s.max) << ' ' << s.n << '\n';
-          }
-        }
-        write_file_atomically(dir / "plots" / (base + ".dat"), dat.str());
+        const bool any = axis_data(c, a, k, m, dat, titles);
+        write_file_atomically(dir / "plots" / (base + ".dat"), dat.text());
         if (!any) continue;
-        const std::string png = "plots/" + base + ".png";
-        pngs.push_back(png);
-        gp << "set output " << gnuplot_quoted(png) << "\nset xlabel " << gnuplot_quoted(axis.keys[k]) << "\nset ylabel "
-           << gnuplot_quoted(names[m] + (per > 1 ? " (mean, bars: sd over " + std::to_string(per) + " seeds)" : ""))
-           << "\nplot ";
+        pngs.push_back("plots/" + base + ".png");
+        std::vector<std::string> parts;
         for (std::size_t s = 0; s < titles.size(); ++s)
-          gp << (s ? ", \\\n     " : "") << gnuplot_quoted("plots/" + base + ".dat") << " index " << s
-             << " using 1:2:3 with yerrorlines title " << gnuplot_quoted(titles[s]);
-        gp << "\n";
+          parts.push_back(report::series("plots/" + base + ".dat", "index " + std::to_string(s) +
+                                                                       " using 1:2:3 with yerrorlines title " +
+                                                                       gnuplot_quoted(titles[s])));
+        gp += "set output " + gnuplot_quoted(pngs.back()) + "\nset xlabel " + gnuplot_quoted(axis.keys[k]) +
+              "\nset ylabel " +
+              gnuplot_quoted(names[m] + (c.per > 1 ? " (mean, bars: sd over " + std::to_string(c.per) + " seeds)" : "")) +
+              "\n" + report::plot_command(parts) + "\n";
       }
-    }
   }
-  write_file_atomically(dir / "sweep.gp", gp.str());
+  return gp;
+}
 
-  // sweep.md: what was swept, what came of each run, the means over seeds.
+std::string short_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+// sweep.md: what was swept, what came of each run, the means over seeds.
+std::string sweep_md(const Collection& c) {
+  const Plan& plan = c.plan;
+  const auto& names = metric_names();
   std::ostringstream md;
   md << "# Sweep of " << plan.scene_path << "\n\n";
   for (const Axis& a : plan.axes) {
@@ -516,57 +541,60 @@ std::string collect(const fs::path& dir, const Plan& plan) {
     }
     md << "\n";
   }
+  std::map<std::string, int> counts;
+  double wall_sum = 0;
+  for (const RunRecord& r : c.records) {
+    ++counts[r.status];
+    wall_sum += r.wall_time_s;
+  }
   md << "- " << (plan.zip ? "zipped" : "product") << ", " << plan.points.size() << " runs";
   if (plan.seeds > 0) md << " (" << plan.seeds << " disorder seeds each)";
   md << "\n- runs by status:";
   for (const auto& [status, n] : counts) md << ' ' << status << ' ' << n;
   char wall[64];
   std::snprintf(wall, sizeof wall, "%.1f", wall_sum);
-  md << "\n- the runs' own wall times sum to " << wall << " s\n\n## Runs\n\n| run | status |";
+  md << "\n- the runs' own wall times sum to " << wall << " s\n\n## Runs\n\n";
   const std::vector<std::string> shown{"crack_initiation_time_ms", "mean_crack_speed_m_per_s", "mean_speed_over_rayleigh",
                                        "roughness_cm", "microcracks_max", "broken_bonds"};
   std::vector<std::size_t> shown_idx;
   for (const auto& s : shown) shown_idx.push_back(static_cast<std::size_t>(std::find(names.begin(), names.end(), s) - names.begin()));
-  for (const auto& s : shown) md << ' ' << s << " |";
-  md << "\n|---|---|";
-  for (std::size_t i = 0; i < shown.size(); ++i) md << "---|";
-  md << "\n";
-  auto short_number = [](double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.4g", v);
-    return std::string(buf);
-  };
+  report::Table runs{{"run", "status"}, {}};
+  runs.header.insert(runs.header.end(), shown.begin(), shown.end());
   for (std::size_t i = 0; i < plan.points.size(); ++i) {
-    md << "| " << plan.points[i].id << " | " << records[i].status << " |";
-    for (std::size_t m : shown_idx) md << ' ' << (records[i].metrics[m] ? short_number(*records[i].metrics[m]) : "") << " |";
-    md << "\n";
+    std::vector<std::string> row{plan.points[i].id, c.records[i].status};
+    for (std::size_t m : shown_idx) row.push_back(c.records[i].metrics[m] ? short_number(*c.records[i].metrics[m]) : "");
+    runs.rows.push_back(std::move(row));
   }
-  if (per > 1) {
-    md << "\n## Means over seeds (sd)\n\n| point |";
-    for (const auto& s : shown) md << ' ' << s << " |";
-    md << "\n|---|";
-    for (std::size_t i = 0; i < shown.size(); ++i) md << "---|";
-    md << "\n";
-    for (std::size_t g = 0; g < groups; ++g) {
-      const std::string& id = plan.points[g * per].id;
-      md << "| " << id.substr(0, id.rfind("seed=")) << " |";
+  md << runs.markdown();
+  if (c.per > 1) {
+    report::Table means{{"point"}, {}};
+    means.header.insert(means.header.end(), shown.begin(), shown.end());
+    for (std::size_t g = 0; g < c.groups; ++g) {
+      const std::string& id = plan.points[g * c.per].id;
+      std::vector<std::string> row{id.substr(0, id.rfind("seed="))};
       for (std::size_t m : shown_idx) {
-        const Stats s = group_stats(g, m);
-        md << ' ' << (s.n ? short_number(s.mean) + " (" + short_number(s.sd) + ")" : "") << " |";
+        const Stats s = c.group_stats(g, m);
+        row.push_back(s.n ? short_number(s.mean) + " (" + short_number(s.sd) + ")" : "");
       }
-      md << "\n";
+      means.rows.push_back(std::move(row));
     }
+    md << "\n## Means over seeds (sd)\n\n" << means.markdown();
   }
   md << "\nThe table with every metric: `sweep.csv`. Plots (each metric against each swept key";
-  md << (per > 1 ? ", mean and sd over seeds" : "") << "): `plots/`, drawn by `gnuplot sweep.gp`.\n";
-  write_file_atomically(dir / "sweep.md", md.str());
+  md << (c.per > 1 ? ", mean and sd over seeds" : "") << "): `plots/`, drawn by `gnuplot sweep.gp`.\n";
+  return md.str();
+}
 
+}  // namespace
+
+std::string collect(const fs::path& dir, const Plan& plan) {
+  const Collection c(dir, plan);
+  write_file_atomically(dir / "sweep.csv", sweep_table(c).csv());
+  std::vector<std::string> pngs;
+  write_file_atomically(dir / "sweep.gp", sweep_plots(dir, c, pngs));
+  write_file_atomically(dir / "sweep.md", sweep_md(c));
   if (pngs.empty()) return "";
-  const std::string err = run_gnuplot(dir, "sweep.gp");
-  if (!err.empty()) return err + "; sweep.csv and sweep.md are written, the plots are not";
-  for (const std::string& png : pngs)
-    if (!fs::exists(dir / png)) return "gnuplot did not write " + png;
-  return "";
+  return report::draw(dir, "sweep.gp", pngs, "; sweep.csv and sweep.md are written, the plots are not");
 }
 
 std::vector<std::string> run_argv(const std::string& hlpm, const fs::path& dir, const Point& point, int threads) {

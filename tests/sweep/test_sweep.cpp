@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <map>
+#include <mutex>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -11,6 +12,8 @@
 #include "../csv_rows.hpp"
 #include "../support.hpp"
 #include "scene/scene_loader.hpp"
+#include "sweep/pool.hpp"
+#include "sweep/report.hpp"
 #include "sweep/sweep.hpp"
 
 using namespace hlpm;
@@ -212,4 +215,46 @@ TEST_CASE("sweep: --seeds runs each point with every material's disorder seed 1.
   CHECK(read_file(out / "sweep.md").find("Means over seeds") != std::string::npos);
   CHECK(read_file(out / "plots" / "broken_bonds__material.brittle.disorder.modulus.dat").find(" 2\n") !=
         std::string::npos);  // n = 2 seeds per point
+}
+
+TEST_CASE("sweep reporting: tables as CSV and markdown, gnuplot data blocks", "[sweep]") {
+  report::Table t{{"run", "a"}, {{"x", "1"}, {"y", "", "extra"}}};
+  CHECK(t.csv() == "run,a\nx,1\ny,,extra\n");
+  // The rule is as wide as the widest line.
+  CHECK(t.markdown() == "| run | a |\n|---|---|---|\n| x | 1 |\n| y |  | extra |\n");
+  report::DataFile d{"x y", {{"1 2", "3 4"}, {"5 6"}}};
+  CHECK(d.text() == "# x y\n1 2\n3 4\n\n\n5 6\n");
+  CHECK(report::plot_command({"a", "b"}) == "plot a, \\\n     b");
+}
+
+TEST_CASE("sweep pool: each task once, the dearest first, no new task after a failure", "[sweep]") {
+  CHECK(sweep::dearest_first({1, 5, 3, 5}) == std::vector<std::size_t>{1, 3, 2, 0});
+  for (int jobs : {1, 3}) {
+    INFO("jobs " << jobs);
+    std::mutex m;
+    std::vector<std::size_t> ran;
+    sweep::PoolTasks tasks;
+    tasks.run = [&](std::size_t i) {
+      std::lock_guard lock(m);
+      ran.push_back(i);
+      return true;
+    };
+    sweep::run_pool({4, 2, 0, 1, 3}, jobs, tasks);
+    std::sort(ran.begin(), ran.end());
+    CHECK(ran == std::vector<std::size_t>{0, 1, 2, 3, 4});
+    // One lane that fails stops it: with one job nothing runs after the failed task.
+    ran.clear();
+    tasks.run = [&](std::size_t i) {
+      std::lock_guard lock(m);
+      ran.push_back(i);
+      return i != 2;
+    };
+    sweep::run_pool({4, 2, 0, 1, 3}, 1, tasks);
+    CHECK(ran == std::vector<std::size_t>{4, 2});
+    // A stop request: nothing starts.
+    ran.clear();
+    tasks.stopping = [] { return true; };
+    sweep::run_pool({0, 1}, jobs, tasks);
+    CHECK(ran.empty());
+  }
 }
