@@ -20,6 +20,7 @@
 #include "run/run_service.hpp"
 #include "scene/assemble.hpp"
 #include "sweep/report.hpp"
+#include "sweep/sweep.hpp"
 
 namespace hlpm::study {
 
@@ -134,81 +135,101 @@ Scene refine_scene(const Scene& scene, int n, std::vector<std::string>* notes) {
   return r;
 }
 
-std::vector<Case> plan(const Scene& scene, const StudyOptions& options, std::vector<std::string>* notes) {
+namespace {
+
+std::vector<double> checked_fractions(const StudyOptions& options) {
   if (options.dt_fractions.size() < 2) throw std::invalid_argument("--dt-fractions: at least two fractions");
-  if (options.refinements.size() < 2) throw std::invalid_argument("--refine: at least two refinements");
   std::vector<double> fractions = options.dt_fractions;
   std::sort(fractions.begin(), fractions.end(), std::greater<>());
   if (std::adjacent_find(fractions.begin(), fractions.end()) != fractions.end())
     throw std::invalid_argument("--dt-fractions: each fraction once");
   for (double f : fractions)
     if (!(f > 0 && f <= 1)) throw std::invalid_argument("--dt-fractions: " + fmt(f) + ": fractions in (0, 1]");
+  return fractions;
+}
+
+std::vector<double> checked_refinements(const StudyOptions& options) {
+  if (options.refinements.size() < 2) throw std::invalid_argument("--refine: at least two refinements");
   std::vector<int> refinements = options.refinements;
   std::sort(refinements.begin(), refinements.end());
   if (std::adjacent_find(refinements.begin(), refinements.end()) != refinements.end())
     throw std::invalid_argument("--refine: each refinement once");
   for (int n : refinements)
     if (n < 1 || n > 64) throw std::invalid_argument("--refine: " + std::to_string(n) + ": whole numbers in [1, 64]");
+  return {refinements.begin(), refinements.end()};
+}
 
+// The scene every run starts from: the study's window, no [stop] (it would end each run at its
+// own time), no frames.
+Scene study_base(const Scene& scene, const StudyOptions& options) {
   Scene base = scene;
   if (options.end_ms) base.time.end_ms = *options.end_ms;
   if (base.output.sample_interval_ms > base.time.end_ms)
     throw std::invalid_argument("--end-ms: " + fmt(base.time.end_ms) +
                                 ": at least the scene's output.sample_interval_ms = " +
                                 fmt(base.output.sample_interval_ms));
-  // Every run covers the same window: a [stop] would end each at its own time.
   base.stop.tip_reaches_x_cm.reset();
   base.stop.tip_reaches_y_cm.reset();
   base.output.frames_every_ms.reset();
   base.output.frame_size_px.reset();
   base.render = RenderSpec{};
   if (options.crack_join) base.crack.join = *options.crack_join;
+  return base;
+}
 
+// The keys of the study's points: a sweep point of the study sets one of them.
+constexpr const char* kStepFractionKey = "time.step_fraction";
+constexpr const char* kRefinementKey = "lattice.refinement";
+
+// The case at one point of an axis: the base scene at the point's step fraction (default the
+// scene's) on the lattice refined by the point's refinement (default 1), in a precision (single
+// sets the scene's; double keeps it).
+Case grid_case(const Scene& base, const std::string& axis, const sweep::Point& point, Precision precision,
+               std::vector<std::string>* notes) {
+  Case c;
+  c.axis = axis;
+  c.precision = precision;
+  c.step_fraction = base.time.step_fraction;
+  for (const sweep::Setting& s : point.settings) {
+    if (s.key == kStepFractionKey) c.step_fraction = s.value;
+    else c.refinement = static_cast<int>(s.value);
+  }
+  c.scene = refine_scene(base, c.refinement, notes);
+  c.spacing_cm = c.scene.lattice.spacing_cm;
+  c.scene.time.step_fraction = c.step_fraction;
+  if (precision == Precision::Single) c.scene.time.precision = Precision::Single;
+  c.id = "dt" + fraction_text(c.step_fraction) + "_r0x" + std::to_string(c.refinement) +
+         (precision == Precision::Single ? "_single" : "");
+  return c;
+}
+
+}  // namespace
+
+std::vector<Case> plan(const Scene& scene, const StudyOptions& options, std::vector<std::string>* notes) {
+  const std::vector<double> fractions = checked_fractions(options);
+  const std::vector<double> refinements = checked_refinements(options);
+  const Scene base = study_base(scene, options);
   std::vector<Case> cases;
-  for (std::size_t i = 0; i < fractions.size(); ++i) {
-    Case c;
-    c.axis = "dt";
-    c.step_fraction = fractions[i];
-    c.refinement = 1;
-    c.spacing_cm = base.lattice.spacing_cm;
-    c.reference = i + 1 == fractions.size();
-    c.scene = refine_scene(base, 1, nullptr);
-    c.scene.time.step_fraction = c.step_fraction;
-    c.id = "dt" + fraction_text(c.step_fraction) + "_r0x1";
-    cases.push_back(std::move(c));
-  }
-  for (std::size_t i = 0; i < refinements.size(); ++i) {
-    Case c;
-    c.axis = "r0";
-    c.step_fraction = base.time.step_fraction;
-    c.refinement = refinements[i];
-    c.scene = refine_scene(base, c.refinement, notes);
-    c.spacing_cm = c.scene.lattice.spacing_cm;
-    c.reference = i + 1 == refinements.size();
-    c.id = "dt" + fraction_text(c.step_fraction) + "_r0x" + std::to_string(c.refinement);
-    // The dt axis may already hold this run (a fraction equal to the scene's at n = 1).
-    if (std::any_of(cases.begin(), cases.end(), [&](const Case& d) { return d.id == c.id; })) c.id += "_r0axis";
-    cases.push_back(std::move(c));
-  }
+  // Each axis is a one-key sweep over its values, the other key at the scene's; the last
+  // (finest) of the dt and r0 axes is the axis's reference.
+  const auto add_axis = [&](const std::string& axis, const char* key, const std::vector<double>& values, Precision p) {
+    for (const sweep::Point& point : sweep::plan_points({sweep::Axis{{key}, {values}}}, false, 0)) {
+      Case c = grid_case(base, axis, point, p, notes);
+      // The dt axis may already hold this run (a fraction equal to the scene's at n = 1).
+      if (std::any_of(cases.begin(), cases.end(), [&](const Case& d) { return d.id == c.id; })) c.id += "_r0axis";
+      cases.push_back(std::move(c));
+    }
+    if (p == Precision::Double) cases.back().reference = true;
+  };
+  add_axis("dt", kStepFractionKey, fractions, Precision::Double);
+  add_axis("r0", kRefinementKey, refinements, Precision::Double);
   if (!options.single_precision) return cases;
   // Single precision at each step of the dt axis and at the scene's own, so that its error can
   // be set beside the time step's at the step the scene runs with.
   std::vector<double> single = fractions;
   if (std::find(single.begin(), single.end(), base.time.step_fraction) == single.end()) single.push_back(base.time.step_fraction);
   std::sort(single.begin(), single.end(), std::greater<>());
-  for (double f : single) {
-    Case c;
-    c.axis = "precision";
-    c.precision = Precision::Single;
-    c.step_fraction = f;
-    c.refinement = 1;
-    c.spacing_cm = base.lattice.spacing_cm;
-    c.scene = refine_scene(base, 1, nullptr);
-    c.scene.time.step_fraction = f;
-    c.scene.time.precision = Precision::Single;
-    c.id = "dt" + fraction_text(f) + "_r0x1_single";
-    cases.push_back(std::move(c));
-  }
+  add_axis("precision", kStepFractionKey, single, Precision::Single);
   return cases;
 }
 
