@@ -162,27 +162,33 @@ class StudyRuns {
   std::vector<std::optional<study::CaseResult>> results_;
 };
 
-}  // namespace
-
-int study_command(const StudyOptions& options) {
-  Scene scene;
-  study::StudyOptions so;
+// The study's options from the command line's; false (after saying why) for a precision list
+// without double.
+bool to_study_options(const StudyOptions& options, study::StudyOptions& so) {
   if (!options.dt_fractions.empty()) so.dt_fractions = options.dt_fractions;
   if (!options.refinements.empty()) so.refinements = options.refinements;
   so.end_ms = options.end_ms;
   so.tip_times_ms = options.tip_times_ms;
   for (const auto& join : kCrackJoinNames)
     if (options.crack_join == join.name) so.crack_join = join.value;
-  if (!options.precisions.empty()) {
-    const auto has = [&](const char* p) {
-      return std::find(options.precisions.begin(), options.precisions.end(), p) != options.precisions.end();
-    };
-    if (!has("double")) {
-      std::cerr << "hlpm: --precision: double must be in the list: it is the reference of every axis\n";
-      return kExitBadInput;
-    }
-    so.single_precision = has("single");
+  if (options.precisions.empty()) return true;
+  const auto has = [&](const char* p) {
+    return std::find(options.precisions.begin(), options.precisions.end(), p) != options.precisions.end();
+  };
+  if (!has("double")) {
+    std::cerr << "hlpm: --precision: double must be in the list: it is the reference of every axis\n";
+    return false;
   }
+  so.single_precision = has("single");
+  return true;
+}
+
+}  // namespace
+
+int study_command(const StudyOptions& options) {
+  Scene scene;
+  study::StudyOptions so;
+  if (!to_study_options(options, so)) return kExitBadInput;
 
   std::vector<study::Case> cases;
   std::vector<std::string> notes;

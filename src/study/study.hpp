@@ -2,7 +2,9 @@
 // The accuracy/cost study of a scene: the same scene over a grid of time-step fractions and
 // lattice spacings, each run's results against the finest run of its axis, and what each run
 // cost; and, as a third axis, the dt axis's steps (and the scene's own) with single-precision
-// bond forces, against the same double-precision reference.
+// bond forces, against the same double-precision reference. Each axis is a one-key sweep
+// (sweep::plan_points); the runs go in-process through the sweep's pool, and the tables and plots
+// through its reporting (sweep/report.hpp).
 #include <atomic>
 #include <cstdint>
 #include <filesystem>
