@@ -7,6 +7,7 @@ add_library(hlpm_core STATIC
   core/bond_scatter.cpp
   core/materials.cpp
   core/body.cpp
+  core/hole_field.cpp
   core/axial_bonds.cpp
   core/angular_springs.cpp
   core/contact.cpp
@@ -50,6 +51,7 @@ add_library(hlpm_io STATIC
   io/run_recorder.cpp
   io/load_recorder.cpp
   io/crack_list.cpp
+  io/hole_list.cpp
   io/compare.cpp
   io/h5.cpp
   io/checkpoint_file.cpp

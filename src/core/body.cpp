@@ -42,6 +42,13 @@ bool segments_cross(double p1x, double p1y, double p2x, double p2y, const Notch&
 
 }  // namespace
 
+bool Region::contains(double x, double y, double tol) const {
+  if (shape == RegionShape::Rectangle) return x >= x_min - tol && x <= x_max + tol && y >= y_min - tol && y <= y_max + tol;
+  const double r = 0.5 * (x_max - x_min) + tol;
+  const double dx = x - 0.5 * (x_min + x_max), dy = y - 0.5 * (y_min + y_max);
+  return dx * dx + dy * dy <= r * r;
+}
+
 Body build_body(const BodyDefinition& def) {
   if (def.spacing <= 0) throw std::invalid_argument("lattice spacing must be positive");
   if (def.materials.empty()) throw std::invalid_argument("a body needs at least one material");
@@ -62,11 +69,9 @@ Body build_body(const BodyDefinition& def) {
     for (int j = 0; j < lat.ny; ++j) {
       const double y = lat.y(j);
       if (y < r.y_min - tol || y > r.y_max + tol) continue;
-      for (int i = 0; i < lat.nx; ++i) {
-        const double x = lat.x(i, j);
-        if (x < r.x_min - tol || x > r.x_max + tol) continue;
-        body.material[lat.index(i, j)] = r.hole ? std::int16_t{-1} : static_cast<std::int16_t>(r.material);
-      }
+      for (int i = 0; i < lat.nx; ++i)
+        if (r.contains(lat.x(i, j), y, tol))
+          body.material[lat.index(i, j)] = r.hole ? std::int16_t{-1} : static_cast<std::int16_t>(r.material);
     }
   }
 

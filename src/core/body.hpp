@@ -10,14 +10,25 @@
 
 namespace hlpm {
 
-// A rectangle of the body. It holds the particles whose position (after the odd-row shift of
-// +r0/2) lies inside it, so a body symmetric about a vertical line is built symmetric: x in
-// [0, 12.7] at r0 = 0.05 cm gives 255 particles on even rows and 254 on odd rows. A strip with
-// the same count on every row reaches r0/2 further: [0, 64.1] at r0 = 0.2 cm, 321 a row.
+// A shape of the body: a rectangle, or the circle inscribed in its box (a square). It holds
+// the particles whose position (after the odd-row shift of +r0/2) lies inside it (docs/model.md
+// 1), so a body symmetric about a vertical line is built symmetric: x in [0, 12.7] at
+// r0 = 0.05 cm gives 255 particles on even rows and 254 on odd rows. A strip with the same count
+// on every row reaches r0/2 further: [0, 64.1] at r0 = 0.2 cm, 321 a row.
+enum class RegionShape : std::uint8_t { Rectangle, Circle };
+
 struct Region {
-  double x_min = 0, x_max = 0, y_min = 0, y_max = 0;  // cm
+  double x_min = 0, x_max = 0, y_min = 0, y_max = 0;  // cm: the rectangle, or the circle's box
   int material = 0;   // index into BodyDefinition::materials; ignored for holes
   bool hole = false;  // removes the particles it holds
+  RegionShape shape = RegionShape::Rectangle;
+
+  // A circle of centre (x, y) and radius r, cm.
+  static Region circle(double x, double y, double r, int material, bool hole) {
+    return {x - r, x + r, y - r, y + r, material, hole, RegionShape::Circle};
+  }
+  // Whether the point (x, y) lies in it, its edge widened by tol (cm): the membership rule.
+  bool contains(double x, double y, double tol) const;
 };
 
 // A cut: bonds that cross the segment are never created (docs/model.md 6.1's edge crack). The notch

@@ -5,6 +5,7 @@
 
 #include "core/parallel.hpp"
 #include "io/crack_list.hpp"
+#include "io/hole_list.hpp"
 #include "io/load_recorder.hpp"
 #include "io/run_directory.hpp"
 #include "io/snapshot_writer.hpp"
@@ -61,6 +62,26 @@ class ObserverList final : public RunObserver {
   std::vector<RunObserver*> list_;
 };
 
+// The scene's hole fields as placed, for holes.csv.
+std::vector<PlacedField> placed_fields(const Scene& scene) {
+  std::vector<PlacedField> out;
+  for (const HoleFieldSpec& f : scene.hole_fields) out.push_back({f.material, f.placed});
+  return out;
+}
+
+// summary.json's hole_fields: each field's circles and their area over its box's.
+nlohmann::ordered_json hole_fields_json(const Scene& scene) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (std::size_t i = 0; i < scene.hole_fields.size(); ++i) {
+    const HoleFieldSpec& f = scene.hole_fields[i];
+    double area = 0;
+    for (const Circle& c : f.placed) area += 3.14159265358979323846 * c.radius * c.radius;
+    const double box = (f.box_cm[1] - f.box_cm[0]) * (f.box_cm[3] - f.box_cm[2]);
+    j[std::to_string(i)] = {{"circles", f.placed.size()}, {"area_fraction", area / box}};
+  }
+  return j;
+}
+
 RunFacts facts_of(const Scene& scene, const Assembly& assembly, int threads) {
   const Simulation& sim = *assembly.simulation;
   RunFacts f;
@@ -98,6 +119,7 @@ RunOutcome run_scene(const Scene& scene, Assembly& assembly, const RunRequest& r
   const auto start = Clock::now();
   try {
     recorder = std::make_unique<RunRecorder>(dir, from);
+    if (!scene.hole_fields.empty()) write_holes_csv(dir / "holes.csv", placed_fields(scene));
     ObserverList observers;
     observers.add(*recorder);
     for (RunObserver* o : request.observers) observers.add(*o);
@@ -173,6 +195,7 @@ RunOutcome run_scene(const Scene& scene, Assembly& assembly, const RunRequest& r
   try {
     const Sample* last = recorder && recorder->has_sample() ? &recorder->last() : nullptr;
     nlohmann::ordered_json json = summary_json(summary, facts, last);
+    if (!scene.hole_fields.empty()) json["hole_fields"] = hole_fields_json(scene);
     if (request.amend_summary) request.amend_summary(json);
     if (load_recorder) load_recorder->add_to_summary(json);
     write_file_atomically(dir / "summary.json", json.dump(2) + "\n");

@@ -75,17 +75,22 @@ BodyDefinition body_definition(const Scene& scene) {
   BodyDefinition def;
   def.spacing = scene.lattice.spacing_cm;
   for (const auto& m : scene.materials) def.materials.push_back(material_from_spec(m, def.spacing));
-  for (const auto& r : scene.regions) {
-    Region reg;
-    reg.x_min = r.x_cm[0];
-    reg.x_max = r.x_cm[1];
-    reg.y_min = r.y_cm[0];
-    reg.y_max = r.y_cm[1];
-    reg.hole = r.hole;
+  const auto material_index = [&](const std::string& name) {
+    int index = 0;
     for (std::size_t i = 0; i < scene.materials.size(); ++i)
-      if (scene.materials[i].name == r.material) reg.material = static_cast<int>(i);
+      if (scene.materials[i].name == name) index = static_cast<int>(i);
+    return index;
+  };
+  for (const auto& r : scene.regions) {
+    Region reg{r.x_cm[0], r.x_cm[1], r.y_cm[0], r.y_cm[1], material_index(r.material), r.hole, r.shape};
+    if (r.shape == RegionShape::Circle)
+      reg = Region::circle(r.center_cm[0], r.center_cm[1], r.radius_cm, material_index(r.material), r.hole);
     def.regions.push_back(reg);
   }
+  // docs/model.md 1.1: the fields' circles after every region, so they cut through all.
+  for (const HoleFieldSpec& f : scene.hole_fields)
+    for (const Circle& c : f.placed)
+      def.regions.push_back(Region::circle(c.x, c.y, c.radius, material_index(f.material), f.material.empty()));
   for (const auto& n : scene.notches) def.notches.push_back({n.from_cm[0], n.from_cm[1], n.to_cm[0], n.to_cm[1]});
   def.interface_override = {scene.interface.stiffness_dyn_per_cm, scene.interface.failure_strain};
   return def;

@@ -8,8 +8,10 @@
 #include <variant>
 #include <vector>
 
+#include "core/body.hpp"
 #include "core/bond_law.hpp"
 #include "core/crack_join.hpp"
+#include "core/hole_field.hpp"
 #include "core/option_names.hpp"
 #include "core/precision.hpp"
 
@@ -99,11 +101,32 @@ struct MaterialSpec {
   std::optional<double> youngs_modulus_GPa() const;
 };
 
+// [[region]]: a rectangle (x_cm with y_cm or rows) or a circle (center_cm, radius_cm) of a
+// material, or a hole (docs/model.md 1.1).
 struct RegionSpec {
   std::string material;  // empty for a hole
   bool hole = false;
-  std::array<double, 2> x_cm{0, 0};
+  RegionShape shape = RegionShape::Rectangle;
+  std::array<double, 2> x_cm{0, 0};  // a circle's: its bounding box
   std::array<double, 2> y_cm{0, 0};
+  std::array<double, 2> center_cm{0, 0};  // a circle's
+  double radius_cm = 0;
+};
+
+// [[hole_field]] (docs/model.md 1.1): circles placed at random without overlap, holes or (with a
+// material) inclusions, cut after every region. The loader places them (place_hole_field) and
+// keeps what it placed, so a scene is the same body wherever it is assembled.
+struct HoleFieldSpec {
+  std::string material;                  // empty: holes
+  std::optional<std::array<double, 2>> x_cm, y_cm;  // the box; default the body's extent
+  std::size_t count = 0;                 // or, with area_fraction > 0, as many as it takes
+  double area_fraction = 0;
+  std::array<double, 2> radius_cm{0, 0};  // the range radii are drawn from, uniform
+  double min_ligament_cm = 0;            // boundary to boundary, and to the box's edges
+  double seed = 1;                       // a whole number
+  long line = 1;                         // of its table
+  std::vector<Circle> placed;            // cm, largest first
+  std::array<double, 4> box_cm{0, 0, 0, 0};  // the box used: x_min, x_max, y_min, y_max
 };
 
 struct NotchSpec {
@@ -227,6 +250,7 @@ struct Scene {
   LatticeSpec lattice;
   std::vector<MaterialSpec> materials;
   std::vector<RegionSpec> regions;
+  std::vector<HoleFieldSpec> hole_fields;
   std::vector<NotchSpec> notches;
   std::vector<GripSpec> grips;
   std::vector<SupportSpec> supports;

@@ -143,10 +143,18 @@ MaterialSpec read_material(TableReader& t, double spacing_cm) {
   return m;
 }
 
-RegionSpec read_region(TableReader& t, const std::vector<std::string>& materials, double row_pitch) {
-  RegionSpec r;
-  r.hole = t.boolean("hole", r.hole);
-  if (!r.hole) r.material = t.required_string("material", materials);
+// A rectangle's ranges (x_cm with y_cm or rows), or a circle's centre_cm and radius_cm.
+void read_region_shape(TableReader& t, RegionSpec& r, double row_pitch) {
+  if (t.has("center_cm") || t.has("radius_cm")) {
+    r.shape = RegionShape::Circle;
+    for (const char* key : {"x_cm", "y_cm", "rows"})
+      if (t.has(key)) t.fail(key, "(with center_cm)", "a rectangle's x_cm and y_cm (or rows), or a circle's center_cm and radius_cm");
+    r.center_cm = t.required_pair("center_cm", closed(-kBig, kBig));
+    r.radius_cm = t.required_number("radius_cm", open_closed(0, kBig));
+    r.x_cm = {r.center_cm[0] - r.radius_cm, r.center_cm[0] + r.radius_cm};
+    r.y_cm = {r.center_cm[1] - r.radius_cm, r.center_cm[1] + r.radius_cm};
+    return;
+  }
   r.x_cm = t.required_pair("x_cm", closed(-kBig, kBig));
   if (t.has("rows")) {
     const auto rows = t.required_pair("rows", closed(0, 1e7));
@@ -158,6 +166,13 @@ RegionSpec read_region(TableReader& t, const std::vector<std::string>& materials
   }
   if (r.x_cm[1] < r.x_cm[0]) t.fail("x_cm", show(r.x_cm), "[min, max] with min <= max");
   if (r.y_cm[1] < r.y_cm[0]) t.fail(t.has("rows") ? "rows" : "y_cm", show(r.y_cm), "[min, max] with min <= max");
+}
+
+RegionSpec read_region(TableReader& t, const std::vector<std::string>& materials, double row_pitch) {
+  RegionSpec r;
+  r.hole = t.boolean("hole", r.hole);
+  if (!r.hole) r.material = t.required_string("material", materials);
+  read_region_shape(t, r, row_pitch);
   t.finish();
   return r;
 }
@@ -172,6 +187,77 @@ Extent extent_of(const std::vector<RegionSpec>& regions) {
     e.y1 = std::max(e.y1, r.y_cm[1]);
   }
   return e;
+}
+
+// Places a field's circles clear of those placed before (the regions' circles, earlier fields'),
+// or refuses the scene naming its count (or area fraction) and what did not fit.
+void place_circles(TableReader& t, HoleFieldSpec& f, std::vector<Circle>& placed) {
+  HoleFieldRequest r;
+  r.x_min = f.box_cm[0];
+  r.x_max = f.box_cm[1];
+  r.y_min = f.box_cm[2];
+  r.y_max = f.box_cm[3];
+  r.count = f.count;
+  r.area_fraction = f.area_fraction;
+  r.radius_min = f.radius_cm[0];
+  r.radius_max = f.radius_cm[1];
+  r.min_ligament = f.min_ligament_cm;
+  r.seed = static_cast<std::uint64_t>(f.seed);
+  r.obstacles = placed;
+  const HoleField field = place_hole_field(r);
+  if (!field.complete()) {
+    std::ostringstream why;
+    why << "placed " << field.circles.size() << " of " << field.wanted << " circles in [" << r.x_min << ", " << r.x_max
+        << "] x [" << r.y_min << ", " << r.y_max << "] cm; the next (radius "
+        << (field.circles.empty() ? r.radius_max : field.circles.back().radius)
+        << " cm or less) found no place keeping min_ligament_cm = " << r.min_ligament << " in " << kTriesPerCircle
+        << " tries: fewer or smaller circles, a smaller ligament or a larger box";
+    if (f.area_fraction > 0) t.fail("area_fraction", show(f.area_fraction), why.str());
+    t.fail("count", std::to_string(f.count), why.str());
+  }
+  f.placed = field.circles;
+  placed.insert(placed.end(), field.circles.begin(), field.circles.end());
+}
+
+// [[hole_field]]: its keys, then its circles, placed in its box (default: the body's extent).
+HoleFieldSpec read_hole_field(TableReader& t, const std::vector<std::string>& materials, const Extent& e,
+                              std::vector<Circle>& placed) {
+  HoleFieldSpec f;
+  f.line = t.line();
+  if (t.has("material")) f.material = t.required_string("material", materials);
+  if (t.has("count") == t.has("area_fraction"))
+    t.fail("count", t.has("count") ? "(with area_fraction)" : "(missing)", "exactly one of count and area_fraction");
+  if (t.has("count")) {
+    const double n = t.required_number("count", closed(1, 1e6));
+    if (n != std::floor(n)) t.fail("count", show(n), "a whole number in [1, 1e6]");
+    f.count = static_cast<std::size_t>(n);
+  } else {
+    f.area_fraction = t.required_number("area_fraction", {0.0, 0.6, true, false});
+  }
+  if (t.has("radius_cm") == t.has("radius_range_cm"))
+    t.fail("radius_cm", t.has("radius_cm") ? "(with radius_range_cm)" : "(missing)",
+           "exactly one of radius_cm and radius_range_cm = [min, max]");
+  if (t.has("radius_cm")) {
+    const double r = t.required_number("radius_cm", open_closed(0, kBig));
+    f.radius_cm = {r, r};
+  } else {
+    f.radius_cm = t.required_pair("radius_range_cm", open_closed(0, kBig));
+    if (f.radius_cm[1] < f.radius_cm[0]) t.fail("radius_range_cm", show(f.radius_cm), "[min, max] with min <= max");
+  }
+  f.min_ligament_cm = t.number("min_ligament_cm", f.min_ligament_cm, closed(0, kBig));
+  f.seed = t.number("seed", f.seed, closed(0, 9007199254740992.0));
+  if (f.seed != std::floor(f.seed)) t.fail("seed", show(f.seed), "a whole number in [0, 2^53]");
+  f.x_cm = t.optional_pair("x_cm", closed(-kBig, kBig));
+  f.y_cm = t.optional_pair("y_cm", closed(-kBig, kBig));
+  for (const char* key : {"x_cm", "y_cm"}) {
+    const auto& v = std::string(key) == "x_cm" ? f.x_cm : f.y_cm;
+    if (v && !((*v)[1] > (*v)[0])) t.fail(key, show(*v), "[min, max] with min < max");
+  }
+  f.box_cm = {f.x_cm ? (*f.x_cm)[0] : e.x0, f.x_cm ? (*f.x_cm)[1] : e.x1, f.y_cm ? (*f.y_cm)[0] : e.y0,
+              f.y_cm ? (*f.y_cm)[1] : e.y1};
+  t.finish();
+  place_circles(t, f, placed);
+  return f;
 }
 
 NotchSpec read_notch(TableReader& t, const Extent& e, double spacing, double row_pitch) {
@@ -403,6 +489,11 @@ Scene parse_scene(const std::string& text, const std::string& path) {
     top.fail("region", "(missing)", "at least one [[region]] that is not a hole");
 
   const Extent extent = extent_of(s.regions);
+  // A field keeps clear of the circles of the regions and of the fields before it.
+  std::vector<Circle> placed;
+  for (const RegionSpec& r : s.regions)
+    if (r.shape == RegionShape::Circle) placed.push_back({r.center_cm[0], r.center_cm[1], r.radius_cm});
+  for (TableReader& t : top.tables("hole_field")) s.hole_fields.push_back(read_hole_field(t, names, extent, placed));
   for (TableReader& t : top.tables("notch")) s.notches.push_back(read_notch(t, extent, s.lattice.spacing_cm, row_pitch));
   for (TableReader& t : top.tables("grip")) s.grips.push_back(read_grip(t));
   for (TableReader& t : top.tables("support")) s.supports.push_back(read_support(t));
