@@ -38,6 +38,10 @@ add_library(hlpm_scene STATIC
   scene/toml_reader.cpp
   scene/scene_loader.cpp
   scene/assemble.cpp
+  scene/edges.cpp
+  scene/build_supports.cpp
+  scene/build_loads.cpp
+  scene/build_run.cpp
   scene/virtual_test.cpp
 )
 target_include_directories(hlpm_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -48,6 +52,7 @@ add_library(hlpm_io STATIC
   io/gnuplot.cpp
   io/run_directory.cpp
   io/csv_writer.cpp
+  io/csv_table.cpp
   io/run_recorder.cpp
   io/load_recorder.cpp
   io/crack_list.cpp
