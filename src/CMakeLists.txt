@@ -12,6 +12,7 @@ add_library(hlpm_core STATIC
   core/angular_springs.cpp
   core/contact.cpp
   core/rigid_tools.cpp
+  core/rigid_indenter.cpp
   core/calibration.cpp
   core/damping.cpp
   core/prescribed_motion.cpp
@@ -42,6 +43,7 @@ add_library(hlpm_scene STATIC
   scene/build_supports.cpp
   scene/build_loads.cpp
   scene/build_run.cpp
+  scene/build_indenter.cpp
   scene/virtual_test.cpp
 )
 target_include_directories(hlpm_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -57,6 +59,7 @@ add_library(hlpm_io STATIC
   io/load_recorder.cpp
   io/crack_list.cpp
   io/hole_list.cpp
+  io/indenter_recorder.cpp
   io/compare.cpp
   io/h5.cpp
   io/checkpoint_file.cpp

@@ -91,6 +91,13 @@ class Effect {
   // The force this effect's fixed external tools (one-sided supports) exerted on the body at
   // the last evaluation, added to reaction, dyn; effects without such tools add nothing.
   virtual void add_support_reaction(std::array<double, 2>& /*reaction*/) const {}
+  // An effect with a body of its own (a rigid striker, docs/model.md 4.1) steps it with the
+  // particles' leapfrog: its kinetic energy at the integer time by the particles' rule
+  // (1/2 M v(k-1/2) . v(k+1/2), v(0) itself at the first step), erg, and its kick and drift
+  // after theirs (true when it runs away). Effects without one add nothing.
+  virtual bool has_own_body() const { return false; }
+  virtual double own_kinetic_energy(const KickDrift& /*step*/, bool /*first_step*/) const { return 0.0; }
+  virtual bool advance_own(const KickDrift& /*step*/, bool /*first_step*/) { return false; }
   // Appends the two particle indices of each intact bond this effect holds (for drawing them).
   virtual void append_intact_bonds(std::vector<std::uint32_t>& /*ends*/) const {}
   // This effect's bonds at particle k, for a failure report ("" when it has none there).

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
+#include <numbers>
 
 namespace hlpm {
 
@@ -85,25 +85,39 @@ std::array<double, 4> StrikerOutline::polygon_box() const {
   return b;
 }
 
+namespace {
+
+// The length of the outline: the polygon's perimeter and the dilation's circle, cm.
+double outline_length(const StrikerOutline& o) {
+  double length = 2.0 * std::numbers::pi * o.radius;
+  const std::size_t n = o.vertices.size();
+  if (n > 1)
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto& a = o.vertices[i];
+      const auto& b = o.vertices[(i + 1) % n];
+      length += std::hypot(b[0] - a[0], b[1] - a[1]);  // a segment's two sides when n = 2
+    }
+  return length;
+}
+
+}  // namespace
+
 RigidIndenter::RigidIndenter(IndenterDefinition def, const Body& body)
     : def_(std::move(def)),
       particle_radius_(0.5 * body.lattice.spacing),
-      min_mass_(std::numeric_limits<double>::max()),
-      body_mass_(0),
+      min_mass_(lightest_particle_mass(body)),
+      // docs/model.md 4.1: particles in contact lie at least r0/2 apart along the outline (closer,
+      // their bond is compressed past the guard's limit).
+      most_contacts_(std::ceil(outline_length(def_.outline) / (0.5 * body.lattice.spacing)) + 1.0),
       box_(def_.outline.polygon_box()),
       x_(def_.tip[0]),
       y_(def_.tip[1]),
       vx_(def_.velocity[0]),
-      vy_(def_.velocity[1]),
-      y0_(def_.tip[1]) {
+      vy_(def_.velocity[1]) {
   present_.assign(body.lattice.size(), 0);
-  for (std::size_t k = 0; k < present_.size(); ++k) {
-    if (!body.present(k)) continue;
-    present_[k] = 1;
-    const double m = particle_mass(body.materials[static_cast<std::size_t>(body.material[k])].density, body.lattice.spacing);
-    min_mass_ = std::min(min_mass_, m);
-    body_mass_ += m;
-  }
+  for (std::size_t k = 0; k < present_.size(); ++k) present_[k] = body.present(k) ? 1 : 0;
+  reading_.tip = def_.tip;
+  reading_.velocity = def_.velocity;
 }
 
 double RigidIndenter::overlap(const State& s, std::size_t k, double& nx, double& ny) const {
@@ -111,81 +125,80 @@ double RigidIndenter::overlap(const State& s, std::size_t k, double& nx, double&
   return def_.outline.radius + particle_radius_ - d;
 }
 
-void RigidIndenter::gather_candidates(const State& s) {
+template <class F>
+void RigidIndenter::for_each_touching(const State& s, F&& f) const {
+  // Only the particles in the outline's box grown by a particle's radius can touch it.
   const double reach = def_.outline.radius + particle_radius_;
   const double x0 = x_ + box_[0] - reach, x1 = x_ + box_[1] + reach;
   const double y0 = y_ + box_[2] - reach, y1 = y_ + box_[3] + reach;
-  candidates_.clear();
   const std::size_t n = present_.size();
-  for (std::size_t k = 0; k < n; ++k)
-    if (present_[k] && s.x[k] >= x0 && s.x[k] <= x1 && s.y[k] >= y0 && s.y[k] <= y1)
-      candidates_.push_back(static_cast<std::uint32_t>(k));
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!present_[k] || s.x[k] < x0 || s.x[k] > x1 || s.y[k] < y0 || s.y[k] > y1) continue;
+    double nx = 0, ny = 0;
+    const double o = overlap(s, k, nx, ny);
+    if (o > 0) f(k, o, nx, ny);
+  }
 }
 
 void RigidIndenter::add_forces(ForceContext& ctx) {
   State& s = ctx.state;
-  gather_candidates(s);
   // Summed in index order: the same bits for any thread count.
   double fx = 0, fy = 0;
   std::size_t touching = 0;
-  for (std::uint32_t k : candidates_) {
-    double nx = 0, ny = 0;
-    const double o = overlap(s, k, nx, ny);
-    if (o <= 0) continue;
+  for_each_touching(s, [&](std::size_t k, double o, double nx, double ny) {
     const double f = def_.stiffness * o;
     s.fx[k] += f * nx;
     s.fy[k] += f * ny;
     fx -= f * nx;
     fy -= f * ny;
     ++touching;
-  }
-  fx_ = fx;
-  fy_ = fy;
-  contacts_ = touching;
+  });
+  reading_.tip = {x_, y_};
+  reading_.contact_force = {fx, fy};
+  reading_.contacts = touching;
 }
 
 double RigidIndenter::contact_energy(const State& s) const {
   double e = 0;
-  for (std::size_t k = 0; k < present_.size(); ++k) {
-    if (!present_[k]) continue;
-    double nx = 0, ny = 0;
-    const double o = overlap(s, k, nx, ny);
-    if (o > 0) e += 0.5 * def_.stiffness * o * o;
-  }
+  for_each_touching(s, [&](std::size_t, double o, double, double) { e += 0.5 * def_.stiffness * o * o; });
   return e;
 }
 
 double RigidIndenter::potential_energy(const State& s) const {
-  return contact_energy(s) + def_.mass * def_.gravity * (y_ - y0_);
+  return contact_energy(s) + def_.mass * def_.gravity * (y_ - def_.tip[1]);
 }
 
 double RigidIndenter::max_frequency_squared() const {
-  // docs/model.md 4.1: a particle's row of the mass-weighted stiffness gains k/m; the
-  // striker's, n k/M over the n particles it touches. Gershgorin's bound on the coupled rows,
-  // with the striker's row scaled by n m/M, is (k/m)(1 + n m/M), and n m is at most the body's
-  // mass.
-  return def_.stiffness / min_mass_ * (1.0 + body_mass_ / def_.mass);
+  // docs/model.md 4.1, Gershgorin's bound on the mass-weighted stiffness M^-1/2 K M^-1/2: a
+  // particle touches the striker once, its row k/m + k/sqrt(m M); the striker's row, n k/M +
+  // n k/sqrt(m M) over the n particles it can touch at once.
+  const double a = def_.stiffness / min_mass_;
+  const double q = std::sqrt(min_mass_ / def_.mass);
+  return std::max(a * (1.0 + q), a * most_contacts_ * (q * q + q));
 }
 
-double RigidIndenter::own_kinetic_energy(const State& s, const KickDrift& step) const {
-  // 1/2 M v(k-1/2) . v(k+1/2) as for the particles (docs/model.md 2); v(0) at the first step.
-  if (s.step == 0) return 0.5 * def_.mass * (vx_ * vx_ + vy_ * vy_);
+double RigidIndenter::own_kinetic_energy(const KickDrift& step, bool first_step) const {
+  // 1/2 M v(k-1/2) . v(k+1/2) as for the particles (docs/model.md 5); v(0) at the first step.
+  if (first_step) return 0.5 * def_.mass * (vx_ * vx_ + vy_ * vy_);
   const double imx = def_.hold_x ? 0.0 : 1.0 / def_.mass;
-  const double ux = step.kicked(vx_, fx_, imx);
-  const double uy = step.kicked(vy_, fy_ - def_.mass * def_.gravity, 1.0 / def_.mass);
+  const double ux = step.kicked(vx_, reading_.contact_force[0], imx);
+  const double uy = step.kicked(vy_, force_y(), 1.0 / def_.mass);
   return 0.5 * def_.mass * (vx_ * ux + vy_ * uy);
 }
 
-bool RigidIndenter::advance_own(const KickDrift& step) {
+bool RigidIndenter::advance_own(const KickDrift& step, bool first_step) {
   const double imx = def_.hold_x ? 0.0 : 1.0 / def_.mass;
-  return step(x_, y_, vx_, vy_, fx_, fy_ - def_.mass * def_.gravity, imx, 1.0 / def_.mass, x_, y_, vx_, vy_) != 0;
+  const double before_x = vx_, before_y = vy_;
+  const bool runaway =
+      step(x_, y_, vx_, vy_, reading_.contact_force[0], force_y(), imx, 1.0 / def_.mass, x_, y_, vx_, vy_) != 0;
+  reading_.velocity = first_step ? std::array<double, 2>{before_x, before_y}
+                                 : std::array<double, 2>{0.5 * (before_x + vx_), 0.5 * (before_y + vy_)};
+  return runaway;
 }
 
-std::string RigidIndenter::describe_own_state() const {
-  std::ostringstream s;
-  s << "the rigid indenter's tip at (" << x_ << ", " << y_ << ") cm moves at (" << vx_ << ", " << vy_
-    << ") cm/s under a contact force (" << fx_ << ", " << fy_ << ") dyn from " << contacts_ << " particles";
-  return s.str();
+double RigidIndenter::kinetic_energy() const {
+  const auto& v = reading_.velocity;
+  return 0.5 * def_.mass * (v[0] * v[0] + v[1] * v[1]);
 }
 
 void RigidIndenter::transfer(Transfer& t) {
@@ -193,10 +206,10 @@ void RigidIndenter::transfer(Transfer& t) {
   t("y", y_);
   t("vx", vx_);
   t("vy", vy_);
-  t("y0", y0_);
-  t("fx", fx_);
-  t("fy", fy_);
-  t("contacts", contacts_);
+  t("reading_tip", reading_.tip);
+  t("reading_velocity", reading_.velocity);
+  t("reading_force", reading_.contact_force);
+  t("reading_contacts", reading_.contacts);
 }
 
 }  // namespace hlpm

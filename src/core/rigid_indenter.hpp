@@ -34,19 +34,27 @@ struct StrikerOutline {
 // What a scene states of its striker, in the solver's units.
 struct IndenterDefinition {
   StrikerOutline outline;
-  double mass = 0;              // g: the lattice slice's (docs/model.md 4.1)
-  std::array<double, 2> tip{};  // cm, the initial position of its tip
+  double mass = 0;                   // g: of the lattice's slice, thickness r0 (docs/model.md 4.1)
+  std::array<double, 2> tip{};       // cm, the initial position of its tip
   std::array<double, 2> velocity{};  // cm/s, initial
-  double gravity = 0;           // cm/s^2 along -y; 0: none
-  double stiffness = 0;         // dyn/cm of overlap, per particle
-  bool hold_x = true;           // guided: moves along y only
+  double gravity = 0;                // cm/s^2 along -y, on the striker alone; 0: none
+  double stiffness = 0;              // dyn/cm of overlap, per particle
+  bool hold_x = true;                // guided: moves along y only
+};
+
+// The striker as sampled at an integer time t_k: what indenter.csv records.
+struct IndenterReading {
+  std::array<double, 2> tip{};            // cm
+  std::array<double, 2> velocity{};       // cm/s, v(k) = (v(k-1/2) + v(k+1/2)) / 2
+  std::array<double, 2> contact_force{};  // dyn, the particles' push on it
+  std::size_t contacts = 0;               // particles it touched
 };
 
 // A rigid striker with mass (docs/model.md 4.1): a body of its own, two degrees of freedom
 // (no rotation), that pushes every particle whose disc (radius r0/2) it overlaps by d > 0 with
 // f = k d along the outline's outward normal and takes -f itself; frictionless, never pulls.
-// Its motion is the leapfrog's, with the particles' kick and drift (advance_own); its kinetic
-// energy and the penalty springs' 1/2 k d^2 (and M g y with gravity) are in the energy books.
+// Its motion is the particles' leapfrog (advance_own); its kinetic energy, the penalty
+// springs' 1/2 k d^2 and, with gravity, M g (y - y(0)) are in the energy books.
 class RigidIndenter final : public Effect {
  public:
   RigidIndenter(IndenterDefinition def, const Body& body);
@@ -56,37 +64,35 @@ class RigidIndenter final : public Effect {
   void add_forces(ForceContext& ctx) override;
   double potential_energy(const State& s) const override;
   double max_frequency_squared() const override;
-  double own_kinetic_energy(const State& s, const KickDrift& step) const override;
-  bool advance_own(const KickDrift& step) override;
+  bool has_own_body() const override { return true; }
+  double own_kinetic_energy(const KickDrift& step, bool first_step) const override;
+  bool advance_own(const KickDrift& step, bool first_step) override;
   void transfer(Transfer& t) override;
-  std::string describe_own_state() const override;
 
   const IndenterDefinition& definition() const { return def_; }
-  std::array<double, 2> tip() const { return {x_, y_}; }           // cm, at the last integer step
-  std::array<double, 2> velocity() const { return {vx_, vy_}; }    // cm/s, the last half step's
-  // The force the particles exert on it at the last evaluation, without gravity, dyn.
-  std::array<double, 2> contact_force() const { return {fx_, fy_}; }
-  std::size_t contacts() const { return contacts_; }  // particles it touched then
-  double contact_energy(const State& s) const;        // erg, the penalty springs'
+  // At the last evaluation's time (after the step that followed it, its velocity too).
+  const IndenterReading& reading() const { return reading_; }
+  double kinetic_energy() const;  // erg, 1/2 M v^2 of reading().velocity
+  std::array<double, 2> half_step_velocity() const { return {vx_, vy_}; }  // cm/s, v(k+1/2) after step k
+  double contact_energy(const State& s) const;  // erg, the penalty springs'
 
  private:
   // The overlap of particle k's disc with the outline (<= 0: none) and the outward normal.
   double overlap(const State& s, std::size_t k, double& nx, double& ny) const;
-  // The present particles inside the outline's box grown by a particle's radius, ascending:
-  // the only ones it can touch.
-  void gather_candidates(const State& s);
+  // Calls f(k, overlap, nx, ny) for every present particle the outline overlaps, ascending.
+  template <class F>
+  void for_each_touching(const State& s, F&& f) const;
+  // The striker's force: the particles' push and its weight, dyn.
+  double force_y() const { return reading_.contact_force[1] - def_.mass * def_.gravity; }
 
   IndenterDefinition def_;
   std::vector<std::uint8_t> present_;  // per grid point
   double particle_radius_;
   double min_mass_;
-  double body_mass_;
+  double most_contacts_;       // particles its outline can touch at once
   std::array<double, 4> box_;  // the polygon's, in its frame
   double x_, y_, vx_, vy_;     // the tip at step k, the velocity at k - 1/2
-  double y0_;                  // where gravity's potential is 0
-  double fx_ = 0, fy_ = 0;     // contact force on it at the last evaluation, dyn
-  std::size_t contacts_ = 0;
-  std::vector<std::uint32_t> candidates_;  // of the last evaluation
+  IndenterReading reading_;
 };
 
 }  // namespace hlpm

@@ -78,6 +78,7 @@ void Simulation::order_effects_by_phase(std::vector<PlacedEffect> effects) {
     return a.effect->phase() < b.effect->phase();
   });
   for (PlacedEffect& e : effects) {
+    if (e.effect->has_own_body()) own_bodies_.push_back(effects_.size());
     effects_.push_back(std::move(e.effect));
     particle_sets_.push_back(e.particle_set);
   }
@@ -150,6 +151,7 @@ void Simulation::step(bool measure) {
       evaluation.advanced && !step_changed && (bonds_ + 1 == effects_.size() || breaks_.empty());
   const std::int64_t runaway = advanced ? take_next_state(evaluation) : advance();
   if (runaway > 0) report_runaway(leapfrog().vmax);
+  advance_own_bodies();
   dissipated_ += evaluation.dissipated;
   state_.time += dt_;
   previous_dt_ = dt_;
@@ -254,7 +256,19 @@ double Simulation::kinetic_energy_at_step() const {
       }
     }
   }
-  return (s.step == 0 ? ke_before : ke_before + 0.5 * cross) + ramp_fix;
+  double own = 0;
+  for (std::size_t i : own_bodies_) own += effects_[i]->own_kinetic_energy(step, s.step == 0);
+  return (s.step == 0 ? ke_before : ke_before + 0.5 * cross) + ramp_fix + own;
+}
+
+void Simulation::advance_own_bodies() {
+  const KickDrift step = leapfrog();
+  for (std::size_t i : own_bodies_)
+    if (effects_[i]->advance_own(step, state_.step == 0))
+      throw SimulationFailure("step " + std::to_string(state_.step) + " (t = " + std::to_string(state_.time * 1e3) +
+                              " ms): '" + effects_[i]->name() +
+                              "' moves more than half a spacing in one step; likely cause: a contact stiffness or "
+                              "speed too high for the time step");
 }
 
 std::int64_t Simulation::advance() {

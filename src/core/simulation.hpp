@@ -126,6 +126,8 @@ class Simulation {
   double kinetic_energy_at_step() const;
   // Kick and drift of every particle in place (KickDrift); the runaways.
   std::int64_t advance();
+  // The same step for the effects with a body of their own (Effect::advance_own).
+  void advance_own_bodies();
   // The next state the bonds' pass wrote becomes the state; the pass's runaways.
   std::int64_t take_next_state(const Evaluation& evaluation);
   // True when it shortened the step.
@@ -144,6 +146,7 @@ class Simulation {
   Body body_;
   std::vector<std::unique_ptr<Effect>> effects_;
   std::vector<int> particle_sets_;  // per effect, for the stable step (stable_time_step)
+  std::vector<std::size_t> own_bodies_;  // the effects with a body of their own
   std::vector<PrescribedMotion> motions_;
   SimulationOptions options_;
   double dt_;

@@ -6,6 +6,7 @@
 #include "core/parallel.hpp"
 #include "io/crack_list.hpp"
 #include "io/hole_list.hpp"
+#include "io/indenter_recorder.hpp"
 #include "io/load_recorder.hpp"
 #include "io/run_directory.hpp"
 #include "io/snapshot_writer.hpp"
@@ -100,6 +101,13 @@ RunFacts facts_of(const Scene& scene, const Assembly& assembly, int threads) {
   return f;
 }
 
+// The scene's striker, if it has one.
+const RigidIndenter* find_indenter(const Simulation& sim) {
+  for (const auto& e : sim.effects())
+    if (const auto* indenter = dynamic_cast<const RigidIndenter*>(e.get())) return indenter;
+  return nullptr;
+}
+
 }  // namespace
 
 RunOutcome run_scene(const Scene& scene, Assembly& assembly, const RunRequest& request) {
@@ -112,6 +120,7 @@ RunOutcome run_scene(const Scene& scene, Assembly& assembly, const RunRequest& r
 
   std::unique_ptr<RunRecorder> recorder;
   std::unique_ptr<LoadRecorder> load_recorder;
+  std::unique_ptr<IndenterRecorder> indenter_recorder;
   std::unique_ptr<SnapshotWriter> snapshots;
   std::unique_ptr<render::FrameRecorder> frame_recorder;
   const Archive* from = request.resume;
@@ -127,6 +136,11 @@ RunOutcome run_scene(const Scene& scene, Assembly& assembly, const RunRequest& r
     if (assembly.load) {
       load_recorder = std::make_unique<LoadRecorder>(dir, sim, *assembly.load, assembly.material_names, from);
       observers.add(*load_recorder);
+    }
+    // indenter.csv only for a scene with [indenter] (docs/model.md 4.1).
+    if (const RigidIndenter* indenter = find_indenter(sim)) {
+      indenter_recorder = std::make_unique<IndenterRecorder>(dir, *indenter, from);
+      observers.add(*indenter_recorder);
     }
     if (request.snapshots_every_ms > 0) {
       snapshots = std::make_unique<SnapshotWriter>(dir, sim, request.snapshots_every_ms * 1e-3, scene.name, from);
@@ -156,6 +170,7 @@ RunOutcome run_scene(const Scene& scene, Assembly& assembly, const RunRequest& r
     }
     recorder->close();
     if (load_recorder) load_recorder->close();
+    if (indenter_recorder) indenter_recorder->close();
     if (snapshots) snapshots->close();
     write_cracks_csv(dir / "cracks.csv", assembly.tracker->cracks(), assembly.material_names);
   } catch (const Archive::Mismatch& e) {
@@ -180,6 +195,7 @@ RunOutcome run_scene(const Scene& scene, Assembly& assembly, const RunRequest& r
     };
     if (recorder) quietly([&] { recorder->close(); });
     if (load_recorder) quietly([&] { load_recorder->close(); });
+    if (indenter_recorder) quietly([&] { indenter_recorder->close(); });
     if (snapshots) quietly([&] { snapshots->close(); });
   }
   facts.wall_time_s = seconds_since(start);
@@ -198,6 +214,7 @@ RunOutcome run_scene(const Scene& scene, Assembly& assembly, const RunRequest& r
     if (!scene.hole_fields.empty()) json["hole_fields"] = hole_fields_json(scene);
     if (request.amend_summary) request.amend_summary(json);
     if (load_recorder) load_recorder->add_to_summary(json);
+    if (indenter_recorder) indenter_recorder->add_to_summary(json);
     write_file_atomically(dir / "summary.json", json.dump(2) + "\n");
   } catch (const std::exception& e) {
     out.summary_error = e.what();

@@ -233,6 +233,7 @@ Assembly assemble(const Scene& scene) {
     for (std::size_t h : supports.holds) load->setup.support_motions.push_back(first_support + h);
     out.load = std::move(load->setup);
   }
+  run.add(build_indenter(scene, body));
   run.add(build_damping(scene));
 
   for (const Material& mat : body.materials) out.material_names.push_back(mat.name);

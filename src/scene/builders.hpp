@@ -37,6 +37,9 @@ Parts build_bonds(const Scene& scene, const Body& body);
 Parts build_angular_springs(const Scene& scene, const Body& body);
 // Contact between particles that lost their bond (docs/model.md 3.5), when [contact] asks.
 Parts build_contact(const Scene& scene, const Body& body);
+// The rigid striker with mass (docs/model.md 4.1), when [indenter] places one; throws
+// SceneError when it starts overlapping the body.
+Parts build_indenter(const Scene& scene, const Body& body);
 // Mass-proportional damping, when [damping] sets a coefficient.
 Parts build_damping(const Scene& scene);
 

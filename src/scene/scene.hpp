@@ -21,6 +21,7 @@ enum class Edge { Top, Bottom, Left, Right };
 // [[support]] kind (docs/model.md 4): "hold" holds v_y = 0 on the edge's particles (pushes and
 // pulls); "roller" and "platen" are rigid tools that push through a penalty law and never pull.
 enum class SupportKind { Hold, Roller, Platen };
+enum class StrikerShape { Cylinder, Flat, Wedge };
 // docs/model.md 3.3: "paper" maps E, nu to S0 = E r0 and Eq. 17's S_phi; "lattice-exact" picks
 // the bond stiffness so the lattice's measured E and nu are the targets.
 enum class Calibration { Paper, LatticeExact };
@@ -34,6 +35,8 @@ inline constexpr OptionName<Edge> kEdgeNames[] = {
     {"top", Edge::Top}, {"bottom", Edge::Bottom}, {"left", Edge::Left}, {"right", Edge::Right}};
 inline constexpr OptionName<SupportKind> kSupportKindNames[] = {
     {"hold", SupportKind::Hold}, {"roller", SupportKind::Roller}, {"platen", SupportKind::Platen}};
+inline constexpr OptionName<StrikerShape> kStrikerShapeNames[] = {
+    {"cylinder", StrikerShape::Cylinder}, {"flat", StrikerShape::Flat}, {"wedge", StrikerShape::Wedge}};
 inline constexpr OptionName<Calibration> kCalibrationNames[] = {{"paper", Calibration::Paper},
                                                                 {"lattice-exact", Calibration::LatticeExact}};
 inline constexpr OptionName<FrameLayout> kFrameLayoutNames[] = {
@@ -167,6 +170,24 @@ struct LoadSpec {
   long line = 1;
 };
 
+// [indenter] (docs/model.md 4.1): a rigid striker with mass, dropped on the body. Its outline:
+// a cylinder of radius_cm; a flat face of width_cm with corners rounded to radius_cm; a wedge
+// of half_angle_deg with its tip rounded to radius_cm; flats and wedges height_cm tall.
+struct IndenterSpec {
+  StrikerShape shape = StrikerShape::Cylinder;
+  double radius_cm = 0;
+  double width_cm = 0;
+  double half_angle_deg = 0;
+  double height_cm = 0;
+  double mass_per_thickness_g_per_cm = 0;  // the striker's mass over the specimen's thickness
+  std::array<double, 2> tip_cm{0, 0};      // its lowest point at t = 0
+  std::array<double, 2> velocity_cm_s{0, 0};
+  double gravity_cm_s2 = 0;          // along -y, on the striker; 0: none
+  double stiffness_dyn_per_cm = 0;   // 0: the stiffest S0 of the materials
+  bool guided = true;                // moves along y only
+  long line = 1;
+};
+
 // [interface]: overrides of the interface-bond rule (docs/model.md 3.4); 0 keeps the rule.
 struct InterfaceSpec {
   double stiffness_dyn_per_cm = 0;
@@ -255,6 +276,7 @@ struct Scene {
   std::vector<GripSpec> grips;
   std::vector<SupportSpec> supports;
   std::optional<LoadSpec> load;
+  std::optional<IndenterSpec> indenter;
   InterfaceSpec interface;
   ContactSpec contact;
   TimeSpec time;

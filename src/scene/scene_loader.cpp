@@ -339,6 +339,35 @@ LoadSpec read_load(TableReader t) {
   return l;
 }
 
+IndenterSpec read_indenter(TableReader t) {
+  IndenterSpec d;
+  d.line = t.line();
+  d.shape = t.choice("shape", d.shape, kStrikerShapeNames);
+  const bool cylinder = d.shape == StrikerShape::Cylinder;
+  d.radius_cm = cylinder ? t.required_number("radius_cm", open_closed(0, kBig)) : t.number("radius_cm", 0, closed(0, kBig));
+  if (d.shape == StrikerShape::Flat) {
+    d.width_cm = t.required_number("width_cm", open_closed(0, kBig));
+    if (2.0 * d.radius_cm > d.width_cm)
+      t.fail("radius_cm", show(d.radius_cm), "at most half of width_cm (" + show(0.5 * d.width_cm) + ")");
+  }
+  if (d.shape == StrikerShape::Wedge) d.half_angle_deg = t.required_number("half_angle_deg", closed(1.0, 89.0));
+  if (!cylinder) {
+    d.height_cm = t.required_number("height_cm", open_closed(0, kBig));
+    if (d.height_cm < 4.0 * d.radius_cm)
+      t.fail("height_cm", show(d.height_cm), "at least four times radius_cm (" + show(4.0 * d.radius_cm) + ")");
+  }
+  d.mass_per_thickness_g_per_cm = t.required_number("mass_per_thickness_g_per_cm", open_closed(0, 1e12));
+  d.tip_cm = t.required_pair("tip_cm", closed(-kBig, kBig));
+  d.velocity_cm_s = t.pair("velocity_cm_s", d.velocity_cm_s, closed(-1e7, 1e7));
+  d.gravity_cm_s2 = t.number("gravity_cm_s2", d.gravity_cm_s2, closed(0, 1e9));
+  d.stiffness_dyn_per_cm = t.number("stiffness_dyn_per_cm", d.stiffness_dyn_per_cm, closed(0, 1e30));
+  d.guided = t.boolean("guided", d.guided);
+  if (d.guided && d.velocity_cm_s[0] != 0.0)
+    t.fail("velocity_cm_s", show(d.velocity_cm_s), "[0, vy] for a guided striker (guided = false lets it move in x)");
+  t.finish();
+  return d;
+}
+
 ContactSpec read_contact(TableReader t) {
   ContactSpec c;
   c.enabled = t.boolean("enabled", c.enabled);
@@ -498,6 +527,7 @@ Scene parse_scene(const std::string& text, const std::string& path) {
   for (TableReader& t : top.tables("grip")) s.grips.push_back(read_grip(t));
   for (TableReader& t : top.tables("support")) s.supports.push_back(read_support(t));
   if (top.has("load")) s.load = read_load(top.table("load"));
+  if (top.has("indenter")) s.indenter = read_indenter(top.table("indenter"));
   s.contact = read_contact(top.table("contact"));
   s.interface = read_interface(top.table("interface"));
   s.time = read_time(top.table("time"));
