@@ -35,6 +35,7 @@ void IndenterRecorder::transfer(Transfer& t) {
   t("impact_velocity", impact_velocity_);
   t("rebound_velocity", rebound_velocity_);
   t("min_tip_y", min_tip_y_);
+  t("final_velocity", final_velocity_);
 }
 
 void IndenterRecorder::on_sample(const Sample& s, const Simulation& sim) {
@@ -48,9 +49,10 @@ void IndenterRecorder::on_sample(const Sample& s, const Simulation& sim) {
     contact_tip_y_ = r.tip[1];
     impact_velocity_ = r.velocity[1];
   }
-  // The contact ends at the first sample without it after one with it; a later touch (a second
-  // bounce) does not reopen it.
-  if (touched_ && !in_contact && !released_) {
+  // The rebound: the first sample out of contact, after one in it, with the striker moving up.
+  // A sample out of contact on the way down is chatter (the face rings away and comes back) or
+  // the specimen giving way; a later touch (a second bounce) does not reopen it.
+  if (touched_ && !in_contact && !released_ && r.velocity[1] >= 0) {
     released_ = true;
     contact_end_ = s.time;
     rebound_velocity_ = r.velocity[1];
@@ -61,6 +63,7 @@ void IndenterRecorder::on_sample(const Sample& s, const Simulation& sim) {
     peak_force_displacement_ = displacement;
   }
   max_displacement_ = std::max(max_displacement_, displacement);
+  final_velocity_ = r.velocity[1];
   min_tip_y_ = std::min(min_tip_y_, r.tip[1]);
 
   const double m_per_s = 1.0 / units::cm_per_m;
@@ -87,6 +90,7 @@ void IndenterRecorder::add_to_summary(nlohmann::ordered_json& j) const {
     o["rebound_velocity_m_per_s"] = rebound_velocity_ * m_per_s;
     if (impact_velocity_ != 0) o["restitution"] = -rebound_velocity_ / impact_velocity_;
   }
+  o["final_velocity_m_per_s"] = final_velocity_ * m_per_s;
   j["indenter"] = o;
 }
 

@@ -39,8 +39,9 @@ class IndenterRecorder final : public RunObserver {
   bool touched_ = false, released_ = false;  // in contact at some sample; out of it since
   double contact_start_ = 0, contact_end_ = 0;  // s
   double contact_tip_y_ = 0;  // cm, the tip at the first sample in contact
-  double impact_velocity_ = 0, rebound_velocity_ = 0;  // cm/s along y, at the first sample in contact and the first out of it
+  double impact_velocity_ = 0, rebound_velocity_ = 0;  // cm/s along y, at the first sample in contact and at the rebound
   double min_tip_y_ = 0;
+  double final_velocity_ = 0;  // cm/s along y, at the last sample
 };
 
 }  // namespace hlpm
