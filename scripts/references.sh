@@ -23,9 +23,10 @@ for scene in "${scenes[@]}"; do
   dest="$ROOT/tests/reference/$name"
   rm -rf "$dest"
   mkdir -p "$dest/frames"
-  # What `hlpm compare` reads, and energy.csv (not compared): its grip force is the evidence,
-  # independent of hlpm's summary, that tests/compare/test_reference_properties.cpp reads.
-  for f in scene.toml summary.json crack_tip.csv load_displacement.csv energy.csv; do
+  # What `hlpm compare` reads, and the files it does not compare that the property tests
+  # (tests/compare/) read as evidence independent of hlpm's summary: energy.csv's grip force,
+  # the circles of holes.csv, the striker of indenter.csv, where cracks.csv's cracks start.
+  for f in scene.toml summary.json crack_tip.csv load_displacement.csv energy.csv holes.csv indenter.csv cracks.csv; do
     if [ -f "$TMP/$name/$f" ]; then cp "$TMP/$name/$f" "$dest/"; fi
   done
   cp "$TMP/$name"/frames/frame_*.png "$TMP/$name/frames/frames.csv" "$dest/frames/"

@@ -52,7 +52,7 @@ hlpm_test(test_beam SOURCES
   beam/test_beam_theory.cpp
   beam/test_beam_physics.cpp
   LIBS hlpm_scene hlpm_io nlohmann_json::nlohmann_json)
-hlpm_test(test_compare SOURCES compare/test_compare.cpp compare/test_tolerances.cpp compare/test_reference_properties.cpp
+hlpm_test(test_compare SOURCES compare/test_compare.cpp compare/test_tolerances.cpp compare/test_reference_properties.cpp compare/test_shape_references.cpp
   LIBS hlpm_render hlpm_scene nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 hlpm_test(test_cohesive SOURCES cohesive/test_cohesive_law.cpp cohesive/test_cohesive_beam.cpp
   LIBS hlpm_scene hlpm_io nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
