@@ -33,6 +33,12 @@ BEAMS = ["beam_bare", "beam_retrofit_top", "beam_retrofit_bottom", "beam_bare_nu
 RUN_FLAGS = {p: ["--frames-every", "0.06"] for p in PLATES}
 RUN_FLAGS["notched_plate_brittle"] += ["--closeup-frames"]
 RUN_FLAGS.update({b: ["--frames-every", "0.28"] for b in BEAMS})
+# The systems the paper cites (docs/model.md 6.4-6.5): random holes, and the indenter on each polymer.
+HOLES = "plate_random_holes"
+INDENTERS = {"indenter_nylon66": ("Fig. 3", "nylon-6,6", 1.87), "indenter_vinyl_ester": ("Fig. 4", "vinyl ester", 1.91)}
+SYSTEMS = [HOLES] + list(INDENTERS)
+RUN_FLAGS[HOLES] = ["--frames-every", "0.05"]
+RUN_FLAGS.update({i: ["--frames-every", "0.1"] for i in INDENTERS})
 
 # The paper's figure times, ms (docs/model.md 7): stage (a) of Figs. 7-9, the brittle close-up
 # of Fig. 10, and the beams of Figs. 11-13.
@@ -113,12 +119,32 @@ def picks(out, name):
             if c:
                 p.append(("closeup", float(c["time_ms"]), "closeup", f"tip close-up, {float(c['time_ms']):.2f} ms"))
         return p
+    if name in SYSTEMS:
+        return system_picks(out, name)
     p = [("t5.6ms", BEAM_TIME, "frame", f"{BEAM_TIME:g} ms")]
     stage = beam_stage(read_csv(out / name / "frames" / "frames.csv"))
     if stage:
         t = float(stage["time_ms"])
         p.append(("stage", t, "frame", f"main crack's tip at y = {float(stage['tip_y_cm']):.2f} cm, {t:.2f} ms"))
     p.append(("final", "last", "frame", "final, 10 ms"))
+    return p
+
+
+def system_picks(out, name):
+    """The first frame after the first break, the striker's peak force (indenters), the end."""
+    s = summary(out, name)
+    p = []
+    first = s.get("first_break_time_ms")
+    if name in INDENTERS:
+        t = s["indenter"]["peak_contact_force_time_ms"]
+        p.append(("peak", t, "frame", f"peak contact force, {t:.2f} ms"))
+    if first is not None:
+        frames = read_csv(out / name / "frames" / "frames.csv")
+        after = next((r for r in frames if float(r["time_ms"]) >= first), None)
+        if after:
+            t = float(after["time_ms"])
+            p.append(("first_break", t, "frame", f"first frame after the first break, {t:.2f} ms"))
+    p.append(("final", "last", "frame", f"final, {s['end_time_ms']:.2f} ms"))
     return p
 
 
@@ -387,6 +413,80 @@ def beam_rows(out, made):
     return rows
 
 
+def near_hole(x, y, holes, slack):
+    """The first hole whose edge lies within slack cm of (x, y), or None."""
+    return next((h for h in holes if ((x - float(h["x_cm"])) ** 2 + (y - float(h["y_cm"])) ** 2) ** 0.5
+                 <= float(h["radius_cm"]) + slack), None)
+
+
+def holes_row(out, made):
+    """Fig. 2: where the cracks of the random-hole plate start and which holes they link."""
+    s = summary(out, HOLES)
+    holes = read_csv(out / HOLES / "holes.csv")
+    cracks = [c for c in read_csv(out / HOLES / "cracks.csv") if int(c["broken_bonds"]) >= 5]
+    slack = 0.1  # cm: two spacings, the staircase of a hole's edge
+    started = [c for c in cracks if near_hole(float(c["start_x_cm"]), float(c["start_y_cm"]), holes, slack)]
+    # A crack links the holes its box (grown by slack) reaches.
+    def linked(c):
+        return [h for h in holes
+                if float(c["x_min_cm"]) - slack <= float(h["x_cm"]) + float(h["radius_cm"])
+                and float(h["x_cm"]) - float(h["radius_cm"]) <= float(c["x_max_cm"]) + slack
+                and float(c["y_min_cm"]) - slack <= float(h["y_cm"]) + float(h["radius_cm"])
+                and float(h["y_cm"]) - float(h["radius_cm"]) <= float(c["y_max_cm"]) + slack]
+    links = [len(linked(c)) for c in cracks]
+    first = min(cracks, key=lambda c: float(c["start_time_ms"])) if cracks else None
+    shows = (f"{len(holes)} holes; first break {fmt(s.get('first_break_time_ms'), 3)} ms"
+             + (f", the first crack of 5 bonds or more from ({float(first['start_x_cm']):.2f}, "
+                f"{float(first['start_y_cm']):.2f}) cm" if first else "")
+             + f"; {len(started)} of the {len(cracks)} cracks of 5 bonds or more start within {slack:g} cm of a "
+             f"hole's edge; their boxes reach {', '.join(str(n) for n in links)} hole(s); "
+             f"{s['broken_bonds']} bonds broken by {s['end_time_ms']:.2f} ms")
+    verdict = ("yes: the cracks start at holes and run from hole to hole" if cracks and len(started) == len(cracks)
+               and max(links) >= 2 else
+               "partly: " + ("some cracks start away from the holes" if len(started) < len(cracks) else
+                             "no crack links two holes") if cracks else "no: no crack")
+    images = "<br>".join(img(made, HOLES, l, 480) for l in ("first_break", "final"))
+    return ("Fig. 2, epoxy plate with random holes in tension (Al-Ostaz and Jasiuk 1997; HLPM of "
+            "Ostoja-Starzewski and Wang 2006): cracks start at the holes and link them", images, shows, verdict)
+
+
+def indenter_rows(out, made):
+    """Figs. 3-4: the striker's measures and where the slice's damage starts."""
+    rows = []
+    for name, (fig, polymer, v) in INDENTERS.items():
+        if not (out / name / "summary.json").exists():
+            continue
+        s = summary(out, name)
+        ind = s["indenter"]
+        cracks = read_csv(out / name / "cracks.csv")
+        first = min(cracks, key=lambda c: float(c["start_time_ms"])) if cracks else None
+        depth = max(float(c["y_max_cm"]) for c in cracks) if cracks else None
+        rebound = ind.get("rebound_velocity_m_per_s")
+        shows = (f"impact at {fmt(ind.get('impact_velocity_m_per_s'))} m/s; peak contact force "
+                 f"{fmt(ind['peak_contact_force_N'], 1)} N on the r0-thick slice at {fmt(ind['peak_contact_force_time_ms'])} ms; "
+                 f"the striker {fmt(ind['displacement_at_peak_cm'], 3)} cm below its start then; "
+                 + (f"rebound at {fmt(rebound)} m/s (restitution {fmt(ind.get('restitution'))}); " if rebound is not None
+                    else f"no rebound: {fmt(ind['final_velocity_m_per_s'])} m/s at the end; ")
+                 + (f"first break {fmt(s.get('first_break_time_ms'), 3)} ms at ({float(first['start_x_cm']):.2f}, "
+                    f"{float(first['start_y_cm']):.2f}) cm, {s['broken_bonds']} bonds broken" if first else "no bond broken"))
+        if not first:
+            verdict = "no: no damage"
+        elif float(first["start_y_cm"]) < 0.25 * depth:
+            verdict = ("no: the slice fails in bending, a crack from the bottom face at mid-span through to the "
+                       "striker, not a damaged zone under it")
+        else:
+            verdict = "yes: the damage starts under the striker"
+        images = "<br>".join(img(made, name, l, 480) for l in ("peak", "first_break", "final"))
+        rows.append((f"{fig}, rigid indenter at {v:g} m/s on {polymer} (Wang et al. 2008): dynamic failure, "
+                     "damage under the indenter", images, shows, verdict))
+    return rows
+
+
+def system_rows(out, made):
+    rows = [holes_row(out, made)] if (out / HOLES / "summary.json").exists() else []
+    return rows + indenter_rows(out, made)
+
+
 PAGE_HEAD = """# The paper's figures beside hlpm's
 
 The frames of the paper's figures (docs/model.md 6 and 7), from `make reproduce`'s runs, beside
@@ -412,7 +512,7 @@ counts are at the end of the run. Each image is a {width}-pixel copy of the full
 
 
 def write_page(out, made, docs):
-    rows = plate_rows(out, made) + beam_rows(out, made)
+    rows = plate_rows(out, made) + beam_rows(out, made) + system_rows(out, made)
     text = PAGE_HEAD.format(width=DOCS_WIDTH)
     for claim, images, numbers, verdict in rows:
         text += f"| {claim} | {images} | {numbers} | {verdict} |\n"
@@ -425,7 +525,7 @@ def main(argv):
         out = Path(args[args.index("--out") + 1]) if "--out" in args else ROOT / "out"
         hlpm = Path(args[args.index("--hlpm") + 1]) if "--hlpm" in args else ROOT / "build" / "hlpm"
         ensure_runs(out, hlpm)
-        made = copy_figures(out, PLATES + BEAMS)
+        made = copy_figures(out, PLATES + BEAMS + SYSTEMS)
         docs = ROOT / "docs"
         small = docs / "figures"
         if small.exists():

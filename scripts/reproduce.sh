@@ -6,6 +6,8 @@ start=$(date +%s.%N)
 experiments=(notched_plate_ductile notched_plate_intermediate notched_plate_brittle)
 # The beams (docs/model.md 6.2-6.3): bare, retrofitted on top and at the bottom, and the nu = 0.2 variant.
 beams=(beam_bare beam_retrofit_top beam_retrofit_bottom beam_bare_nu020)
+# The systems the paper cites (docs/model.md 6.4-6.5): random holes in tension, the indenter.
+systems=(plate_random_holes indenter_nylon66 indenter_vinyl_ester)
 # Frames at the MP4's size (docs/performance.md: 1080p frames take 1.7 times the time and disk)
 # and a video of each run. The plates' frames every 0.06 ms: the paper's figure times (7.08,
 # 3.66, 2.58 ms) and 0.06 ms after them fall on frames, and so does the frame 0.06 ms after
@@ -16,13 +18,16 @@ declare -A flags=()
 for e in "${experiments[@]}"; do flags[$e]="--frames-every 0.06"; done
 flags[notched_plate_brittle]+=" --closeup-frames"
 for e in "${beams[@]}"; do flags[$e]="--frames-every 0.28"; done
+flags[plate_random_holes]="--frames-every 0.05"
+flags[indenter_nylon66]="--frames-every 0.1"
+flags[indenter_vinyl_ester]="--frames-every 0.1"
 
 # Each run uses one core (lattices this small run on one thread, docs/performance.md), so they
 # run $jobs at a time, the longest first so that the short ones fill in at the end. Each run's
 # messages go to out/<run>.log and are printed whole when it ends, so runs never interleave.
 jobs=${REPRODUCE_JOBS:-2}
 order=(beam_bare_nu020 beam_retrofit_top beam_retrofit_bottom beam_bare notched_plate_ductile
-       notched_plate_brittle notched_plate_intermediate)
+       notched_plate_brittle notched_plate_intermediate indenter_nylon66 indenter_vinyl_ester plate_random_holes)
 mkdir -p out
 declare -A pid_of=()
 failed=()
@@ -56,7 +61,7 @@ python3 scripts/summary_table.py "${experiments[@]/#/out/}"
 python3 scripts/beam_table.py "${beams[@]/#/out/}"
 # Paper-figure frames into out/figures/ (scripts/figures.py says which frame is which;
 # `python3 scripts/figures.py --docs` also rewrites docs/figures/ and docs/figures.md).
-python3 scripts/figures.py out "${experiments[@]}" "${beams[@]}"
+python3 scripts/figures.py out "${experiments[@]}" "${beams[@]}" "${systems[@]}"
 # Plotted figures from the runs' CSVs: the plates' crack tip and speed, the beams' load curves.
 mkdir -p out/figures
 gnuplot -e "out='out'" scripts/figures.gp
