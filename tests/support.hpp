@@ -12,6 +12,7 @@
 #include "core/body.hpp"
 #include "core/simulation.hpp"
 #include "scene/assemble.hpp"
+#include "scene/scene_error.hpp"
 #include "scene/scene_loader.hpp"
 
 namespace hlpm::test {
@@ -53,6 +54,16 @@ inline std::string split_threads() { return "HLPM_MIN_PARALLEL_POINTS=1 OMP_WAIT
 inline int run_shell(const std::string& cmd) {
   const int rc = std::system(cmd.c_str());
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+// The message a scene's text is refused with (read as bad.toml), or "(accepted)".
+inline std::string error_of(const std::string& text) {
+  try {
+    parse_scene(text, "bad.toml");
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "(accepted)";
 }
 
 // A single-material body on an nx by ny grid, with every bond.

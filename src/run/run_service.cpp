@@ -1,6 +1,7 @@
 #include "run/run_service.hpp"
 
 #include <chrono>
+#include <exception>
 #include <memory>
 
 #include "core/parallel.hpp"
@@ -108,6 +109,40 @@ const RigidIndenter* find_indenter(const Simulation& sim) {
   return nullptr;
 }
 
+// The recorders of features only some scenes have: load_displacement.csv for a
+// displacement-controlled load (docs/model.md 4), indenter.csv for a striker (4.1).
+struct FeatureRecorders {
+  std::unique_ptr<LoadRecorder> load;
+  std::unique_ptr<IndenterRecorder> indenter;
+
+  void open(const fs::path& dir, const Assembly& assembly, const Archive* from, ObserverList& observers) {
+    const Simulation& sim = *assembly.simulation;
+    if (assembly.load) {
+      load = std::make_unique<LoadRecorder>(dir, sim, *assembly.load, assembly.material_names, from);
+      observers.add(*load);
+    }
+    if (const RigidIndenter* striker = find_indenter(sim)) {
+      indenter = std::make_unique<IndenterRecorder>(dir, *striker, from);
+      observers.add(*indenter);
+    }
+  }
+  // Both closed even when the first fails; a failure goes on to the caller.
+  void close() {
+    std::exception_ptr failed;
+    try {
+      if (load) load->close();
+    } catch (const std::exception&) {
+      failed = std::current_exception();
+    }
+    if (indenter) indenter->close();
+    if (failed) std::rethrow_exception(failed);
+  }
+  void add_to_summary(nlohmann::ordered_json& json) const {
+    if (load) load->add_to_summary(json);
+    if (indenter) indenter->add_to_summary(json);
+  }
+};
+
 }  // namespace
 
 RunOutcome run_scene(const Scene& scene, Assembly& assembly, const RunRequest& request) {
@@ -119,8 +154,7 @@ RunOutcome run_scene(const Scene& scene, Assembly& assembly, const RunRequest& r
   FileCheckpoints checkpoints(dir, request.checkpoint_header);
 
   std::unique_ptr<RunRecorder> recorder;
-  std::unique_ptr<LoadRecorder> load_recorder;
-  std::unique_ptr<IndenterRecorder> indenter_recorder;
+  FeatureRecorders features;
   std::unique_ptr<SnapshotWriter> snapshots;
   std::unique_ptr<render::FrameRecorder> frame_recorder;
   const Archive* from = request.resume;
@@ -132,16 +166,7 @@ RunOutcome run_scene(const Scene& scene, Assembly& assembly, const RunRequest& r
     ObserverList observers;
     observers.add(*recorder);
     for (RunObserver* o : request.observers) observers.add(*o);
-    // load_displacement.csv only for a scene with a displacement-controlled load (docs/model.md 4).
-    if (assembly.load) {
-      load_recorder = std::make_unique<LoadRecorder>(dir, sim, *assembly.load, assembly.material_names, from);
-      observers.add(*load_recorder);
-    }
-    // indenter.csv only for a scene with [indenter] (docs/model.md 4.1).
-    if (const RigidIndenter* indenter = find_indenter(sim)) {
-      indenter_recorder = std::make_unique<IndenterRecorder>(dir, *indenter, from);
-      observers.add(*indenter_recorder);
-    }
+    features.open(dir, assembly, from, observers);
     if (request.snapshots_every_ms > 0) {
       snapshots = std::make_unique<SnapshotWriter>(dir, sim, request.snapshots_every_ms * 1e-3, scene.name, from);
       observers.add(*snapshots);
@@ -169,8 +194,7 @@ RunOutcome run_scene(const Scene& scene, Assembly& assembly, const RunRequest& r
       facts.status = "completed";
     }
     recorder->close();
-    if (load_recorder) load_recorder->close();
-    if (indenter_recorder) indenter_recorder->close();
+    features.close();
     if (snapshots) snapshots->close();
     write_cracks_csv(dir / "cracks.csv", assembly.tracker->cracks(), assembly.material_names);
   } catch (const Archive::Mismatch& e) {
@@ -194,8 +218,7 @@ RunOutcome run_scene(const Scene& scene, Assembly& assembly, const RunRequest& r
       }
     };
     if (recorder) quietly([&] { recorder->close(); });
-    if (load_recorder) quietly([&] { load_recorder->close(); });
-    if (indenter_recorder) quietly([&] { indenter_recorder->close(); });
+    quietly([&] { features.close(); });
     if (snapshots) quietly([&] { snapshots->close(); });
   }
   facts.wall_time_s = seconds_since(start);
@@ -206,15 +229,14 @@ RunOutcome run_scene(const Scene& scene, Assembly& assembly, const RunRequest& r
   out.checkpoints = checkpoints.cost();
   if (snapshots) out.snapshots = {snapshots->snapshots(), snapshots->seconds(), snapshots->file_bytes()};
   if (recorder && recorder->has_sample()) out.last = recorder->last();
-  if (load_recorder) out.peak_load = load_recorder->peak_load();
+  if (features.load) out.peak_load = features.load->peak_load();
   facts.peak_rss_mb = peak_rss_mb();
   try {
     const Sample* last = recorder && recorder->has_sample() ? &recorder->last() : nullptr;
     nlohmann::ordered_json json = summary_json(summary, facts, last);
     if (!scene.hole_fields.empty()) json["hole_fields"] = hole_fields_json(scene);
     if (request.amend_summary) request.amend_summary(json);
-    if (load_recorder) load_recorder->add_to_summary(json);
-    if (indenter_recorder) indenter_recorder->add_to_summary(json);
+    features.add_to_summary(json);
     write_file_atomically(dir / "summary.json", json.dump(2) + "\n");
   } catch (const std::exception& e) {
     out.summary_error = e.what();

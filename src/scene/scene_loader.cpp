@@ -148,7 +148,8 @@ void read_region_shape(TableReader& t, RegionSpec& r, double row_pitch) {
   if (t.has("center_cm") || t.has("radius_cm")) {
     r.shape = RegionShape::Circle;
     for (const char* key : {"x_cm", "y_cm", "rows"})
-      if (t.has(key)) t.fail(key, "(with center_cm)", "a rectangle's x_cm and y_cm (or rows), or a circle's center_cm and radius_cm");
+      if (t.has(key))
+        t.fail(key, "(with a circle's center_cm or radius_cm)", "a rectangle's x_cm and y_cm (or rows), or a circle's center_cm and radius_cm");
     r.center_cm = t.required_pair("center_cm", closed(-kBig, kBig));
     r.radius_cm = t.required_number("radius_cm", open_closed(0, kBig));
     r.x_cm = {r.center_cm[0] - r.radius_cm, r.center_cm[0] + r.radius_cm};

@@ -41,15 +41,6 @@ end_ms = 0.01
 )";
 }
 
-std::string error_of(const std::string& text) {
-  try {
-    parse_scene(text, "bad.toml");
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  return "(accepted)";
-}
-
 }  // namespace
 
 TEST_CASE("a circle holds the lattice points whose position lies in it", "[scene][shapes]") {
@@ -235,5 +226,5 @@ min_ligament_cm = 0.2
   CHECK(error_of(plate("[[hole_field]]\narea_fraction = 0.7\nradius_cm = 0.3\n")).find("hole_field[0].area_fraction: 0.7: allowed range (0, 0.6]") !=
         std::string::npos);
   CHECK(error_of(plate("[[region]]\nhole = true\ncenter_cm = [1, 1]\nradius_cm = 0.5\ny_cm = [0, 1]\n"))
-            .find("region[1].y_cm: (with center_cm)") != std::string::npos);
+            .find("region[1].y_cm: (with a circle's center_cm or radius_cm)") != std::string::npos);
 }

@@ -21,15 +21,6 @@ std::string with(const std::string& from, const std::string& to) {
   return s;
 }
 
-std::string error_of(const std::string& text) {
-  try {
-    parse_scene(text, "bad.toml");
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  return "(accepted)";
-}
-
 // 1-based line of the first occurrence of needle in text.
 long line_of(const std::string& text, const std::string& needle) {
   const auto at = text.find(needle);

@@ -318,3 +318,23 @@ TEST_CASE("A run that goes unstable stops within a step, names the cause and kee
     CHECK(csv.back() == '\n');
   }
 }
+
+TEST_CASE("A run with a striker stopped by SIGINT and resumed writes what an uninterrupted run writes",
+          "[checkpoint][indenter]") {
+  // The striker's position and velocity, and its recorder's peaks and contact, are checkpointed
+  // (docs/model.md 4.1): stopped while the striker is in contact (it meets the slice at 0.07 ms,
+  // which breaks at 0.75 ms; a row every 0.01 ms) and resumed on two split threads.
+  TempDir tmp("sigint-indenter");
+  const fs::path scene = tmp.path / "indenter.toml";
+  write_file(scene, ci_scene("ci_indenter"));
+  const std::string opts = "--snapshots-every 0.1";
+  REQUIRE(run_shell(hlpm_cmd() + " run " + scene.string() + " --out " + (tmp.path / "full").string() +
+                    " --quiet --threads 1 " + opts) == 0);
+  const fs::path part = tmp.path / "part";
+  REQUIRE(run_and_signal(scene, part, 40, "INT", opts) == 130);
+  REQUIRE(fs::exists(part / "checkpoint.h5"));
+  REQUIRE(run_shell(split_threads() + hlpm_cmd() + " run --resume " + part.string() + " --quiet --threads 2") == 0);
+  require_same_run(tmp.path / "full", part, {"indenter.csv", "crack_tip.csv", "cracks.csv", "energy.csv"});
+  const std::string a = read_file(tmp.path / "full/summary.json"), b = read_file(part / "summary.json");
+  CHECK(a.substr(a.find("\"indenter\"")) == b.substr(b.find("\"indenter\"")));
+}
