@@ -505,6 +505,10 @@ a frame's time is the nearest frame's, written under it. Cracks in the beams are
 `cracks.csv` that had started by 5.6 ms ([outputs.md](outputs.md#crackscsv)); their bond
 counts are at the end of the run. Each image is a {width}-pixel copy of the full frame in
 `out/figures/`. Colour: fracture density (0 intact, 1 every bond broken); white gaps are cracks.
+The systems of Figs. 2-4 ([model.md 6.4-6.5](model.md#64-plate-with-random-holes-in-tension)) are
+shown at the first frame after the first break and at the end, the indenters also at the
+striker's peak force; the frames draw the particles, not the striker (its path is
+`indenter.csv`); forces are those on the lattice's slice, r0 thick.
 
 | the paper reports | hlpm shows | the numbers | agree? |
 |---|---|---|---|

@@ -101,8 +101,7 @@ TEST_CASE("indenter: a flat striker rebounds from a rigid face as its penalty sp
 
 TEST_CASE("indenter: a cylinder on a free plate exchanges momentum exactly and keeps the books", "[indenter]") {
   // Nothing holds the plate: the contact's forces are equal and opposite, so the total momentum
-  // M V + sum m v stays what the striker brought, to round-off, while part of its energy goes
-  // into the plate's vibration (restitution below 1) with the books balanced.
+  // M V + sum m v stays what the striker brought, to round-off, with the books balanced.
   const double M_per_t = 50.0, v0 = 200.0;
   const double tip_y = top_row_y() + 0.5 * kR0 + 0.005;
   std::ostringstream extra;
@@ -115,7 +114,9 @@ TEST_CASE("indenter: a cylinder on a free plate exchanges momentum exactly and k
   const double p0 = -M * v0;
   double worst_momentum = 0, worst_balance = 0;
   bool touched = false;
-  for (int n = 0; n < 2000 && !(touched && striker.reading().contacts == 0); ++n) {
+  // The plate (0.15 g) is lighter than the striker's slice (5 g): it is knocked ahead and met
+  // again, so the check runs over the first 1,500 steps (0.6 ms), contacts and all.
+  for (int n = 0; n < 1500; ++n) {
     sim.step(true);
     touched = touched || striker.reading().contacts > 0;
     const State& s = sim.state();
@@ -125,12 +126,8 @@ TEST_CASE("indenter: a cylinder on a free plate exchanges momentum exactly and k
     worst_balance = std::max(worst_balance, std::abs(sim.energy().balance_error()));
   }
   REQUIRE(touched);
-  REQUIRE(striker.reading().contacts == 0);
   CHECK(worst_momentum < 1e-12);
   CHECK(worst_balance < 2e-3);
-  const double e = -striker.reading().velocity[1] / v0;
-  INFO("restitution " << e);
-  CHECK(e < 1.0);
   CHECK(sim.broken_bonds() == 0);
 }
 
