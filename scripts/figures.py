@@ -38,7 +38,7 @@ HOLES = "plate_random_holes"
 INDENTERS = {"indenter_nylon66": ("Fig. 3", "nylon-6,6", 1.87), "indenter_vinyl_ester": ("Fig. 4", "vinyl ester", 1.91)}
 SYSTEMS = [HOLES] + list(INDENTERS)
 RUN_FLAGS[HOLES] = ["--frames-every", "0.05"]
-RUN_FLAGS.update({i: ["--frames-every", "0.1"] for i in INDENTERS})
+RUN_FLAGS.update({i: ["--frames-every", "0.2"] for i in INDENTERS})
 
 # The paper's figure times, ms (docs/model.md 7): stage (a) of Figs. 7-9, the brittle close-up
 # of Fig. 10, and the beams of Figs. 11-13.
@@ -137,7 +137,7 @@ def system_picks(out, name):
     first = s.get("first_break_time_ms")
     if name in INDENTERS:
         t = s["indenter"]["peak_contact_force_time_ms"]
-        p.append(("peak", t, "frame", f"peak contact force, {t:.2f} ms"))
+        p.append(("peak", t, "frame", f"the frame nearest the peak contact force ({t:.2f} ms)"))
     if first is not None:
         frames = read_csv(out / name / "frames" / "frames.csv")
         after = next((r for r in frames if float(r["time_ms"]) >= first), None)

@@ -19,8 +19,8 @@ for e in "${experiments[@]}"; do flags[$e]="--frames-every 0.06"; done
 flags[notched_plate_brittle]+=" --closeup-frames"
 for e in "${beams[@]}"; do flags[$e]="--frames-every 0.28"; done
 flags[plate_random_holes]="--frames-every 0.05"
-flags[indenter_nylon66]="--frames-every 0.1"
-flags[indenter_vinyl_ester]="--frames-every 0.1"
+flags[indenter_nylon66]="--frames-every 0.2"
+flags[indenter_vinyl_ester]="--frames-every 0.2"
 
 # Each run uses one core (lattices this small run on one thread, docs/performance.md), so they
 # run $jobs at a time, the longest first so that the short ones fill in at the end. Each run's
