@@ -36,6 +36,14 @@ void initialise_library() {
   }();
   (void)done;
 }
+
+// Objects created without their creation and modification times, which HDF5 otherwise writes
+// into every object header: the same run gives the same bytes (docs/outputs.md).
+Handle untimed_create_list(hid_t cls) {
+  Handle list(H5Pcreate(cls));
+  H5Pset_obj_track_times(list, 0);
+  return list;
+}
 }  // namespace
 
 File::File(const std::filesystem::path& path, Mode mode) : path_(path) {
@@ -113,7 +121,8 @@ Handle File::group(const std::string& name) {
   if (exists(name)) return Handle(check(H5Gopen2(file_, name.c_str(), H5P_DEFAULT), "open group " + name));
   Handle lcpl(H5Pcreate(H5P_LINK_CREATE));
   H5Pset_create_intermediate_group(lcpl, 1);
-  return Handle(check(H5Gcreate2(file_, name.c_str(), lcpl, H5P_DEFAULT, H5P_DEFAULT), "create group " + name));
+  return Handle(check(H5Gcreate2(file_, name.c_str(), lcpl, untimed_create_list(H5P_GROUP_CREATE), H5P_DEFAULT),
+                      "create group " + name));
 }
 
 namespace {
@@ -137,7 +146,7 @@ template <class T>
 void File::write(const std::string& name, const std::vector<T>& values, std::vector<hsize_t> shape, bool compress) {
   if (shape.empty()) shape = {static_cast<hsize_t>(values.size())};
   Handle space(check(H5Screate_simple(static_cast<int>(shape.size()), shape.data(), nullptr), "dataspace " + name));
-  Handle dcpl(H5Pcreate(H5P_DATASET_CREATE));
+  Handle dcpl(untimed_create_list(H5P_DATASET_CREATE));
   if (compress && !values.empty()) {
     std::vector<hsize_t> chunk = shape;
     // Chunks of about a megabyte along the first dimension.
@@ -202,7 +211,7 @@ void File::create_series(const std::string& name, std::vector<hsize_t> row, bool
   else
     chunk[0] = row.empty() ? 256 : std::max<hsize_t>(1, (hsize_t{1} << 16) / row_bytes);
   Handle space(check(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), max.data()), "dataspace " + name));
-  Handle dcpl(H5Pcreate(H5P_DATASET_CREATE));
+  Handle dcpl(untimed_create_list(H5P_DATASET_CREATE));
   H5Pset_chunk(dcpl, static_cast<int>(chunk.size()), chunk.data());
   if (compress) compression(dcpl);
   Handle set(check(H5Dcreate2(file_, name.c_str(), native_type<T>(), space, link_create_list(), dcpl, H5P_DEFAULT),
@@ -265,7 +274,7 @@ void File::view(const std::string& name, const std::string& source, const std::v
   Handle src(check(H5Dopen2(file_, source.c_str(), H5P_DEFAULT), "open " + source));
   Handle type(check(H5Dget_type(src), "type of " + source));
   Handle vspace(check(H5Screate_simple(static_cast<int>(shape.size()), shape.data(), nullptr), "dataspace " + name));
-  Handle dcpl(H5Pcreate(H5P_DATASET_CREATE));
+  Handle dcpl(untimed_create_list(H5P_DATASET_CREATE));
   const hsize_t elements = std::accumulate(count.begin(), count.end(), hsize_t{1}, std::multiplies<>());
   if (elements > 0) {
     // The source's extent as it is now: the view names records that exist.

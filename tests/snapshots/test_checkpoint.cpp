@@ -3,8 +3,10 @@
 // readers that are not hlpm's (h5dump, h5py, an XML parser).
 #include <catch2/catch.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <cstring>
+#include <thread>
 
 #include "io/checkpoint_file.hpp"
 #include "io/snapshot_reader.hpp"
@@ -243,6 +245,27 @@ TEST_CASE("Resuming with a changed scene or without a checkpoint is refused", "[
   CHECK(run_shell(hlpm_cmd() + " run --resume " + run.string() + " --quiet") == 0);
   CHECK(run_shell(hlpm_cmd() + " run --resume " + (tmp.path / "nowhere").string() + " 2> " + err.string()) == 2);
   CHECK(read_file(err).find("no checkpoint") != std::string::npos);
+}
+
+TEST_CASE("snapshots.h5 and checkpoint.h5 are the same bytes run after run and on 1 or 2 threads", "[snapshots][checkpoint]") {
+  TempDir tmp("h5-bytes");
+  const fs::path scene = tmp.path / "plate.toml";
+  write_file(scene, ci_scene("ci_plate_brittle"));
+  // HDF5 stamps each object's creation time unless told not to: two runs a second apart differ.
+  const std::vector<std::pair<std::string, std::string>> runs = {
+      {"a", "--threads 1"}, {"b", "--threads 1"}, {"c", "--threads 2"}};
+  for (const auto& [name, threads] : runs) {
+    if (name == "b") std::this_thread::sleep_for(std::chrono::milliseconds(1100));
+    REQUIRE(run_shell(split_threads() + hlpm_cmd() + " run " + scene.string() + " --out " + (tmp.path / name).string() +
+                      " --quiet --snapshots-every 0.2 " + threads) == 0);
+  }
+  for (const char* file : {"snapshots.h5", "checkpoint.h5"}) {
+    INFO(file);
+    const std::string a = read_file(tmp.path / "a" / file);
+    REQUIRE_FALSE(a.empty());
+    CHECK(a == read_file(tmp.path / "b" / file));
+    CHECK(a == read_file(tmp.path / "c" / file));
+  }
 }
 
 TEST_CASE("snapshots.h5 passes h5dump and the H5MD checks, and the XDMF gives each snapshot its own values", "[snapshots]") {
