@@ -3,7 +3,6 @@
 #include <png.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cstdint>
 #include <iterator>
 #include <csetjmp>
@@ -11,6 +10,8 @@
 #include <cstring>
 #include <string>
 #include <vector>
+
+#include "render/atomic_file.hpp"
 
 namespace hlpm::render {
 
@@ -27,6 +28,23 @@ extern "C" void on_png_error(png_structp png, png_const_charp msg) {
 }
 
 extern "C" void on_png_warning(png_structp, png_const_charp) {}
+
+// libpng's output goes to memory; the file is written whole afterwards (write_file_atomically).
+struct MemorySink {
+  std::vector<std::uint8_t>* bytes = nullptr;
+  bool failed = false;
+};
+
+extern "C" void on_png_write(png_structp png, png_bytep data, png_size_t size) {
+  auto* sink = static_cast<MemorySink*>(png_get_io_ptr(png));
+  try {
+    sink->bytes->insert(sink->bytes->end(), data, data + size);
+  } catch (...) {
+    sink->failed = true;  // reported after libpng returns: no exception may cross it
+  }
+}
+
+extern "C" void on_png_flush(png_structp) {}
 
 // The image's colours in the order they first appear and each pixel's index into them, when
 // there are at most 256; false as soon as a 257th turns up. A frame is mostly runs of one
@@ -68,11 +86,16 @@ struct Rows {
   // Palette images: one index a byte in rows, packed by libpng to the bit depth.
   const png_color* palette = nullptr;
   int colours = 0;
+  // zlib's hash table at 2^(mem_level+7) entries: 6 is 12% faster than the default 8 on the
+  // plates' 1080p frames for the same size (docs/performance.md#frames).
+  int mem_level = 8;
+  // 0: the fewest bits a pixel that hold the palette (1, 2, 4 or 8).
+  int bit_depth = 0;
 };
 
 // libpng reports errors by longjmp, which must not cross frames that own C++ objects: this
 // function holds only plain pointers, and returns false with the message in err.
-bool write_rows(std::FILE* file, const Rows& image, int level, ErrorText& err) {
+bool write_rows(MemorySink& sink, const Rows& image, int level, ErrorText& err) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &err, on_png_error, on_png_warning);
   if (!png) {
     std::snprintf(err.message, sizeof err.message, "png_create_write_struct failed");
@@ -88,11 +111,11 @@ bool write_rows(std::FILE* file, const Rows& image, int level, ErrorText& err) {
     png_destroy_write_struct(&png, &info);
     return false;
   }
-  png_init_io(png, file);
+  png_set_write_fn(png, &sink, on_png_write, on_png_flush);
   const auto w = static_cast<png_uint_32>(image.width), h = static_cast<png_uint_32>(image.height);
   if (image.palette) {
     const int n = image.colours;
-    const int depth = n <= 2 ? 1 : n <= 4 ? 2 : n <= 16 ? 4 : 8;
+    const int depth = image.bit_depth > 0 ? image.bit_depth : n <= 2 ? 1 : n <= 4 ? 2 : n <= 16 ? 4 : 8;
     png_set_IHDR(png, info, w, h, depth, PNG_COLOR_TYPE_PALETTE, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                  PNG_FILTER_TYPE_DEFAULT);
     png_set_PLTE(png, info, image.palette, n);
@@ -101,6 +124,7 @@ bool write_rows(std::FILE* file, const Rows& image, int level, ErrorText& err) {
                  PNG_FILTER_TYPE_DEFAULT);
   }
   png_set_compression_level(png, level);
+  png_set_compression_mem_level(png, image.mem_level);
   // Measured on plate frames at level 1: no filter is both the fastest and the smallest (flat
   // discs on a flat background repeat as whole byte strings, which deflate finds unfiltered);
   // adaptive filtering takes twice as long for a larger file.
@@ -113,7 +137,40 @@ bool write_rows(std::FILE* file, const Rows& image, int level, ErrorText& err) {
   return true;
 }
 
+// Encodes the rows into bytes (cleared first). Throws RenderError naming path.
+void encode(const std::filesystem::path& path, const Rows& rows, int level, std::vector<std::uint8_t>& bytes) {
+  bytes.clear();
+  MemorySink sink{&bytes};
+  ErrorText err;
+  const bool ok = write_rows(sink, rows, level, err);
+  if (!ok || sink.failed)
+    throw RenderError(path.string() + ": writing PNG failed: " + (ok ? "out of memory" : std::string("libpng: ") + err.message));
+}
+
 }  // namespace
+
+void encode_indexed_png(const IndexedImage& image, const Rgb* palette, int colours, int compression_level,
+                        std::vector<std::uint8_t>& bytes) {
+  if (image.width <= 0 || image.height <= 0 ||
+      image.index.size() != static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height))
+    throw RenderError("cannot encode an empty or inconsistent frame");
+  if (colours < 1 || colours > 256) throw RenderError("a PNG palette holds 1 to 256 colours");
+  thread_local std::vector<png_color> colour_table;
+  thread_local std::vector<png_bytep> rows;
+  colour_table.resize(static_cast<std::size_t>(colours));
+  for (std::size_t i = 0; i < colour_table.size(); ++i) colour_table[i] = {palette[i][0], palette[i][1], palette[i][2]};
+  rows.resize(static_cast<std::size_t>(image.height));
+  for (int y = 0; y < image.height; ++y) rows[static_cast<std::size_t>(y)] = const_cast<png_bytep>(image.row(y));
+  Rows out;
+  out.width = image.width;
+  out.height = image.height;
+  out.rows = rows.data();
+  out.palette = colour_table.data();
+  out.colours = colours;
+  out.bit_depth = 8;  // one index a byte, as drawn: nothing to pack
+  out.mem_level = 6;
+  encode("frame", out, compression_level, bytes);
+}
 
 void write_png(const std::filesystem::path& path, const Image& image, int compression_level) {
   if (image.width <= 0 || image.height <= 0 ||
@@ -121,7 +178,7 @@ void write_png(const std::filesystem::path& path, const Image& image, int compre
     throw RenderError(path.string() + ": cannot write an empty or inconsistent image");
   // Kept between frames: a run's frames are all one size.
   thread_local std::vector<png_color> palette;
-  thread_local std::vector<std::uint8_t> indices;
+  thread_local std::vector<std::uint8_t> indices, bytes;
   thread_local std::vector<png_bytep> rows;
   Rows out;
   out.width = image.width;
@@ -136,22 +193,8 @@ void write_png(const std::filesystem::path& path, const Image& image, int compre
     for (int y = 0; y < image.height; ++y) rows[static_cast<std::size_t>(y)] = const_cast<png_bytep>(image.pixel(0, y));
   }
   out.rows = rows.data();
-
-  const std::filesystem::path partial = path.string() + ".partial";
-  std::FILE* file = std::fopen(partial.c_str(), "wb");
-  if (!file) throw RenderError(partial.string() + ": " + std::strerror(errno));
-  ErrorText err;
-  const bool ok = write_rows(file, out, compression_level, err);
-  const bool io_error = std::ferror(file) != 0;
-  const bool close_failed = std::fclose(file) != 0;
-  if (!ok || io_error || close_failed) {
-    const std::string why = !ok ? std::string("libpng: ") + err.message : std::string(std::strerror(errno));
-    std::remove(partial.c_str());
-    throw RenderError(path.string() + ": writing PNG failed: " + why);
-  }
-  std::error_code ec;
-  std::filesystem::rename(partial, path, ec);
-  if (ec) throw RenderError(path.string() + ": " + ec.message());
+  encode(path, out, compression_level, bytes);
+  write_file_atomically(path, bytes.data(), bytes.size());
 }
 
 Image read_png(const std::filesystem::path& path) {

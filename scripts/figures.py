@@ -28,9 +28,9 @@ ROOT = Path(__file__).resolve().parent.parent
 
 PLATES = ["notched_plate_ductile", "notched_plate_intermediate", "notched_plate_brittle"]
 BEAMS = ["beam_bare", "beam_retrofit_top", "beam_retrofit_bottom", "beam_bare_nu020"]
-# The flags make reproduce uses; the plates' frames every 0.06 ms hold the paper's times and
-# STAGE_B_DELAY after any frame, the beams' every 0.28 ms hold BEAM_TIME.
-RUN_FLAGS = {p: ["--frames-every", "0.06"] for p in PLATES}
+# The flags make reproduce uses; the plates' frames every 0.05 ms lie within 0.025 ms of the
+# paper's times, the beams' every 0.28 ms hold BEAM_TIME.
+RUN_FLAGS = {p: ["--frames-every", "0.05"] for p in PLATES}
 RUN_FLAGS["notched_plate_brittle"] += ["--closeup-frames"]
 RUN_FLAGS.update({b: ["--frames-every", "0.28"] for b in BEAMS})
 # The systems the paper cites (docs/model.md 6.4-6.5): random holes, and the indenter on each polymer.
@@ -500,7 +500,7 @@ because hlpm's times are earlier than the paper's ([results_plates.md](results_p
 the beams at the paper's 5.6 ms, with the scenes' supports as they stand
 ([model.md 6.2](model.md#6-the-papers-experiments)), at one stage whatever its time (the first
 frame with the main crack's tip half the beam's depth, 0.63 cm, above the bottom mouth) and at
-the end. Frames are drawn every 0.06 ms (plates) and 0.28 ms (beams), so
+the end. Frames are drawn every 0.05 ms (plates) and 0.28 ms (beams), so
 a frame's time is the nearest frame's, written under it. Cracks in the beams are those of
 `cracks.csv` that had started by 5.6 ms ([outputs.md](outputs.md#crackscsv)); their bond
 counts are at the end of the run. Each image is a {width}-pixel copy of the full frame in

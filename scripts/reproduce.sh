@@ -8,14 +8,13 @@ experiments=(notched_plate_ductile notched_plate_intermediate notched_plate_brit
 beams=(beam_bare beam_retrofit_top beam_retrofit_bottom beam_bare_nu020)
 # The systems the paper cites (docs/model.md 6.4-6.5): random holes in tension, the indenter.
 systems=(plate_random_holes indenter_nylon66 indenter_vinyl_ester)
-# Frames at the MP4's size (docs/performance.md: 1080p frames take 1.7 times the time and disk)
-# and a video of each run. The plates' frames every 0.06 ms: the paper's figure times (7.08,
-# 3.66, 2.58 ms) and 0.06 ms after them fall on frames, and so does the frame 0.06 ms after
-# any other, which scripts/figures.py shows beside the paper's. The beams' every 0.28 ms hold
-# the paper's 5.6 ms. The brittle plate also gets the crack-tip close-up alone for its figure.
+# Frames at the MP4's size and a video of each run. The plates' frames every 0.05 ms, the
+# frames' default: scripts/figures.py shows the frames nearest the paper's figure times (7.08,
+# 3.66, 2.58 ms, within 0.025 ms) and 0.06 ms after them. The beams' every 0.28 ms hold the
+# paper's 5.6 ms. The brittle plate also gets the crack-tip close-up alone for its figure.
 size=(--frame-size 1280x720)
 declare -A flags=()
-for e in "${experiments[@]}"; do flags[$e]="--frames-every 0.06"; done
+for e in "${experiments[@]}"; do flags[$e]="--frames-every 0.05"; done
 flags[notched_plate_brittle]+=" --closeup-frames"
 for e in "${beams[@]}"; do flags[$e]="--frames-every 0.28"; done
 flags[plate_random_holes]="--frames-every 0.05"
