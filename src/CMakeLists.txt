@@ -7,10 +7,12 @@ add_library(hlpm_core STATIC
   core/bond_scatter.cpp
   core/materials.cpp
   core/body.cpp
+  core/hole_field.cpp
   core/axial_bonds.cpp
   core/angular_springs.cpp
   core/contact.cpp
   core/rigid_tools.cpp
+  core/rigid_indenter.cpp
   core/calibration.cpp
   core/damping.cpp
   core/prescribed_motion.cpp
@@ -41,6 +43,7 @@ add_library(hlpm_scene STATIC
   scene/build_supports.cpp
   scene/build_loads.cpp
   scene/build_run.cpp
+  scene/build_indenter.cpp
   scene/virtual_test.cpp
 )
 target_include_directories(hlpm_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -55,6 +58,8 @@ add_library(hlpm_io STATIC
   io/run_recorder.cpp
   io/load_recorder.cpp
   io/crack_list.cpp
+  io/hole_list.cpp
+  io/indenter_recorder.cpp
   io/compare.cpp
   io/h5.cpp
   io/checkpoint_file.cpp

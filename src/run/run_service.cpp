@@ -1,10 +1,13 @@
 #include "run/run_service.hpp"
 
 #include <chrono>
+#include <exception>
 #include <memory>
 
 #include "core/parallel.hpp"
 #include "io/crack_list.hpp"
+#include "io/hole_list.hpp"
+#include "io/indenter_recorder.hpp"
 #include "io/load_recorder.hpp"
 #include "io/run_directory.hpp"
 #include "io/snapshot_writer.hpp"
@@ -61,6 +64,26 @@ class ObserverList final : public RunObserver {
   std::vector<RunObserver*> list_;
 };
 
+// The scene's hole fields as placed, for holes.csv.
+std::vector<PlacedField> placed_fields(const Scene& scene) {
+  std::vector<PlacedField> out;
+  for (const HoleFieldSpec& f : scene.hole_fields) out.push_back({f.material, f.placed});
+  return out;
+}
+
+// summary.json's hole_fields: each field's circles and their area over its box's.
+nlohmann::ordered_json hole_fields_json(const Scene& scene) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (std::size_t i = 0; i < scene.hole_fields.size(); ++i) {
+    const HoleFieldSpec& f = scene.hole_fields[i];
+    double area = 0;
+    for (const Circle& c : f.placed) area += 3.14159265358979323846 * c.radius * c.radius;
+    const double box = (f.box_cm[1] - f.box_cm[0]) * (f.box_cm[3] - f.box_cm[2]);
+    j[std::to_string(i)] = {{"circles", f.placed.size()}, {"area_fraction", area / box}};
+  }
+  return j;
+}
+
 RunFacts facts_of(const Scene& scene, const Assembly& assembly, int threads) {
   const Simulation& sim = *assembly.simulation;
   RunFacts f;
@@ -79,6 +102,47 @@ RunFacts facts_of(const Scene& scene, const Assembly& assembly, int threads) {
   return f;
 }
 
+// The scene's striker, if it has one.
+const RigidIndenter* find_indenter(const Simulation& sim) {
+  for (const auto& e : sim.effects())
+    if (const auto* indenter = dynamic_cast<const RigidIndenter*>(e.get())) return indenter;
+  return nullptr;
+}
+
+// The recorders of features only some scenes have: load_displacement.csv for a
+// displacement-controlled load (docs/model.md 4), indenter.csv for a striker (4.1).
+struct FeatureRecorders {
+  std::unique_ptr<LoadRecorder> load;
+  std::unique_ptr<IndenterRecorder> indenter;
+
+  void open(const fs::path& dir, const Assembly& assembly, const Archive* from, ObserverList& observers) {
+    const Simulation& sim = *assembly.simulation;
+    if (assembly.load) {
+      load = std::make_unique<LoadRecorder>(dir, sim, *assembly.load, assembly.material_names, from);
+      observers.add(*load);
+    }
+    if (const RigidIndenter* striker = find_indenter(sim)) {
+      indenter = std::make_unique<IndenterRecorder>(dir, *striker, from);
+      observers.add(*indenter);
+    }
+  }
+  // Both closed even when the first fails; a failure goes on to the caller.
+  void close() {
+    std::exception_ptr failed;
+    try {
+      if (load) load->close();
+    } catch (const std::exception&) {
+      failed = std::current_exception();
+    }
+    if (indenter) indenter->close();
+    if (failed) std::rethrow_exception(failed);
+  }
+  void add_to_summary(nlohmann::ordered_json& json) const {
+    if (load) load->add_to_summary(json);
+    if (indenter) indenter->add_to_summary(json);
+  }
+};
+
 }  // namespace
 
 RunOutcome run_scene(const Scene& scene, Assembly& assembly, const RunRequest& request) {
@@ -90,7 +154,7 @@ RunOutcome run_scene(const Scene& scene, Assembly& assembly, const RunRequest& r
   FileCheckpoints checkpoints(dir, request.checkpoint_header);
 
   std::unique_ptr<RunRecorder> recorder;
-  std::unique_ptr<LoadRecorder> load_recorder;
+  FeatureRecorders features;
   std::unique_ptr<SnapshotWriter> snapshots;
   std::unique_ptr<render::FrameRecorder> frame_recorder;
   const Archive* from = request.resume;
@@ -98,14 +162,11 @@ RunOutcome run_scene(const Scene& scene, Assembly& assembly, const RunRequest& r
   const auto start = Clock::now();
   try {
     recorder = std::make_unique<RunRecorder>(dir, from);
+    if (!scene.hole_fields.empty()) write_holes_csv(dir / "holes.csv", placed_fields(scene));
     ObserverList observers;
     observers.add(*recorder);
     for (RunObserver* o : request.observers) observers.add(*o);
-    // load_displacement.csv only for a scene with a displacement-controlled load (docs/model.md 4).
-    if (assembly.load) {
-      load_recorder = std::make_unique<LoadRecorder>(dir, sim, *assembly.load, assembly.material_names, from);
-      observers.add(*load_recorder);
-    }
+    features.open(dir, assembly, from, observers);
     if (request.snapshots_every_ms > 0) {
       snapshots = std::make_unique<SnapshotWriter>(dir, sim, request.snapshots_every_ms * 1e-3, scene.name, from);
       observers.add(*snapshots);
@@ -133,7 +194,7 @@ RunOutcome run_scene(const Scene& scene, Assembly& assembly, const RunRequest& r
       facts.status = "completed";
     }
     recorder->close();
-    if (load_recorder) load_recorder->close();
+    features.close();
     if (snapshots) snapshots->close();
     write_cracks_csv(dir / "cracks.csv", assembly.tracker->cracks(), assembly.material_names);
   } catch (const Archive::Mismatch& e) {
@@ -157,7 +218,7 @@ RunOutcome run_scene(const Scene& scene, Assembly& assembly, const RunRequest& r
       }
     };
     if (recorder) quietly([&] { recorder->close(); });
-    if (load_recorder) quietly([&] { load_recorder->close(); });
+    quietly([&] { features.close(); });
     if (snapshots) quietly([&] { snapshots->close(); });
   }
   facts.wall_time_s = seconds_since(start);
@@ -168,13 +229,14 @@ RunOutcome run_scene(const Scene& scene, Assembly& assembly, const RunRequest& r
   out.checkpoints = checkpoints.cost();
   if (snapshots) out.snapshots = {snapshots->snapshots(), snapshots->seconds(), snapshots->file_bytes()};
   if (recorder && recorder->has_sample()) out.last = recorder->last();
-  if (load_recorder) out.peak_load = load_recorder->peak_load();
+  if (features.load) out.peak_load = features.load->peak_load();
   facts.peak_rss_mb = peak_rss_mb();
   try {
     const Sample* last = recorder && recorder->has_sample() ? &recorder->last() : nullptr;
     nlohmann::ordered_json json = summary_json(summary, facts, last);
+    if (!scene.hole_fields.empty()) json["hole_fields"] = hole_fields_json(scene);
     if (request.amend_summary) request.amend_summary(json);
-    if (load_recorder) load_recorder->add_to_summary(json);
+    features.add_to_summary(json);
     write_file_atomically(dir / "summary.json", json.dump(2) + "\n");
   } catch (const std::exception& e) {
     out.summary_error = e.what();

@@ -8,8 +8,10 @@
 #include <variant>
 #include <vector>
 
+#include "core/body.hpp"
 #include "core/bond_law.hpp"
 #include "core/crack_join.hpp"
+#include "core/hole_field.hpp"
 #include "core/option_names.hpp"
 #include "core/precision.hpp"
 
@@ -19,6 +21,7 @@ enum class Edge { Top, Bottom, Left, Right };
 // [[support]] kind (docs/model.md 4): "hold" holds v_y = 0 on the edge's particles (pushes and
 // pulls); "roller" and "platen" are rigid tools that push through a penalty law and never pull.
 enum class SupportKind { Hold, Roller, Platen };
+enum class StrikerShape { Cylinder, Flat, Wedge };
 // docs/model.md 3.3: "paper" maps E, nu to S0 = E r0 and Eq. 17's S_phi; "lattice-exact" picks
 // the bond stiffness so the lattice's measured E and nu are the targets.
 enum class Calibration { Paper, LatticeExact };
@@ -32,6 +35,8 @@ inline constexpr OptionName<Edge> kEdgeNames[] = {
     {"top", Edge::Top}, {"bottom", Edge::Bottom}, {"left", Edge::Left}, {"right", Edge::Right}};
 inline constexpr OptionName<SupportKind> kSupportKindNames[] = {
     {"hold", SupportKind::Hold}, {"roller", SupportKind::Roller}, {"platen", SupportKind::Platen}};
+inline constexpr OptionName<StrikerShape> kStrikerShapeNames[] = {
+    {"cylinder", StrikerShape::Cylinder}, {"flat", StrikerShape::Flat}, {"wedge", StrikerShape::Wedge}};
 inline constexpr OptionName<Calibration> kCalibrationNames[] = {{"paper", Calibration::Paper},
                                                                 {"lattice-exact", Calibration::LatticeExact}};
 inline constexpr OptionName<FrameLayout> kFrameLayoutNames[] = {
@@ -99,11 +104,32 @@ struct MaterialSpec {
   std::optional<double> youngs_modulus_GPa() const;
 };
 
+// [[region]]: a rectangle (x_cm with y_cm or rows) or a circle (center_cm, radius_cm) of a
+// material, or a hole (docs/model.md 1.1).
 struct RegionSpec {
   std::string material;  // empty for a hole
   bool hole = false;
-  std::array<double, 2> x_cm{0, 0};
+  RegionShape shape = RegionShape::Rectangle;
+  std::array<double, 2> x_cm{0, 0};  // a circle's: its bounding box
   std::array<double, 2> y_cm{0, 0};
+  std::array<double, 2> center_cm{0, 0};  // a circle's
+  double radius_cm = 0;
+};
+
+// [[hole_field]] (docs/model.md 1.1): circles placed at random without overlap, holes or (with a
+// material) inclusions, cut after every region. The loader places them (place_hole_field) and
+// keeps what it placed, so a scene is the same body wherever it is assembled.
+struct HoleFieldSpec {
+  std::string material;                  // empty: holes
+  std::optional<std::array<double, 2>> x_cm, y_cm;  // the box; default the body's extent
+  std::size_t count = 0;                 // or, with area_fraction > 0, as many as it takes
+  double area_fraction = 0;
+  std::array<double, 2> radius_cm{0, 0};  // the range radii are drawn from, uniform
+  double min_ligament_cm = 0;            // boundary to boundary, and to the box's edges
+  double seed = 1;                       // a whole number
+  long line = 1;                         // of its table
+  std::vector<Circle> placed;            // cm, largest first
+  std::array<double, 4> box_cm{0, 0, 0, 0};  // the box used: x_min, x_max, y_min, y_max
 };
 
 struct NotchSpec {
@@ -141,6 +167,24 @@ struct LoadSpec {
   bool hold_x = true;  // false lets the patch slide in x
   // > 0: from rest to velocity_cm_s at constant acceleration over this time (RampedVelocity).
   double ramp_ms = 0;
+  long line = 1;
+};
+
+// [indenter] (docs/model.md 4.1): a rigid striker with mass, dropped on the body. Its outline:
+// a cylinder of radius_cm; a flat face of width_cm with corners rounded to radius_cm; a wedge
+// of half_angle_deg with its tip rounded to radius_cm; flats and wedges height_cm tall.
+struct IndenterSpec {
+  StrikerShape shape = StrikerShape::Cylinder;
+  double radius_cm = 0;
+  double width_cm = 0;
+  double half_angle_deg = 0;
+  double height_cm = 0;
+  double mass_per_thickness_g_per_cm = 0;  // the striker's mass over the specimen's thickness
+  std::array<double, 2> tip_cm{0, 0};      // its lowest point at t = 0
+  std::array<double, 2> velocity_cm_s{0, 0};
+  double gravity_cm_s2 = 0;          // along -y, on the striker; 0: none
+  double stiffness_dyn_per_cm = 0;   // 0: the stiffest S0 of the materials
+  bool guided = true;                // moves along y only
   long line = 1;
 };
 
@@ -227,10 +271,12 @@ struct Scene {
   LatticeSpec lattice;
   std::vector<MaterialSpec> materials;
   std::vector<RegionSpec> regions;
+  std::vector<HoleFieldSpec> hole_fields;
   std::vector<NotchSpec> notches;
   std::vector<GripSpec> grips;
   std::vector<SupportSpec> supports;
   std::optional<LoadSpec> load;
+  std::optional<IndenterSpec> indenter;
   InterfaceSpec interface;
   ContactSpec contact;
   TimeSpec time;

@@ -3,8 +3,10 @@
 // readers that are not hlpm's (h5dump, h5py, an XML parser).
 #include <catch2/catch.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <cstring>
+#include <thread>
 
 #include "io/checkpoint_file.hpp"
 #include "io/snapshot_reader.hpp"
@@ -245,6 +247,27 @@ TEST_CASE("Resuming with a changed scene or without a checkpoint is refused", "[
   CHECK(read_file(err).find("no checkpoint") != std::string::npos);
 }
 
+TEST_CASE("snapshots.h5 and checkpoint.h5 are the same bytes run after run and on 1 or 2 threads", "[snapshots][checkpoint]") {
+  TempDir tmp("h5-bytes");
+  const fs::path scene = tmp.path / "plate.toml";
+  write_file(scene, ci_scene("ci_plate_brittle"));
+  // HDF5 stamps each object's creation time unless told not to: two runs a second apart differ.
+  const std::vector<std::pair<std::string, std::string>> runs = {
+      {"a", "--threads 1"}, {"b", "--threads 1"}, {"c", "--threads 2"}};
+  for (const auto& [name, threads] : runs) {
+    if (name == "b") std::this_thread::sleep_for(std::chrono::milliseconds(1100));
+    REQUIRE(run_shell(split_threads() + hlpm_cmd() + " run " + scene.string() + " --out " + (tmp.path / name).string() +
+                      " --quiet --snapshots-every 0.2 " + threads) == 0);
+  }
+  for (const char* file : {"snapshots.h5", "checkpoint.h5"}) {
+    INFO(file);
+    const std::string a = read_file(tmp.path / "a" / file);
+    REQUIRE_FALSE(a.empty());
+    CHECK(a == read_file(tmp.path / "b" / file));
+    CHECK(a == read_file(tmp.path / "c" / file));
+  }
+}
+
 TEST_CASE("snapshots.h5 passes h5dump and the H5MD checks, and the XDMF gives each snapshot its own values", "[snapshots]") {
   TempDir tmp("h5md");
   const fs::path run = tmp.path / "run";
@@ -317,4 +340,24 @@ TEST_CASE("A run that goes unstable stops within a step, names the cause and kee
     REQUIRE_FALSE(csv.empty());
     CHECK(csv.back() == '\n');
   }
+}
+
+TEST_CASE("A run with a striker stopped by SIGINT and resumed writes what an uninterrupted run writes",
+          "[checkpoint][indenter]") {
+  // The striker's position and velocity, and its recorder's peaks and contact, are checkpointed
+  // (docs/model.md 4.1): stopped while the striker is in contact (it meets the slice at 0.07 ms,
+  // which breaks at 0.75 ms; a row every 0.01 ms) and resumed on two split threads.
+  TempDir tmp("sigint-indenter");
+  const fs::path scene = tmp.path / "indenter.toml";
+  write_file(scene, ci_scene("ci_indenter"));
+  const std::string opts = "--snapshots-every 0.1";
+  REQUIRE(run_shell(hlpm_cmd() + " run " + scene.string() + " --out " + (tmp.path / "full").string() +
+                    " --quiet --threads 1 " + opts) == 0);
+  const fs::path part = tmp.path / "part";
+  REQUIRE(run_and_signal(scene, part, 40, "INT", opts) == 130);
+  REQUIRE(fs::exists(part / "checkpoint.h5"));
+  REQUIRE(run_shell(split_threads() + hlpm_cmd() + " run --resume " + part.string() + " --quiet --threads 2") == 0);
+  require_same_run(tmp.path / "full", part, {"indenter.csv", "crack_tip.csv", "cracks.csv", "energy.csv"});
+  const std::string a = read_file(tmp.path / "full/summary.json"), b = read_file(part / "summary.json");
+  CHECK(a.substr(a.find("\"indenter\"")) == b.substr(b.find("\"indenter\"")));
 }
