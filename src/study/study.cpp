@@ -75,6 +75,10 @@ void refine_supports(Scene& r, const Scene& scene, int n, std::vector<std::strin
     r.supports[i].stiffness_dyn_per_cm = scene.supports[i].stiffness_dyn_per_cm / static_cast<double>(n);
 }
 
+void refine_indenter(Scene& r, const Scene& scene, int n, std::vector<std::string>*) {
+  if (r.indenter) r.indenter->stiffness_dyn_per_cm = scene.indenter->stiffness_dyn_per_cm / static_cast<double>(n);
+}
+
 // A horizontal notch on a row of the finer lattice moves half a row pitch towards the body's
 // centre (a notch must lie between two rows). The crack mouth default (the first notch) moves
 // with it; an explicit mouth stays where the scene put it.
@@ -109,9 +113,9 @@ void refine_notches(Scene& r, const Scene& scene, int n, std::vector<std::string
 // The one table of refinement (docs/verification.md, "how each key scales"). A stiffness in
 // dyn/cm stands for an S0 = E r0 (a bond's, a contact pair's, a tool's penalty spring on one
 // particle): the same E on a lattice n times finer, whose particles are r0/n thick, has 1/n of
-// it. A support's stiffness is one of them: its default is the stiffest S0 the tool touches,
-// which falls with 1/n by itself, so a value the scene sets falls with it, and the tool keeps its
-// stiffness relative to the bonds it presses on.
+// it. A support's and the striker's stiffness are two of them: the default is the stiffest S0
+// the tool touches, which falls with 1/n by itself, so a value the scene sets falls with it, and
+// the tool keeps its stiffness relative to the bonds it presses on.
 const std::vector<RefinementRule>& refinement_rules() {
   static const std::vector<RefinementRule> rules{
       {"lattice.spacing_cm", "r0 / n", "the refinement itself", refine_spacing},
@@ -122,6 +126,10 @@ const std::vector<RefinementRule>& refinement_rules() {
       {"contact.stiffness_dyn_per_cm", "1 / n", "a contact pair's S0 = E r0", refine_contact},
       {"support.stiffness_dyn_per_cm", "1 / n",
        "a tool's penalty spring on one particle, by default the touched S0 = E r0", refine_supports},
+      {"indenter.stiffness_dyn_per_cm", "1 / n",
+       "the striker's penalty spring on one particle, by default the stiffest S0 = E r0 (its mass, "
+       "mass_per_thickness_g_per_cm times the thickness r0, falls with 1/n as the particles' do)",
+       refine_indenter},
       {"notch.from_cm[1], notch.to_cm[1] (horizontal)", "moved r0/n sqrt(3)/4 towards the centre if on a row",
        "a notch must lie between two rows of the finer lattice", refine_notches},
   };

@@ -172,7 +172,7 @@ TEST_CASE("study: refining keeps E, (p, q) and the geometry in cm", "[study]") {
   CHECK(hlpm::material_from_spec(gr.materials[0], gr.lattice.spacing_cm).law.get<hlpm::LennardJonesLaw>().youngs_modulus() == Approx(E));
 }
 
-TEST_CASE("study: every stiffness in dyn/cm falls with 1/n on refinement, a support's too", "[study]") {
+TEST_CASE("study: every stiffness in dyn/cm falls with 1/n on refinement, a support's and the striker's too", "[study]") {
   hlpm::Scene s = hlpm::load_scene(kScene);
   s.interface.stiffness_dyn_per_cm = 3e9;
   s.contact.stiffness_dyn_per_cm = 5e9;
@@ -180,15 +180,21 @@ TEST_CASE("study: every stiffness in dyn/cm falls with 1/n on refinement, a supp
   roller.kind = hlpm::SupportKind::Roller;
   roller.stiffness_dyn_per_cm = 7e9;
   s.supports = {roller, hlpm::SupportSpec{}};  // the second keeps its default (0: the touched S0)
+  CHECK_FALSE(hlpm::study::refine_scene(s, 4, nullptr).indenter);  // no striker: none made
+  s.indenter = hlpm::IndenterSpec{};
+  s.indenter->stiffness_dyn_per_cm = 9e9;
+  s.indenter->mass_per_thickness_g_per_cm = 50;
   const hlpm::Scene r = hlpm::study::refine_scene(s, 4, nullptr);
   CHECK(r.interface.stiffness_dyn_per_cm == 3e9 / 4);
   CHECK(r.contact.stiffness_dyn_per_cm == 5e9 / 4);
   CHECK(r.supports[0].stiffness_dyn_per_cm == 7e9 / 4);
   CHECK(r.supports[1].stiffness_dyn_per_cm == 0);
+  CHECK(r.indenter->stiffness_dyn_per_cm == 9e9 / 4);
+  CHECK(r.indenter->mass_per_thickness_g_per_cm == 50);  // times the thickness r0/n: the mass falls by itself
   // The table names every key refine_scene changes, each once.
   std::vector<std::string> keys;
   for (const auto& rule : hlpm::study::refinement_rules()) keys.emplace_back(rule.key);
   for (const char* k : {"lattice.spacing_cm", "interface.stiffness_dyn_per_cm", "contact.stiffness_dyn_per_cm",
-                        "support.stiffness_dyn_per_cm"})
+                        "support.stiffness_dyn_per_cm", "indenter.stiffness_dyn_per_cm"})
     CHECK(std::count(keys.begin(), keys.end(), k) == 1);
 }
