@@ -737,7 +737,8 @@ report::Table md_runs(const Analysis& an, const std::vector<Case>& cases, const 
   t.header = {"run", "particles", "steps", "particle-steps", "wall s", "initiation ms", "error"};
   for (const Metric& m : an.metrics)
     if (m.tip_time_ms) t.header.push_back("tip at " + fmt(*m.tip_time_ms) + " ms");
-  for (const char* h : {"mean speed m/s", "error", "broken bonds (scaled)", "error", "peak N/cm", "error", "balance error"})
+  for (const char* h : {"mean speed m/s", "error", "broken bonds (scaled)", "error", "peak N/cm", "error", "balance error",
+                        "balance error before break"})
     t.header.emplace_back(h);
   const std::size_t m_init = an.metric("initiation_time"), m_speed = an.metric("mean_crack_speed"),
                     m_broken = an.metric("broken_bonds"), m_peak = an.metric("peak_force");

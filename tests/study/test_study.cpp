@@ -92,6 +92,27 @@ TEST_CASE("study writes every file, and its dt errors fall as the step falls", "
   const std::string md = read_file(dir / "study.md");
   CHECK(md.find("Observed orders") != std::string::npos);
   CHECK(md.find("## Precision") != std::string::npos);
+  // Every row of every table has as many cells as its header (a markdown viewer drops the rest).
+  {
+    std::istringstream lines(md);
+    std::size_t header_cells = 0;
+    int tables = 0;
+    for (std::string line, previous; std::getline(lines, line); previous = line) {
+      if (line.empty() || line[0] != '|') {
+        header_cells = 0;
+        continue;
+      }
+      const auto cells = static_cast<std::size_t>(std::count(line.begin(), line.end(), '|'));
+      if (header_cells == 0) {
+        header_cells = cells;
+        ++tables;
+      } else {
+        INFO(previous << "\n" << line);
+        CHECK(cells == header_cells);
+      }
+    }
+    CHECK(tables >= 3);
+  }
   // Double precision is every axis's reference: a study without it is refused.
   CHECK(hlpm_cmd("study " + kScene + " --out " + (tmp.path / "single").string() + " --precision single --quiet") == 2);
   CHECK_FALSE(fs::exists(tmp.path / "single"));
