@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "core/calibration.hpp"
 #include "core/stable_step.hpp"
 #include "core/units.hpp"
 #include "scene/assemble.hpp"
@@ -59,19 +60,24 @@ void report(const Row& r, const LennardJonesSpec&, const LennardJonesLaw& lj, do
                 lj.tensile_strength_paper_MPa(), dt);
 }
 
-// The row of a linear elastic-brittle material: S0, E, failure strain, strength (docs/model.md 3.2).
+// The row of a linear elastic-brittle material: S0, E, failure strain, strength, and the fracture
+// energy its bonds dissipate along a straight crack (docs/model.md 3.2), given or implied.
 void report(const Row& r, const LinearBrittleSpec& lb, const LinearBrittleLaw& law, double dt, bool json,
             nlohmann::ordered_json& j) {
+  const double strain = law.rt / law.r0 - 1.0;
+  const double sigma_MPa = lb.tensile_strength_MPa.value_or(lb.youngs_modulus_GPa * 1e3 * strain);
+  const double G_J_m2 = lattice_fracture_energy(law.potential(law.rt), law.r0) / units::erg_per_cm2_per_J_per_m2;
   j["law"] = LinearBrittleLaw::kind;
   j["r0_cm"] = r.r0;
   j["S0_dyn_per_cm"] = law.S0;
   j["E_GPa"] = lb.youngs_modulus_GPa;
-  j["failure_strain"] = law.rt / law.r0 - 1.0;
-  j["sigma_TS_MPa"] = lb.tensile_strength_MPa;
+  j["failure_strain"] = strain;
+  j["sigma_TS_MPa"] = sigma_MPa;
+  j["fracture_energy_J_m2"] = G_J_m2;
   j["dt_stable_s"] = dt;
   if (!json)
-    std::printf("%-14s linear  %-6g S0=%-11.4e E=%-7.3f eps_max=%-9.4g sigma_TS=%-8.1f dt=%-11.4e\n", r.name.c_str(),
-                r.r0, law.S0, lb.youngs_modulus_GPa, law.rt / law.r0 - 1.0, lb.tensile_strength_MPa, dt);
+    std::printf("%-14s linear  %-6g S0=%-11.4e E=%-7.3f eps_max=%-9.4g sigma_TS=%-8.1f G=%-9.4g dt=%-11.4e\n",
+                r.name.c_str(), r.r0, law.S0, lb.youngs_modulus_GPa, strain, sigma_MPa, G_J_m2, dt);
 }
 
 // The row of a cohesive material: S0, E, the peak and ultimate strains, sigma_TS, G_F and the

@@ -20,10 +20,12 @@ int virtual_test_command(const CalibrateOptions& options) {
     return kExitBadInput;
   }
   VirtualTestResult r;
+  VirtualFractureResult f;
   try {
     const Scene scene = load_scene(resolve_scene(options.test));
-    r = virtual_tension_test(scene, options.material,
-                             options.calibration.empty() ? std::nullopt : std::optional(options.calibration));
+    const auto calibration = options.calibration.empty() ? std::nullopt : std::optional(options.calibration);
+    r = virtual_tension_test(scene, options.material, calibration);
+    f = virtual_fracture_test(scene, options.material, calibration);
   } catch (const SceneError& e) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;
@@ -48,6 +50,16 @@ int virtual_test_command(const CalibrateOptions& options) {
     j["strain_at_peak"] = r.strain_at_peak;
     j["E_lattice_theory_GPa"] = r.E_lattice_theory / GPa;
     j["nu_lattice_theory"] = r.nu_lattice_theory;
+    const double J_m2 = units::erg_per_cm2_per_J_per_m2;
+    j["fracture_strip_columns"] = f.columns;
+    j["fracture_strip_rows"] = f.rows;
+    j["fracture_ligament_cm"] = f.ligament_cm;
+    j["fracture_energy_nominal_J_m2"] = f.nominal / J_m2;
+    j["fracture_energy_released_J_m2"] = f.released / J_m2;
+    j["work_of_fracture_J_m2"] = f.work_of_fracture / J_m2;
+    j["fracture_broken_bonds"] = f.broken_bonds;
+    j["fracture_broken_off_line"] = f.broken_off_line;
+    j["fracture_separated"] = f.separated;
     std::cout << j.dump(2) << "\n";
   } else {
     std::printf("virtual tension test along x: material '%s', calibration %s, patch %d x %d particles\n",
@@ -61,6 +73,14 @@ int virtual_test_command(const CalibrateOptions& options) {
     std::printf("\nmeasured: quasi-static tension of the patch (edges pulled in x, free in y, damped); theory: the\n"
                 "infinite lattice's affine response to the same springs. strain at peak stress %.5f\n",
                 r.strain_at_peak);
+    const double J_m2 = units::erg_per_cm2_per_J_per_m2;
+    std::printf("\nvirtual fracture test: strip %d x %d particles notched from the left along its middle row gap, "
+                "pulled apart by its top and bottom rows; ligament %.4g cm%s\n",
+                f.columns, f.rows, f.ligament_cm, f.separated ? "" : " (NOT cut through)");
+    std::printf("%-34s %12s %12s %14s\n", "", "nominal", "released", "work of fracture");
+    std::printf("%-34s %12.5g %12.5g %14.5g\n", "fracture energy (J/m^2)", f.nominal / J_m2, f.released / J_m2,
+                f.work_of_fracture / J_m2);
+    std::printf("bonds broken across the ligament %zu, elsewhere %zu\n", f.broken_bonds, f.broken_off_line);
   }
   return std::isfinite(r.E_measured) && std::isfinite(r.nu_measured) ? kExitOk : kExitSimulationFailed;
 }

@@ -20,4 +20,8 @@ double bond_fracture_energy(double fracture_energy_erg_cm2, double r0) {
   return fracture_energy_erg_cm2 * thickness / bonds_cut_per_length;
 }
 
+double lattice_fracture_energy(double bond_energy_erg, double r0) {
+  return bond_energy_erg / bond_fracture_energy(1.0, r0);
+}
+
 }  // namespace hlpm

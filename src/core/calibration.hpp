@@ -26,5 +26,7 @@ double lattice_exact_bond_modulus(double youngs_modulus, double poisson_ratio);
 // cuts 2 bonds per r0 of its length, and the out-of-plane thickness is t = r0 (docs/model.md
 // 1), so W = G_F t r0 / 2 = G_F r0^2 / 2. Any law calibrated from a fracture energy takes it.
 double bond_fracture_energy(double fracture_energy_erg_cm2, double r0);
+// Its inverse: the fracture energy, erg/cm^2, of bonds that each dissipate W (erg) when they break.
+double lattice_fracture_energy(double bond_energy_erg, double r0);
 
 }  // namespace hlpm

@@ -52,4 +52,10 @@ struct LinearBrittleLaw {
 LinearBrittleLaw linear_brittle_from_modulus(double r0, double E_dyn_cm2, double sigma_TS_dyn_cm2,
                                              double sigma_C_dyn_cm2);
 
+// The failure strain at which a bond of stiffness S0 (dyn/cm) and rest length r0 (cm) holds the
+// energy W (erg) it must dissipate (core/calibration.hpp's bond_fracture_energy): 1/2 S0 (eps r0)^2
+// = W, so eps = sqrt(2 W / (S0 r0^2)); with W = G r0^2 / 2 and S0 = E r0, eps = sqrt(G / (E r0))
+// (docs/model.md 3.2).
+double linear_brittle_failure_strain(double S0, double r0, double W_erg);
+
 }  // namespace hlpm

@@ -38,10 +38,19 @@ Material material_from_spec(const MaterialSpec& spec, double spacing_cm) {
             return E;
           },
           [&](const LinearBrittleSpec& lb) {
+            // docs/model.md 3.2: the failure strain is sigma_TS/E, or the strain at which a bond
+            // holds its share of G (3.7's W) at the bonds' own stiffness, whatever the calibration.
             const double E = lb.youngs_modulus_GPa * units::dyn_per_cm2_per_GPa;
             const double E_bond = exact ? lattice_exact_bond_modulus(E, spec.poisson_ratio) : E;
             const double scale = E_bond / E;
-            m.law = linear_brittle_from_modulus(spacing_cm, E_bond, lb.tensile_strength_MPa * units::dyn_per_cm2_per_MPa * scale,
+            const double bond_strength =
+                lb.tensile_strength_MPa
+                    ? *lb.tensile_strength_MPa * units::dyn_per_cm2_per_MPa * scale
+                    : E_bond * linear_brittle_failure_strain(
+                                   E_bond * spacing_cm, spacing_cm,
+                                   bond_fracture_energy(*lb.fracture_energy_J_m2 * units::erg_per_cm2_per_J_per_m2,
+                                                        spacing_cm));
+            m.law = linear_brittle_from_modulus(spacing_cm, E_bond, bond_strength,
                                                 lb.compressive_strength_MPa * units::dyn_per_cm2_per_MPa * scale);
             return E;
           },

@@ -56,11 +56,14 @@ struct LennardJonesSpec {
   std::optional<double> G;  // CGS, instead of E
 };
 
-// [[material]] law = "linear_brittle" (docs/model.md 3.2).
+// [[material]] law = "linear_brittle" (docs/model.md 3.2), its failure strain given by exactly one
+// of a tensile strength (sigma_TS/E) or a fracture energy (the strain at which a bond holds its
+// share of G at the scene's r0).
 struct LinearBrittleSpec {
   using Law = LinearBrittleLaw;
   double youngs_modulus_GPa = 0;
-  double tensile_strength_MPa = 0;      // failure strain sigma_TS/E
+  std::optional<double> tensile_strength_MPa;
+  std::optional<double> fracture_energy_J_m2;
   double compressive_strength_MPa = 0;  // 0: no compressive failure
 };
 

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <type_traits>
 
+#include "core/units.hpp"
 #include "scene/assemble.hpp"
 #include "scene/toml_reader.hpp"
 
@@ -60,23 +62,51 @@ void read_law_keys(TableReader& t, LennardJonesSpec& lj, const MaterialSpec&, do
            "exactly one of youngs_modulus_GPa and G");
 }
 
-// E and the strengths of the linear and the cohesive law (and the cohesive law's G_F).
+// E and the strengths of the linear and the cohesive law (the cohesive law's G_F; the linear law's
+// G, which may stand for its tensile strength).
 template <class Spec>
 void read_modulus_and_strengths(TableReader& t, Spec& s) {
   s.youngs_modulus_GPa = t.required_number("youngs_modulus_GPa", open_closed(0, 1e4));
-  s.tensile_strength_MPa = t.required_number("tensile_strength_MPa", open_closed(0, 1e6));
-  if constexpr (requires { s.fracture_energy_J_m2; })
+  if constexpr (std::is_same_v<Spec, CohesiveSpec>) {
+    s.tensile_strength_MPa = t.required_number("tensile_strength_MPa", open_closed(0, 1e6));
     s.fracture_energy_J_m2 = t.required_number("fracture_energy_J_m2", open_closed(0, 1e9));
+  } else {
+    s.tensile_strength_MPa = t.optional_number("tensile_strength_MPa", open_closed(0, 1e6));
+    s.fracture_energy_J_m2 = t.optional_number("fracture_energy_J_m2", open_closed(0, 1e9));
+  }
   s.compressive_strength_MPa = t.number("compressive_strength_MPa", s.compressive_strength_MPa, closed(0, 1e6));
-  if (s.tensile_strength_MPa * 1e-3 >= s.youngs_modulus_GPa)
-    t.fail("tensile_strength_MPa", show(s.tensile_strength_MPa), "below youngs_modulus_GPa (failure strain < 1)");
+  const std::optional<double> strength = s.tensile_strength_MPa;
+  if (strength && *strength * 1e-3 >= s.youngs_modulus_GPa)
+    t.fail("tensile_strength_MPa", show(*strength), "below youngs_modulus_GPa (failure strain < 1)");
   if (s.compressive_strength_MPa * 1e-3 >= s.youngs_modulus_GPa)
     t.fail("compressive_strength_MPa", show(s.compressive_strength_MPa),
            "below youngs_modulus_GPa (failure strain < 1)");
 }
 
-void read_law_keys(TableReader& t, LinearBrittleSpec& lb, const MaterialSpec&, double) {
+// docs/model.md 3.2: a linear bond has one failure strain, from sigma_TS or from G; the two would
+// agree only at the spacing r0 = E G / sigma_TS^2, so exactly one is given.
+void read_law_keys(TableReader& t, LinearBrittleSpec& lb, const MaterialSpec& material, double spacing_cm) {
   read_modulus_and_strengths(t, lb);
+  if (lb.tensile_strength_MPa && lb.fracture_energy_J_m2) {
+    const double E = lb.youngs_modulus_GPa * units::dyn_per_cm2_per_GPa;
+    const double sigma = *lb.tensile_strength_MPa * units::dyn_per_cm2_per_MPa;
+    t.fail("fracture_energy_J_m2", "(with tensile_strength_MPa)",
+           "exactly one of tensile_strength_MPa and fracture_energy_J_m2 (a linear bond has one failure strain; the two "
+           "agree only at lattice.spacing_cm = E G / sigma_TS^2 = " +
+               show(E * *lb.fracture_energy_J_m2 * units::erg_per_cm2_per_J_per_m2 / (sigma * sigma)) + ")");
+  }
+  if (!lb.tensile_strength_MPa && !lb.fracture_energy_J_m2)
+    t.fail("tensile_strength_MPa", "(missing)", "exactly one of tensile_strength_MPa and fracture_energy_J_m2");
+  if (!lb.fracture_energy_J_m2) return;
+  // The failure strain sqrt(G / (E r0)) grows as sqrt(G): below 1 for G below G / strain^2.
+  MaterialSpec made = material;
+  made.law = lb;
+  const LinearBrittleLaw law = material_from_spec(made, spacing_cm).law.get<LinearBrittleLaw>();
+  const double strain = law.rt / law.r0 - 1.0;
+  if (!(strain < 1.0))
+    t.fail("fracture_energy_J_m2", show(*lb.fracture_energy_J_m2),
+           "(0, " + show(*lb.fracture_energy_J_m2 / (strain * strain)) + ") at lattice.spacing_cm = " + show(spacing_cm) +
+               " (a failure strain sqrt(G / (E r0)) below 1)");
 }
 
 void read_law_keys(TableReader& t, CohesiveSpec& c, const MaterialSpec& material, double spacing_cm) {

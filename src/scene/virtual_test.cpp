@@ -124,10 +124,9 @@ void drive(Patch& p, double duration, On&& on) {
   }
 }
 
-}  // namespace
-
-VirtualTestResult virtual_tension_test(const Scene& scene, const std::string& material,
-                                       const std::optional<std::string>& calibration, const VirtualTestOptions& o) {
+// The scene's material of that name, with the calibration given (else its own).
+MaterialSpec chosen_material(const Scene& scene, const std::string& material,
+                             const std::optional<std::string>& calibration) {
   const auto it = std::find_if(scene.materials.begin(), scene.materials.end(),
                                [&](const MaterialSpec& m) { return m.name == material; });
   if (it == scene.materials.end()) {
@@ -139,6 +138,14 @@ VirtualTestResult virtual_tension_test(const Scene& scene, const std::string& ma
   if (calibration)
     for (const auto& c : kCalibrationNames)
       if (*calibration == c.name) spec.calibration = c.value;
+  return spec;
+}
+
+}  // namespace
+
+VirtualTestResult virtual_tension_test(const Scene& scene, const std::string& material,
+                                       const std::optional<std::string>& calibration, const VirtualTestOptions& o) {
+  const MaterialSpec spec = chosen_material(scene, material, calibration);
   MaterialSpec paper = spec;
   paper.calibration = Calibration::Paper;
 
@@ -157,9 +164,11 @@ VirtualTestResult virtual_tension_test(const Scene& scene, const std::string& ma
       Overloaded{[](const LennardJonesSpec&, const LennardJonesLaw& lj) {
                    return std::pair(lj.youngs_modulus(), lj.tensile_strength());
                  },
-                 [](const LinearBrittleSpec& lb, const LinearBrittleLaw&) {
-                   return std::pair(lb.youngs_modulus_GPa * units::dyn_per_cm2_per_GPa,
-                                    lb.tensile_strength_MPa * units::dyn_per_cm2_per_MPa);
+                 [](const LinearBrittleSpec& lb, const LinearBrittleLaw& law) {
+                   // Given by G, its strength is E times the failure strain G gives at this r0.
+                   const double E = lb.youngs_modulus_GPa * units::dyn_per_cm2_per_GPa;
+                   return std::pair(E, lb.tensile_strength_MPa ? *lb.tensile_strength_MPa * units::dyn_per_cm2_per_MPa
+                                                               : E * (law.rt / law.r0 - 1.0));
                  },
                  [](const CohesiveSpec& c, const CohesiveLaw&) {
                    return std::pair(c.youngs_modulus_GPa * units::dyn_per_cm2_per_GPa,
@@ -202,6 +211,108 @@ VirtualTestResult virtual_tension_test(const Scene& scene, const std::string& ma
       }
     });
   }
+  return out;
+}
+
+namespace {
+
+// The energy one bond of the law dissipates when it fails (docs/model.md 3.7's W): a linear or LJ
+// bond what it holds at its break length, a cohesive bond its softening work.
+double bond_failure_energy(const MaterialSpec& spec, const Material& made) {
+  return visit_law(spec, made,
+                   Overloaded{[](const LennardJonesSpec&, const LennardJonesLaw& lj) { return lj.energy(lj.necking_length()); },
+                              [](const LinearBrittleSpec&, const LinearBrittleLaw& lb) { return lb.potential(lb.rt); },
+                              [](const CohesiveSpec&, const CohesiveLaw& c) { return c.dissipated(c.ultimate_strain); }});
+}
+
+// The strip: its scene (the material, one region, the notch, both grips, damping, the initial
+// profile) at the loading speed given.
+Scene fracture_strip(const Scene& base, const MaterialSpec& spec, const VirtualFractureOptions& o, double grip_speed,
+                     double damping) {
+  Scene s;
+  s.name = "virtual_fracture_test";
+  s.source_path = base.source_path;
+  s.lattice = base.lattice;
+  s.materials = {spec};
+  const double a = base.lattice.spacing_cm;
+  const double pitch = a * std::sqrt(3.0) / 2.0;
+  RegionSpec r;
+  r.material = spec.name;
+  r.x_cm = {0.0, a * (o.columns - 0.5)};  // every row holds `columns` particles
+  r.y_cm = {0.0, pitch * (o.rows - 1)};
+  s.regions = {r};
+  NotchSpec n;
+  const double y = (o.rows / 2 - 0.5) * pitch;
+  n.from_cm = {0.0, y};
+  n.to_cm = {a * std::round(o.notch_fraction * o.columns), y};
+  s.notches = {n};
+  for (const Edge edge : {Edge::Top, Edge::Bottom}) {
+    GripSpec g;
+    g.edge = edge;
+    g.velocity_cm_s = {0.0, edge == Edge::Top ? grip_speed : -grip_speed};
+    s.grips.push_back(g);
+  }
+  s.initial.velocity_profile = true;
+  s.damping.coefficient_per_s = damping;
+  s.time.max_compression = 0.1;
+  s.time.end_ms = 1e3;
+  return s;
+}
+
+}  // namespace
+
+VirtualFractureResult virtual_fracture_test(const Scene& scene, const std::string& material,
+                                            const std::optional<std::string>& calibration,
+                                            const VirtualFractureOptions& o) {
+  const MaterialSpec spec = chosen_material(scene, material, calibration);
+  const double a = scene.lattice.spacing_cm;
+  const Material used = material_from_spec(spec, a);
+  const double pitch = a * std::sqrt(3.0) / 2.0;
+  const double height = pitch * (o.rows - 1);
+  const double wave_speed = std::sqrt(used.law.stiffness_at_rest() / a / spec.density_g_cm3);
+  const double duration = o.transits * height / wave_speed;
+  const double strain_end = used.law.break_length() / a - 1.0;
+  const Scene strip = fracture_strip(scene, spec, o, 0.5 * strain_end * height / duration,
+                                     2.0 * std::numbers::pi * wave_speed / height);
+  Assembly assembly = assemble(strip);
+  Simulation& sim = *assembly.simulation;
+  const TriangularLattice& lat = sim.body().lattice;
+
+  VirtualFractureResult out;
+  out.columns = o.columns;
+  out.rows = o.rows;
+  // The crack's row gap lies between rows below and below + 1; the ligament runs from the notch's
+  // tip to the end of the body's cells, half a spacing past the last particle of the upper row.
+  const int below = o.rows / 2 - 1;
+  const double tip_x = strip.notches.front().to_cm[0];
+  out.ligament_cm = lat.x(lat.nx - 1, below + 1) + 0.5 * a - tip_x;
+  out.nominal = lattice_fracture_energy(bond_failure_energy(spec, used), a);
+  std::size_t across = 0;  // the intact bonds across the gap at the start
+  for (int d = 0; d < kDirections; ++d)
+    for (std::size_t k = 0; k < lat.size(); ++k)
+      if (sim.body().bond[d][k] && lat.column_row(k)[1] == below && d != 0) ++across;
+
+  // Loaded to the failure strain at most; once the ligament is cut, a tenth of that time more
+  // lets the halves ring down under the damping.
+  const auto steps = static_cast<std::int64_t>(std::ceil(duration / sim.time_step()));
+  std::int64_t settle = -1;
+  for (std::int64_t k = 0; k <= steps && settle != 0; ++k) {
+    sim.step(false);
+    for (const BreakEvent& b : sim.last_breaks()) {
+      const auto ends = lat.bond_ends(b.slot);
+      const int j0 = lat.column_row(ends[0])[1], j1 = lat.column_row(ends[1])[1];
+      if (std::min(j0, j1) == below && std::max(j0, j1) == below + 1) ++out.broken_bonds;
+      else ++out.broken_off_line;
+    }
+    if (settle < 0 && out.broken_bonds == across) settle = steps / 10;
+    if (settle > 0) --settle;
+  }
+  out.separated = out.broken_bonds == across;
+  sim.step(true);
+  const EnergyReading& e = sim.energy();
+  const double area = out.ligament_cm * a;
+  out.released = e.released / area;
+  out.work_of_fracture = (e.external_work - e.potential - e.kinetic) / area;
   return out;
 }
 

@@ -1,4 +1,5 @@
 #pragma once
+#include <cstddef>
 #include <optional>
 #include <string>
 
@@ -39,5 +40,35 @@ struct VirtualTestOptions {
 VirtualTestResult virtual_tension_test(const Scene& scene, const std::string& material,
                                        const std::optional<std::string>& calibration,
                                        const VirtualTestOptions& options = {});
+
+// What a straight crack through the material's lattice dissipates (docs/model.md 3.2, 3.7),
+// beside what its bonds are calibrated to: fracture energies in erg/cm^2.
+struct VirtualFractureResult {
+  int columns = 0, rows = 0;
+  double ligament_cm = 0;        // the uncut length the crack has to run
+  double nominal = 0;            // G the law's bonds dissipate along a straight crack (3.7's W)
+  double released = 0;           // the broken bonds' energy (their books) over the ligament's area
+  double work_of_fracture = 0;   // what the grips put in that did not stay in the strip, per area
+  std::size_t broken_bonds = 0;  // of them, the bonds across the crack's row gap
+  std::size_t broken_off_line = 0;
+  bool separated = false;  // every bond across the ligament broke
+};
+
+struct VirtualFractureOptions {
+  int columns = 81;
+  int rows = 24;               // even: the crack runs between rows rows/2 - 1 and rows/2
+  double notch_fraction = 0.25;  // of the strip's length, cut from the left edge
+  // Loading time to the law's failure strain, in wave transits across the strip's height.
+  double transits = 200;
+};
+
+// A strip of columns x rows particles of the material at the scene's spacing, notched from its
+// left edge along the middle row gap and pulled apart by its top and bottom rows (both components
+// held) under mass-proportional damping near critical for its first mode across the height,
+// from the matching velocity profile, to the law's failure strain, until the ligament is cut and
+// the halves have come to rest. Throws SceneError for an unknown material.
+VirtualFractureResult virtual_fracture_test(const Scene& scene, const std::string& material,
+                                            const std::optional<std::string>& calibration,
+                                            const VirtualFractureOptions& options = {});
 
 }  // namespace hlpm
