@@ -114,12 +114,15 @@ struct NotchSpec {
   std::array<double, 2> to_cm{0, 0};    // the tip
 };
 
-// [[grip]]: the particles of an edge move at a fixed velocity, both components held.
+// [[grip]]: the particles of an edge, or of a patch of it (x_cm on a top or bottom edge, y_cm on
+// a left or right one: an impactor's footprint), move at a fixed velocity, both components held.
 struct GripSpec {
   Edge edge = Edge::Top;
+  std::optional<std::array<double, 2>> x_cm, y_cm;
   std::array<double, 2> velocity_cm_s{0, 0};
   // Not a scene key: the virtual material test holds only the component it pulls along.
   bool hold_y = true;
+  long line = 1;
 };
 
 // [[support]] (docs/model.md 4). kind "hold": the edge's particles (with x in x_cm on a top or
@@ -144,6 +147,18 @@ struct LoadSpec {
   bool hold_x = true;  // false lets the patch slide in x
   // > 0: from rest to velocity_cm_s at constant acceleration over this time (RampedVelocity).
   double ramp_ms = 0;
+  long line = 1;
+};
+
+// [[traction]] (docs/model.md 4): a traction on an edge or a patch of it (x_cm on a top or bottom
+// edge, y_cm on a left or right one), suddenly applied at from_ms and removed at until_ms; each
+// particle carries the traction times its tributary length along the edge times t = r0.
+struct TractionSpec {
+  Edge edge = Edge::Top;
+  std::optional<std::array<double, 2>> x_cm, y_cm;
+  std::array<double, 2> traction_MPa{0, 0};  // the force per area on the body, x and y
+  double from_ms = 0;
+  std::optional<double> until_ms;  // none: to the end of the run
   long line = 1;
 };
 
@@ -232,6 +247,7 @@ struct Scene {
   std::vector<RegionSpec> regions;
   std::vector<NotchSpec> notches;
   std::vector<GripSpec> grips;
+  std::vector<TractionSpec> tractions;
   std::vector<SupportSpec> supports;
   std::optional<LoadSpec> load;
   InterfaceSpec interface;

@@ -231,12 +231,44 @@ NotchSpec read_notch(TableReader& t, const Extent& e, double spacing, double row
   return n;
 }
 
+// A patch along an edge: x_cm on a top or bottom edge, y_cm on a left or right one, [min, max].
+template <class Patch>
+void read_range_along_edge(TableReader& t, Patch& p) {
+  const bool horizontal = p.edge == Edge::Top || p.edge == Edge::Bottom;
+  const char* key = horizontal ? "x_cm" : "y_cm";
+  const char* other = horizontal ? "y_cm" : "x_cm";
+  if (t.has(other))
+    t.fail(other, show(t.required_pair(other, closed(-kBig, kBig))),
+           std::string("only with edge ") + (horizontal ? "\"left\" or \"right\"" : "\"top\" or \"bottom\""));
+  auto& range = horizontal ? p.x_cm : p.y_cm;
+  range = t.optional_pair(key, closed(-kBig, kBig));
+  if (range && (*range)[1] < (*range)[0]) t.fail(key, show(*range), "[min, max] with min <= max");
+}
+
 GripSpec read_grip(TableReader& t) {
   GripSpec g;
+  g.line = t.line();
   g.edge = t.required_choice("edge", kEdgeNames);
+  read_range_along_edge(t, g);
   g.velocity_cm_s = t.required_pair("velocity_cm_s", closed(-1e7, 1e7));
   t.finish();
   return g;
+}
+
+TractionSpec read_traction(TableReader& t, double end_ms) {
+  TractionSpec s;
+  s.line = t.line();
+  s.edge = t.required_choice("edge", kEdgeNames);
+  read_range_along_edge(t, s);
+  s.traction_MPa = t.required_pair("traction_MPa", closed(-1e6, 1e6));
+  if (s.traction_MPa[0] == 0.0 && s.traction_MPa[1] == 0.0)
+    t.fail("traction_MPa", show(s.traction_MPa), "a non-zero traction");
+  s.from_ms = t.number("from_ms", s.from_ms, closed(0, end_ms));
+  s.until_ms = t.optional_number("until_ms", closed(0, kBig));
+  if (s.until_ms && !(*s.until_ms > s.from_ms))
+    t.fail("until_ms", show(*s.until_ms), "after from_ms = " + show(s.from_ms));
+  t.finish();
+  return s;
 }
 
 // The particles a support or the load acts on: an edge, optionally only those with x in x_cm
@@ -440,6 +472,7 @@ Scene parse_scene(const std::string& text, const std::string& path) {
   s.contact = read_contact(top.table("contact"));
   s.interface = read_interface(top.table("interface"));
   s.time = read_time(top.table("time"));
+  for (TableReader& t : top.tables("traction")) s.tractions.push_back(read_traction(t, s.time.end_ms));
   s.damping = read_damping(top.table("damping"));
   s.initial = read_initial(top.table("initial"));
   s.stop = read_stop(top.table("stop"));
