@@ -31,6 +31,15 @@ struct EnergyReading {
   // (kinetic + potential + released + dissipated - initial - work) / the larger of the
   // work and the initial energy.
   double balance_error() const;
+  void transfer(Transfer& t) {
+    t("time", time);
+    t("kinetic", kinetic);
+    t("potential", potential);
+    t("external_work", external_work);
+    t("released", released);
+    t("dissipated", dissipated);
+    t("initial", initial);
+  }
 };
 
 struct SimulationOptions {
@@ -42,7 +51,6 @@ struct SimulationOptions {
   bool adaptive = false;
   double step_fraction = 1.0;
   double compression_limit = 0.5;
-  std::vector<int> particle_sets;  // per effect, for stable_time_step(effects, sets)
   // A simulation whose first effect can step alone (Effect::can_step_alone) does, while its
   // other effects are idle (Effect::idle_without_breaks); off, every
   // step takes the separate force, kick and drift passes. Both give the same bits (tested).
@@ -53,6 +61,9 @@ struct SimulationOptions {
 //   v(1/2) = v(0) + dt/2 a(0);  v(k+1/2) = v(k-1/2) + dt a(k);  r(k+1) = r(k) + dt v(k+1/2).
 class Simulation {
  public:
+  Simulation(Body body, std::vector<PlacedEffect> effects, std::vector<PrescribedMotion> motions,
+             const SimulationOptions& options);
+  // Effects that each may act on any particle (kSpansParticleSets).
   Simulation(Body body, std::vector<std::unique_ptr<Effect>> effects, std::vector<PrescribedMotion> motions,
              const SimulationOptions& options);
 
@@ -85,14 +96,38 @@ class Simulation {
   // Everything a later step depends on: the state, the step and its history, the energy
   // bookkeeping and each effect's own state. A simulation assembled from the same scene and
   // restored continues bitwise as the saved one would have.
-  void save(Archive& a) const;
-  // Throws Archive::Mismatch when the archive is of another body.
-  void restore(const Archive& a);
+  void save(Archive& a) const { save_fields(*this, a); }
+  // Throws Archive::Mismatch, naming the field, when the archive is of another body.
+  void restore(const Archive& a) { restore_fields(*this, a); }
+  // The fields save and restore carry: the state, the step's history, the books, each effect's.
+  void transfer(Transfer& t);
 
  private:
-  // Each step evaluates the effects phase by phase (EffectPhase), whatever order they came in.
-  void order_effects_by_phase();
+  // Each step evaluates the effects phase by phase (EffectPhase), whatever order they came in;
+  // effects_ and particle_sets_ take that order.
+  void order_effects_by_phase(std::vector<PlacedEffect> effects);
   void initialise_state();
+  // What a step's evaluation leaves for its books and its advance.
+  struct Evaluation {
+    bool advanced = false;     // the bonds' pass also wrote the next state (step_alone)
+    std::int64_t runaway = 0;  // counted by that pass
+    double dissipated = 0;     // erg, by the effects over this step
+  };
+  // The leapfrog of the coming drift, at the current step.
+  KickDrift leapfrog() const;
+  // The forces of every effect at the current positions (with the bonds' single pass when they
+  // step alone, which without measure also writes the next state), and the breaks booked.
+  Evaluation evaluate(bool measure);
+  // Effects [first, last) add their forces; their dissipation is added to dissipated in order.
+  void add_forces(std::size_t first, std::size_t last, ForceContext& ctx, double& dissipated);
+  // The prescribed motions' work; with measure, the energies at the step's start time.
+  void book(bool measure);
+  // 1/2 m v(k-1/2) . v(k+1/2) summed, before the kick (docs/model.md 5).
+  double kinetic_energy_at_step() const;
+  // Kick and drift of every particle in place (KickDrift); the runaways.
+  std::int64_t advance();
+  // The next state the bonds' pass wrote becomes the state; the pass's runaways.
+  std::int64_t take_next_state(const Evaluation& evaluation);
   // True when it shortened the step.
   bool guard_compression();
   [[noreturn]] void report_runaway(double vmax) const;
@@ -108,6 +143,7 @@ class Simulation {
 
   Body body_;
   std::vector<std::unique_ptr<Effect>> effects_;
+  std::vector<int> particle_sets_;  // per effect, for the stable step (stable_time_step)
   std::vector<PrescribedMotion> motions_;
   SimulationOptions options_;
   double dt_;
