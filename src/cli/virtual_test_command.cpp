@@ -57,7 +57,10 @@ int virtual_test_command(const CalibrateOptions& options) {
     j["fracture_energy_nominal_J_m2"] = f.nominal / J_m2;
     j["fracture_energy_released_J_m2"] = f.released / J_m2;
     j["work_of_fracture_J_m2"] = f.work_of_fracture / J_m2;
+    j["fracture_bonds_across"] = f.bonds_across;
     j["fracture_broken_bonds"] = f.broken_bonds;
+    j["fracture_first_break_energy_over_W"] = f.first_break_energy;
+    j["fracture_largest_break_energy_over_W"] = f.largest_break_energy;
     j["fracture_broken_off_line"] = f.broken_off_line;
     j["fracture_separated"] = f.separated;
     std::cout << j.dump(2) << "\n";
@@ -75,12 +78,13 @@ int virtual_test_command(const CalibrateOptions& options) {
                 r.strain_at_peak);
     const double J_m2 = units::erg_per_cm2_per_J_per_m2;
     std::printf("\nvirtual fracture test: strip %d x %d particles notched from the left along its middle row gap, "
-                "pulled apart by its top and bottom rows; ligament %.4g cm%s\n",
-                f.columns, f.rows, f.ligament_cm, f.separated ? "" : " (NOT cut through)");
+                "pulled apart by its top and bottom rows; ligament %.4g cm\n",
+                f.columns, f.rows, f.ligament_cm);
     std::printf("%-34s %12s %12s %14s\n", "", "nominal", "released", "work of fracture");
     std::printf("%-34s %12.5g %12.5g %14.5g\n", "fracture energy (J/m^2)", f.nominal / J_m2, f.released / J_m2,
                 f.work_of_fracture / J_m2);
-    std::printf("bonds broken across the ligament %zu, elsewhere %zu\n", f.broken_bonds, f.broken_off_line);
+    std::printf("bonds broken across the ligament %zu of %zu, elsewhere %zu; the first held %.4g W, the most %.4g W\n",
+                f.broken_bonds, f.bonds_across, f.broken_off_line, f.first_break_energy, f.largest_break_energy);
   }
   return std::isfinite(r.E_measured) && std::isfinite(r.nu_measured) ? kExitOk : kExitSimulationFailed;
 }

@@ -243,7 +243,7 @@ Scene fracture_strip(const Scene& base, const MaterialSpec& spec, const VirtualF
   s.regions = {r};
   NotchSpec n;
   const double y = (o.rows / 2 - 0.5) * pitch;
-  n.from_cm = {0.0, y};
+  n.from_cm = {-a, y};
   n.to_cm = {a * std::round(o.notch_fraction * o.columns), y};
   s.notches = {n};
   for (const Edge edge : {Edge::Top, Edge::Bottom}) {
@@ -259,6 +259,13 @@ Scene fracture_strip(const Scene& base, const MaterialSpec& spec, const VirtualF
   return s;
 }
 
+// Across the crack line: the bond joins rows below and below + 1.
+bool across_line(const TriangularLattice& lat, std::uint32_t slot, int below) {
+  const auto ends = lat.bond_ends(slot);
+  const int j0 = lat.column_row(ends[0])[1], j1 = lat.column_row(ends[1])[1];
+  return std::min(j0, j1) == below && std::max(j0, j1) == below + 1;
+}
+
 }  // namespace
 
 VirtualFractureResult virtual_fracture_test(const Scene& scene, const std::string& material,
@@ -270,10 +277,15 @@ VirtualFractureResult virtual_fracture_test(const Scene& scene, const std::strin
   const double pitch = a * std::sqrt(3.0) / 2.0;
   const double height = pitch * (o.rows - 1);
   const double wave_speed = std::sqrt(used.law.stiffness_at_rest() / a / spec.density_g_cm3);
+  // The grips reach the law's failure strain in `transits` wave transits across the height.
+  // The damping, o.damping times critical for the first mode across the height, takes up what
+  // the crack releases beyond what its bonds hold (a crack between fixed grips runs once it
+  // starts), so that the bonds break near their failure length.
   const double duration = o.transits * height / wave_speed;
-  const double strain_end = used.law.break_length() / a - 1.0;
-  const Scene strip = fracture_strip(scene, spec, o, 0.5 * strain_end * height / duration,
-                                     2.0 * std::numbers::pi * wave_speed / height);
+  const double opening = used.law.break_length() - a;
+  const double grip_speed = 0.5 * opening / a * height / duration;
+  const double mode = std::numbers::pi * wave_speed / height;
+  const Scene strip = fracture_strip(scene, spec, o, grip_speed, o.damping * 2.0 * mode);
   Assembly assembly = assemble(strip);
   Simulation& sim = *assembly.simulation;
   const TriangularLattice& lat = sim.body().lattice;
@@ -288,31 +300,36 @@ VirtualFractureResult virtual_fracture_test(const Scene& scene, const std::strin
   out.ligament_cm = lat.x(lat.nx - 1, below + 1) + 0.5 * a - tip_x;
   out.nominal = lattice_fracture_energy(bond_failure_energy(spec, used), a);
   std::size_t across = 0;  // the intact bonds across the gap at the start
-  for (int d = 0; d < kDirections; ++d)
+  for (int d = 1; d < kDirections; ++d)
     for (std::size_t k = 0; k < lat.size(); ++k)
-      if (sim.body().bond[d][k] && lat.column_row(k)[1] == below && d != 0) ++across;
+      if (sim.body().bond[d][k] && lat.column_row(k)[1] == below) ++across;
 
-  // Loaded to the failure strain at most; once the ligament is cut, a tenth of that time more
-  // lets the halves ring down under the damping.
-  const auto steps = static_cast<std::int64_t>(std::ceil(duration / sim.time_step()));
+  // Loaded to 1.2 times the failure strain at most (the last bond, at the strip's right end,
+  // breaks at the failure strain itself); once the ligament is cut, 5 damping times more let
+  // the halves come to rest.
+  const auto steps = static_cast<std::int64_t>(std::ceil(1.2 * duration / sim.time_step()));
+  const auto rest = static_cast<std::int64_t>(std::ceil(5.0 / (o.damping * mode) / sim.time_step()));
   std::int64_t settle = -1;
   for (std::int64_t k = 0; k <= steps && settle != 0; ++k) {
-    sim.step(false);
+    sim.step(k == 0);
     for (const BreakEvent& b : sim.last_breaks()) {
-      const auto ends = lat.bond_ends(b.slot);
-      const int j0 = lat.column_row(ends[0])[1], j1 = lat.column_row(ends[1])[1];
-      if (std::min(j0, j1) == below && std::max(j0, j1) == below + 1) ++out.broken_bonds;
+      if (across_line(lat, b.slot, below)) ++out.broken_bonds;
       else ++out.broken_off_line;
+      out.largest_break_energy = std::max(out.largest_break_energy, b.energy);
+      if (out.first_break_energy == 0) out.first_break_energy = b.energy;
     }
-    if (settle < 0 && out.broken_bonds == across) settle = steps / 10;
+    if (settle < 0 && out.broken_bonds == across) settle = rest;
     if (settle > 0) --settle;
   }
+  out.bonds_across = across;
   out.separated = out.broken_bonds == across;
   sim.step(true);
   const EnergyReading& e = sim.energy();
   const double area = out.ligament_cm * a;
   out.released = e.released / area;
-  out.work_of_fracture = (e.external_work - e.potential - e.kinetic) / area;
+  out.work_of_fracture = (e.external_work + e.initial - e.potential - e.kinetic) / area;
+  out.largest_break_energy /= bond_failure_energy(spec, used);
+  out.first_break_energy /= bond_failure_energy(spec, used);
   return out;
 }
 

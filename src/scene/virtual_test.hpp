@@ -49,24 +49,29 @@ struct VirtualFractureResult {
   double nominal = 0;            // G the law's bonds dissipate along a straight crack (3.7's W)
   double released = 0;           // the broken bonds' energy (their books) over the ligament's area
   double work_of_fracture = 0;   // what the grips put in that did not stay in the strip, per area
-  std::size_t broken_bonds = 0;  // of them, the bonds across the crack's row gap
+  std::size_t bonds_across = 0;  // the intact bonds across the crack's row gap at the start
+  std::size_t broken_bonds = 0;  // of them, those broken
   std::size_t broken_off_line = 0;
+  // What the first bond to break held (loaded quasi-statically up to then), and the most any
+  // bond held when it broke (the crack runs once it starts), over W.
+  double first_break_energy = 0, largest_break_energy = 0;
   bool separated = false;  // every bond across the ligament broke
 };
 
 struct VirtualFractureOptions {
   int columns = 81;
-  int rows = 24;               // even: the crack runs between rows rows/2 - 1 and rows/2
+  int rows = 24;                 // even: the crack runs between rows rows/2 - 1 and rows/2
   double notch_fraction = 0.25;  // of the strip's length, cut from the left edge
   // Loading time to the law's failure strain, in wave transits across the strip's height.
   double transits = 200;
+  double damping = 1.0;  // times critical for the first mode across the height
 };
 
 // A strip of columns x rows particles of the material at the scene's spacing, notched from its
-// left edge along the middle row gap and pulled apart by its top and bottom rows (both components
-// held) under mass-proportional damping near critical for its first mode across the height,
-// from the matching velocity profile, to the law's failure strain, until the ligament is cut and
-// the halves have come to rest. Throws SceneError for an unknown material.
+// left edge along the middle row gap and pulled apart by its top and bottom rows (both
+// components held) under mass-proportional damping, from the matching velocity profile, to the
+// law's failure strain, until the ligament is cut and the halves have come to rest. Throws
+// SceneError for an unknown material.
 VirtualFractureResult virtual_fracture_test(const Scene& scene, const std::string& material,
                                             const std::optional<std::string>& calibration,
                                             const VirtualFractureOptions& options = {});
