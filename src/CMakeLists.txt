@@ -14,6 +14,7 @@ add_library(hlpm_core STATIC
   core/calibration.cpp
   core/damping.cpp
   core/prescribed_motion.cpp
+  core/edge_traction.cpp
   core/stable_step.cpp
   core/crack_join.cpp
   core/crack_tracker.cpp
@@ -40,6 +41,7 @@ add_library(hlpm_scene STATIC
   scene/edges.cpp
   scene/build_supports.cpp
   scene/build_loads.cpp
+  scene/build_tractions.cpp
   scene/build_run.cpp
   scene/virtual_test.cpp
 )
@@ -54,6 +56,7 @@ add_library(hlpm_io STATIC
   io/csv_table.cpp
   io/run_recorder.cpp
   io/load_recorder.cpp
+  io/break_recorder.cpp
   io/crack_list.cpp
   io/compare.cpp
   io/h5.cpp

@@ -38,6 +38,9 @@ struct ForceContext {
   // Energy dissipated in reaching these positions (the damage of softening bonds), erg: booked
   // with this step's reading, as a break's released energy is.
   double dissipated = 0;
+  // Work of the effects' external loads on the body (dead loads) since their last evaluation,
+  // erg: booked with this step's reading as the prescribed motions' work is.
+  double external_work = 0;
 };
 
 // When an effect's forces are evaluated within a step. Effects whose forces depend on the

@@ -199,6 +199,7 @@ Simulation::Evaluation Simulation::evaluate(bool measure) {
   // The damage of softening bonds in reaching these positions, booked with this step's reading
   // as a break's released energy is.
   dissipated_ += ctx.dissipated;
+  external_work_ += ctx.external_work;
   return out;
 }
 

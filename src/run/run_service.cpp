@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "core/parallel.hpp"
+#include "io/break_recorder.hpp"
 #include "io/crack_list.hpp"
 #include "io/load_recorder.hpp"
 #include "io/run_directory.hpp"
@@ -91,6 +92,7 @@ RunOutcome run_scene(const Scene& scene, Assembly& assembly, const RunRequest& r
 
   std::unique_ptr<RunRecorder> recorder;
   std::unique_ptr<LoadRecorder> load_recorder;
+  std::unique_ptr<BreakRecorder> break_recorder;
   std::unique_ptr<SnapshotWriter> snapshots;
   std::unique_ptr<render::FrameRecorder> frame_recorder;
   const Archive* from = request.resume;
@@ -105,6 +107,10 @@ RunOutcome run_scene(const Scene& scene, Assembly& assembly, const RunRequest& r
     if (assembly.load) {
       load_recorder = std::make_unique<LoadRecorder>(dir, sim, *assembly.load, assembly.material_names, from);
       observers.add(*load_recorder);
+    }
+    if (scene.output.breaks) {
+      break_recorder = std::make_unique<BreakRecorder>(dir, from);
+      observers.add(*break_recorder);
     }
     if (request.snapshots_every_ms > 0) {
       snapshots = std::make_unique<SnapshotWriter>(dir, sim, request.snapshots_every_ms * 1e-3, scene.name, from);
@@ -134,6 +140,7 @@ RunOutcome run_scene(const Scene& scene, Assembly& assembly, const RunRequest& r
     }
     recorder->close();
     if (load_recorder) load_recorder->close();
+    if (break_recorder) break_recorder->close();
     if (snapshots) snapshots->close();
     write_cracks_csv(dir / "cracks.csv", assembly.tracker->cracks(), assembly.material_names);
   } catch (const Archive::Mismatch& e) {
@@ -158,6 +165,7 @@ RunOutcome run_scene(const Scene& scene, Assembly& assembly, const RunRequest& r
     };
     if (recorder) quietly([&] { recorder->close(); });
     if (load_recorder) quietly([&] { load_recorder->close(); });
+    if (break_recorder) quietly([&] { break_recorder->close(); });
     if (snapshots) quietly([&] { snapshots->close(); });
   }
   facts.wall_time_s = seconds_since(start);

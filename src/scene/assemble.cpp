@@ -223,7 +223,8 @@ Assembly assemble(const Scene& scene) {
   Body body = build_scene_body(scene);
   RunParts run;
   // The axial bonds first; angular springs and contact read the bonds' break events of the
-  // same evaluation. Then grips, supports and the load: the order of Simulation::motions().
+  // same evaluation. Then grips, supports and the load: the order of Simulation::motions(); then
+  // the tractions.
   run.add(build_bonds(scene, body));
   run.add(build_angular_springs(scene, body));
   run.add(build_contact(scene, body));
@@ -237,6 +238,7 @@ Assembly assemble(const Scene& scene) {
     for (std::size_t h : supports.holds) load->setup.support_motions.push_back(first_support + h);
     out.load = std::move(load->setup);
   }
+  run.add(build_tractions(scene, body));
   run.add(build_damping(scene));
 
   for (const Material& mat : body.materials) out.material_names.push_back(mat.name);

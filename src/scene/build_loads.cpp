@@ -13,10 +13,13 @@ namespace hlpm {
 Grips build_grips(const Scene& scene, const Body& body) {
   Grips out;
   for (const GripSpec& g : scene.grips) {
-    if (g.edge == Edge::Top) out.top = out.parts.motions.size();
-    if (g.edge == Edge::Bottom) out.bottom = out.parts.motions.size();
-    out.parts.motions.emplace_back(std::string("grip_") + edge_name(g.edge), edge_particles(body, g.edge), true,
-                                   g.hold_y, ConstantVelocity{g.velocity_cm_s[0], g.velocity_cm_s[1]});
+    // A patch (an impactor's footprint) is no edge's grip for the initial velocity profile.
+    const auto& range = g.edge == Edge::Top || g.edge == Edge::Bottom ? g.x_cm : g.y_cm;
+    if (!range && g.edge == Edge::Top) out.top = out.parts.motions.size();
+    if (!range && g.edge == Edge::Bottom) out.bottom = out.parts.motions.size();
+    out.parts.motions.emplace_back(std::string("grip_") + edge_name(g.edge),
+                                   patch_particles(scene, body, g.edge, range, g.line, "grip"), true, g.hold_y,
+                                   ConstantVelocity{g.velocity_cm_s[0], g.velocity_cm_s[1]});
   }
   return out;
 }

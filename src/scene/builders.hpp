@@ -65,6 +65,9 @@ struct Load {
 };
 std::optional<Load> build_load(const Scene& scene, const Body& body, const Supports& supports);
 
+// [[traction]] (docs/model.md 4): one dead-load effect per traction, on its edge's patch.
+Parts build_tractions(const Scene& scene, const Body& body);
+
 // Choice (docs/model.md 4): with [initial] velocity_profile, the interior starts with the
 // linear velocity profile between the top and the bottom grip (indices in sim.motions()).
 void set_initial_velocities(const Scene& scene, Simulation& sim, std::optional<std::size_t> top_grip,

@@ -38,22 +38,27 @@ std::vector<std::uint32_t> edge_particles(const Body& body, Edge edge) {
 }
 
 std::vector<std::uint32_t> patch_particles(const Scene& scene, const Body& body, Edge edge,
-                                           const std::optional<std::array<double, 2>>& x_cm, long line,
+                                           const std::optional<std::array<double, 2>>& range, long line,
                                            const char* table) {
   const TriangularLattice& lat = body.lattice;
+  const int along = edge == Edge::Top || edge == Edge::Bottom ? 0 : 1;
   std::vector<std::uint32_t> particles;
   for (std::uint32_t k : edge_particles(body, edge)) {
-    const double x = lat.position(k)[0];
+    const double c = lat.position(k)[static_cast<std::size_t>(along)];
     const double tol = 1e-6 * lat.spacing;
-    if (!x_cm || (x >= (*x_cm)[0] - tol && x <= (*x_cm)[1] + tol)) particles.push_back(k);
+    if (!range || (c >= (*range)[0] - tol && c <= (*range)[1] + tol)) particles.push_back(k);
   }
   if (particles.empty()) {
     std::ostringstream v;
-    if (x_cm) v << "[" << (*x_cm)[0] << ", " << (*x_cm)[1] << "]";
-    throw SceneError(scene.source_path, line, std::string(table) + ".x_cm", v.str(),
+    if (range) v << "[" << (*range)[0] << ", " << (*range)[1] << "]";
+    throw SceneError(scene.source_path, line, std::string(table) + (along == 0 ? ".x_cm" : ".y_cm"), v.str(),
                      std::string("a range holding at least one particle of the ") + edge_name(edge) + " edge");
   }
   return particles;
+}
+
+double edge_step(const TriangularLattice& lattice, Edge edge) {
+  return edge == Edge::Top || edge == Edge::Bottom ? lattice.spacing : lattice.row_pitch();
 }
 
 double mean_x(const TriangularLattice& lattice, const std::vector<std::uint32_t>& particles) {

@@ -223,6 +223,7 @@ struct OutputSpec {
   // trailing window (docs/outputs.md); 0: the raw load.
   double load_filter_ms = 0.3;
   double checkpoint_every_ms = 1.0;
+  bool breaks = false;  // breaks.csv: every broken bond, when and where
 };
 
 struct RenderSpec {

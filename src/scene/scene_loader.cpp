@@ -393,6 +393,7 @@ OutputSpec read_output(TableReader t, double end_ms) {
     t.fail("snapshots_every_ms", show(o.snapshots_every_ms),
            "0 (none) or at least output.sample_interval_ms = " + show(o.sample_interval_ms));
   o.checkpoint_every_ms = t.number("checkpoint_every_ms", o.checkpoint_every_ms, closed(0, kBig));
+  o.breaks = t.boolean("breaks", o.breaks);
   if (const auto size = t.optional_pair("frame_size", closed(150, 8192))) {
     if ((*size)[0] != std::floor((*size)[0]) || (*size)[1] != std::floor((*size)[1]) || (*size)[0] < 200)
       t.fail("frame_size", show(*size), "[width, height] in whole pixels, width in [200, 8192], height in [150, 8192]");
