@@ -5,7 +5,7 @@ JOBS ?= $(shell nproc)
 WERROR ?= $(if $(CI),ON,OFF)
 CMAKE_FLAGS ?=
 
-.PHONY: deps configure build test sanitize reproduce references bench study map fuzz clean
+.PHONY: deps configure build test sanitize reproduce references bench study map validate fuzz clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -50,6 +50,11 @@ bench: build
 	@bash scripts/bench.sh $(BUILD_DIR)
 
 # Accuracy against cost over time steps and lattice spacings: the brittle plate and the bare beam.
+# The dynamic fracture benchmarks at full size (docs/validation.md): out/validation/.
+validate: configure
+	@cmake --build $(BUILD_DIR) -j $(JOBS) --target hlpm
+	@bash scripts/validate.sh $(BUILD_DIR)/hlpm
+
 study: build
 	@bash scripts/study.sh $(BUILD_DIR)/hlpm
 
