@@ -40,7 +40,8 @@ hlpm_test(test_core SOURCES
   core/test_precision.cpp
   LIBS hlpm_scene)
 hlpm_test(test_scene SOURCES scene/test_validation.cpp LIBS hlpm_scene)
-hlpm_test(test_benchmarks SOURCES benchmarks/test_fracture_energy.cpp benchmarks/test_edge_loads.cpp LIBS hlpm_scene)
+hlpm_test(test_benchmarks SOURCES benchmarks/test_fracture_energy.cpp benchmarks/test_edge_loads.cpp benchmarks/test_benchmark_scenes.cpp
+  LIBS hlpm_scene nlohmann_json::nlohmann_json)
 hlpm_test(test_cli SOURCES cli/test_run.cpp cli/test_bad_input.cpp cli/test_faults.cpp cli/test_crack_record.cpp LIBS hlpm_scene nlohmann_json::nlohmann_json)
 hlpm_test(test_render SOURCES render/test_render.cpp render/test_render_cli.cpp LIBS hlpm_render)
 hlpm_test(test_beam SOURCES

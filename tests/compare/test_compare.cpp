@@ -23,11 +23,12 @@ fs::path copy_reference(const TempDir& tmp, const std::string& variant) {
 }  // namespace
 
 TEST_CASE("each CI variant reproduces its reference for 1 and 2 threads", "[compare]") {
-  for (const std::string variant : {"ci_plate_brittle", "ci_plate_ductile", "ci_beam_bare"}) {
+  for (const std::string variant :
+       {"ci_plate_brittle", "ci_plate_ductile", "ci_beam_bare", "ci_branching_glass", "ci_kalthoff_winkler"}) {
     INFO(variant);
     TempDir tmp("cmp-" + variant);
     const std::string scene = source_dir() + "/experiments/ci/" + variant + ".toml";
-    // The variants have 1,281 to 1,920 points: two threads split them only when forced to.
+    // The variants have 1,281 to 5,865 points: two threads split them only when forced to.
     const int threads = variant == "ci_plate_brittle" ? 1 : 2;
     REQUIRE(run_shell((threads > 1 ? split_threads() : std::string()) + hlpm_binary() + " run " + scene + " --quiet --threads " + std::to_string(threads) +
                       " --out " + (tmp.path / "run").string()) == 0);
