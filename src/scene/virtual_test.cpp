@@ -1,8 +1,10 @@
 #include "scene/virtual_test.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
+#include <string>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -30,19 +32,30 @@ struct Patch {
   double area = 0;  // cm^2: rows x row pitch x thickness r0
 };
 
-Patch build_patch(const Scene& base, const MaterialSpec& spec, const VirtualTestOptions& o, double edge_speed,
-                  double damping) {
+// A scene of the material alone in one rectangle at the base scene's spacing, run long enough
+// for any test, its step allowing bonds down to 0.9 r0.
+Scene single_region_scene(const Scene& base, const MaterialSpec& spec, const std::string& name,
+                          std::array<double, 2> x_cm, std::array<double, 2> y_cm) {
   Scene s;
-  s.name = "virtual_test";
+  s.name = name;
   s.source_path = base.source_path;
   s.lattice = base.lattice;
   s.materials = {spec};
-  const double a = base.lattice.spacing_cm;
   RegionSpec r;
   r.material = spec.name;
-  r.x_cm = {0.0, a * (o.columns - 1)};
-  r.y_cm = {0.0, a * std::sqrt(3.0) / 2.0 * (o.rows - 1)};
+  r.x_cm = x_cm;
+  r.y_cm = y_cm;
   s.regions = {r};
+  s.time.max_compression = 0.1;
+  s.time.end_ms = 1e3;
+  return s;
+}
+
+Patch build_patch(const Scene& base, const MaterialSpec& spec, const VirtualTestOptions& o, double edge_speed,
+                  double damping) {
+  const double a = base.lattice.spacing_cm;
+  Scene s = single_region_scene(base, spec, "virtual_test", {0.0, a * (o.columns - 1)},
+                                {0.0, a * std::sqrt(3.0) / 2.0 * (o.rows - 1)});
   // The left and right edges pulled apart along x, y free.
   for (const Edge edge : {Edge::Left, Edge::Right}) {
     GripSpec g;
@@ -52,8 +65,6 @@ Patch build_patch(const Scene& base, const MaterialSpec& spec, const VirtualTest
     s.grips.push_back(g);
   }
   s.damping.coefficient_per_s = damping;
-  s.time.max_compression = 0.1;
-  s.time.end_ms = 1e3;
 
   Patch p;
   p.assembly = assemble(s);
@@ -229,18 +240,11 @@ double bond_failure_energy(const MaterialSpec& spec, const Material& made) {
 // profile) at the loading speed given.
 Scene fracture_strip(const Scene& base, const MaterialSpec& spec, const VirtualFractureOptions& o, double grip_speed,
                      double damping) {
-  Scene s;
-  s.name = "virtual_fracture_test";
-  s.source_path = base.source_path;
-  s.lattice = base.lattice;
-  s.materials = {spec};
   const double a = base.lattice.spacing_cm;
   const double pitch = a * std::sqrt(3.0) / 2.0;
-  RegionSpec r;
-  r.material = spec.name;
-  r.x_cm = {0.0, a * (o.columns - 0.5)};  // every row holds `columns` particles
-  r.y_cm = {0.0, pitch * (o.rows - 1)};
-  s.regions = {r};
+  // Every row holds `columns` particles.
+  Scene s = single_region_scene(base, spec, "virtual_fracture_test", {0.0, a * (o.columns - 0.5)},
+                                {0.0, pitch * (o.rows - 1)});
   NotchSpec n;
   const double y = (o.rows / 2 - 0.5) * pitch;
   n.from_cm = {-a, y};
@@ -254,8 +258,6 @@ Scene fracture_strip(const Scene& base, const MaterialSpec& spec, const VirtualF
   }
   s.initial.velocity_profile = true;
   s.damping.coefficient_per_s = damping;
-  s.time.max_compression = 0.1;
-  s.time.end_ms = 1e3;
   return s;
 }
 

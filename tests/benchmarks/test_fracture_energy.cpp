@@ -50,7 +50,7 @@ TEST_CASE("fracture energy: a linear bond breaks at sqrt(G / (E r0)), holding G 
   }
 }
 
-TEST_CASE("fracture energy: exactly one of strength and G; a G past a failure strain of 1 is refused with its range",
+TEST_CASE("fracture energy: exactly one of strength and G, and a G past a failure strain of 1 is refused with its range",
           "[fracture_energy]") {
   auto message = [](double r0, const std::string& keys) {
     try {
