@@ -27,6 +27,7 @@ struct RunOptions {
   std::optional<std::array<int, 2>> frame_size;  // --frame-size WxH
   bool video = false;
   bool closeup_frames = false;
+  std::optional<int> frame_threads;  // --frame-threads N; unset: as many as the cores allow
   // HDF5 outputs; unset: the scene's [output] settings.
   std::optional<double> snapshots_every_ms;   // 0: none
   std::optional<double> checkpoint_every_ms;  // 0: only on a signal
@@ -60,7 +61,8 @@ struct CompareOptions {
 struct StudyOptions {
   std::string scene;
   std::string out;  // default out/study/<scene name>
-  int threads = 0;
+  int jobs = 1;     // runs at a time, the largest first
+  int threads = 0;  // of each run; 0: the cores shared among the jobs
   bool force = false;
   bool quiet = false;
   std::vector<double> dt_fractions;  // empty: the study's default grid
