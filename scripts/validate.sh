@@ -38,16 +38,15 @@ for r in "${runs[@]}"; do
 done
 python3 "$ROOT/scripts/validation_table.py" "$out" "${runs[@]}" >"$out/validation.md"
 
-# The crack paths (broken bonds) and the main crack's speed against time.
+# The crack paths (broken bonds) on the whole plate, and the main crack's speed against time.
 for r in "${runs[@]}"; do
-  gnuplot -e "set terminal pngcairo size 1000,500; set output '$out/${r}_path.png'; set datafile separator ',';
-    set size ratio -1; set xlabel 'x (cm)'; set ylabel 'y (cm)'; set title '$r: broken bonds';
-    plot '$out/$r/breaks.csv' skip 1 using 2:3 with dots lc rgb 'black' notitle" 2>/dev/null ||
-    gnuplot -e "set terminal png size 1000,500; set output '$out/${r}_path.png'; set datafile separator ',';
-    set size ratio -1; set xlabel 'x (cm)'; set ylabel 'y (cm)'; set title '$r: broken bonds';
-    plot '$out/$r/breaks.csv' skip 1 using 2:3 with dots lc rgb 'black' notitle"
+  height=4
+  [[ $r == kalthoff* ]] && height=20
+  gnuplot -e "set terminal png size 1000,600 noenhanced; set output '$out/${r}_path.png'; set datafile separator ',';
+    set size ratio -1; set xrange [0:10]; set yrange [0:$height]; set xlabel 'x (cm)'; set ylabel 'y (cm)';
+    set title '$r: broken bonds'; plot '$out/$r/breaks.csv' skip 1 using 2:3 with dots lc rgb 'black' notitle"
 done
-gnuplot -e "set terminal png size 900,500; set output '$out/branching_speed.png'; set datafile separator ',';
+gnuplot -e "set terminal png size 900,500 noenhanced; set output '$out/branching_speed.png'; set datafile separator ',';
   set xlabel 'time (us)'; set ylabel 'main crack speed (m/s)'; set key top left;
   plot for [r in 'branching_r0.05_2MPa branching_r0.025_2MPa branching_r0.05_4MPa branching_r0.05_12MPa']
     '$out/'.r.'/crack_tip.csv' skip 1 using (\$1*1000):6 with lines title r"

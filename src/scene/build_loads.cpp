@@ -17,8 +17,11 @@ Grips build_grips(const Scene& scene, const Body& body) {
     const auto& range = g.edge == Edge::Top || g.edge == Edge::Bottom ? g.x_cm : g.y_cm;
     if (!range && g.edge == Edge::Top) out.top = out.parts.motions.size();
     if (!range && g.edge == Edge::Bottom) out.bottom = out.parts.motions.size();
+    const bool horizontal = g.edge == Edge::Top || g.edge == Edge::Bottom;
+    const bool hold_x = g.hold_tangential || !horizontal;
+    const bool hold_y = g.hold_y && (g.hold_tangential || horizontal);
     out.parts.motions.emplace_back(std::string("grip_") + edge_name(g.edge),
-                                   patch_particles(scene, body, g.edge, range, g.line, "grip"), true, g.hold_y,
+                                   patch_particles(scene, body, g.edge, range, g.line, "grip"), hold_x, hold_y,
                                    ConstantVelocity{g.velocity_cm_s[0], g.velocity_cm_s[1]});
   }
   return out;

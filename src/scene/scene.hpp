@@ -122,6 +122,8 @@ struct GripSpec {
   std::array<double, 2> velocity_cm_s{0, 0};
   // Not a scene key: the virtual material test holds only the component it pulls along.
   bool hold_y = true;
+  // hold_tangential = false: the component along the edge is free (a frictionless footprint).
+  bool hold_tangential = true;
   long line = 1;
 };
 

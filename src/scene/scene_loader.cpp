@@ -251,6 +251,11 @@ GripSpec read_grip(TableReader& t) {
   g.edge = t.required_choice("edge", kEdgeNames);
   read_range_along_edge(t, g);
   g.velocity_cm_s = t.required_pair("velocity_cm_s", closed(-1e7, 1e7));
+  g.hold_tangential = t.boolean("hold_tangential", g.hold_tangential);
+  const bool horizontal = g.edge == Edge::Top || g.edge == Edge::Bottom;
+  if (!g.hold_tangential && g.velocity_cm_s[horizontal ? 0 : 1] != 0.0)
+    t.fail("velocity_cm_s", show(g.velocity_cm_s),
+           std::string("0 along the edge (") + (horizontal ? "x" : "y") + ") with hold_tangential = false");
   t.finish();
   return g;
 }

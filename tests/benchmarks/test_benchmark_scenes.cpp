@@ -38,17 +38,17 @@ TEST_CASE("ci_branching_glass: the crack runs from the notch, below the Rayleigh
   CHECK(before < 1.0);
 }
 
-TEST_CASE("ci_kalthoff_winkler: a crack leaves each notch tip at a steep angle, the two mirror images", "[benchmarks]") {
+TEST_CASE("ci_kalthoff_winkler: a crack leaves each notch tip at 60 to 95 degrees, the two mirror images", "[benchmarks]") {
   TempDir tmp("kalthoff");
   const nlohmann::json m = measured("ci_kalthoff_winkler", "angle", tmp);
   INFO(m.dump(1));
   REQUIRE(m["tips"].size() == 2);
   for (const auto& tip : m["tips"]) {
     REQUIRE(tip.contains("angle_deg"));
-    // Published: about 70 degrees. The lattice gives 92 degrees at this r0 (0.2 cm), 84 at
-    // 0.1 cm and 73 at 0.05 cm (fits over 2 cm, docs/validation.md): the band holds the three.
+    // Published: about 70 degrees. The lattice gives 84.7 degrees at this r0 (0.2 cm), 79.9
+    // at 0.1 cm and 69.8 at 0.05 cm (fits over 2 cm, docs/validation.md): the band holds the three.
     CHECK(tip["angle_deg"].get<double>() > 60.0);
-    CHECK(tip["angle_deg"].get<double>() < 100.0);
+    CHECK(tip["angle_deg"].get<double>() < 95.0);
   }
   // Away from the struck strip: the lower tip's crack downwards, the upper's upwards.
   CHECK(m["tips"][0]["toward"] == "-y");

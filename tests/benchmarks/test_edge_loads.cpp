@@ -149,6 +149,22 @@ TEST_CASE("grip on a patch: only the particles of the edge in the range move, an
   CHECK(std::abs(o.energy.balance_error()) < 1e-6);
 }
 
+TEST_CASE("grip on a patch: hold_tangential = false holds only the component normal to the edge", "[loads][grip]") {
+  const Scene s = scene_of(plate("[[grip]]\nedge = \"left\"\ny_cm = [0.5, 1.0]\nvelocity_cm_s = [20.0, 0.0]\n"
+                                 "hold_tangential = false\n"
+                                 "[[grip]]\nedge = \"top\"\nvelocity_cm_s = [0.0, 5.0]\nhold_tangential = false\n"));
+  Assembly a = assemble(s);
+  const auto& motions = a.simulation->motions();
+  REQUIRE(motions.size() == 2);
+  CHECK(motions[0].holds_x());
+  CHECK_FALSE(motions[0].holds_y());
+  CHECK_FALSE(motions[1].holds_x());
+  CHECK(motions[1].holds_y());
+  const Outcome o = run_to_end(s);
+  CHECK(o.broken == 0);
+  CHECK(std::abs(o.energy.balance_error()) < 1e-6);
+}
+
 TEST_CASE("loads: a patch on the wrong axis, an empty patch and a zero traction are refused by name", "[loads]") {
   auto message = [](const std::string& loads) {
     try {
@@ -168,4 +184,6 @@ TEST_CASE("loads: a patch on the wrong axis, an empty patch and a zero traction 
              Catch::Contains("grip.x_cm"));
   CHECK_THAT(message("[[traction]]\nedge = \"top\"\ntraction_MPa = [0.0, 1.0]\nfrom_ms = 0.01\nuntil_ms = 0.005\n"),
              Catch::Contains("until_ms"));
+  CHECK_THAT(message("[[grip]]\nedge = \"left\"\nvelocity_cm_s = [10.0, 1.0]\nhold_tangential = false\n"),
+             Catch::Contains("velocity_cm_s") && Catch::Contains("0 along the edge (y)"));
 }
