@@ -49,5 +49,7 @@ done
 gnuplot -e "set terminal png size 900,500 noenhanced; set output '$out/branching_speed.png'; set datafile separator ',';
   set xlabel 'time (us)'; set ylabel 'main crack speed (m/s)'; set key top left;
   plot for [r in 'branching_r0.05_2MPa branching_r0.025_2MPa branching_r0.05_4MPa branching_r0.05_12MPa']
-    '$out/'.r.'/crack_tip.csv' skip 1 using (\$1*1000):6 with lines title r"
+    '$out/'.r.'/crack_tip.csv' skip 1 using (\$1*1000):6 with lines title r,
+    $(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['rayleigh_speed_m_per_s'])" "$out/branching_r0.05_2MPa/summary.json") \
+    with lines dt 2 lc rgb 'black' title 'c_R of the lattice'"
 echo "validate: $out/validation.md"
