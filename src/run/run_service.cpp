@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "core/parallel.hpp"
+#include "io/break_recorder.hpp"
 #include "io/crack_list.hpp"
 #include "io/hole_list.hpp"
 #include "io/indenter_recorder.hpp"
@@ -114,8 +115,10 @@ const RigidIndenter* find_indenter(const Simulation& sim) {
 struct FeatureRecorders {
   std::unique_ptr<LoadRecorder> load;
   std::unique_ptr<IndenterRecorder> indenter;
+  std::unique_ptr<BreakRecorder> breaks;
 
-  void open(const fs::path& dir, const Assembly& assembly, const Archive* from, ObserverList& observers) {
+  void open(const fs::path& dir, const Scene& scene, const Assembly& assembly, const Archive* from,
+            ObserverList& observers) {
     const Simulation& sim = *assembly.simulation;
     if (assembly.load) {
       load = std::make_unique<LoadRecorder>(dir, sim, *assembly.load, assembly.material_names, from);
@@ -125,16 +128,24 @@ struct FeatureRecorders {
       indenter = std::make_unique<IndenterRecorder>(dir, *striker, from);
       observers.add(*indenter);
     }
+    if (scene.output.breaks) {
+      breaks = std::make_unique<BreakRecorder>(dir, from);
+      observers.add(*breaks);
+    }
   }
-  // Both closed even when the first fails; a failure goes on to the caller.
+  // Each closed even when one before it fails; the first failure goes on to the caller.
   void close() {
     std::exception_ptr failed;
-    try {
-      if (load) load->close();
-    } catch (const std::exception&) {
-      failed = std::current_exception();
-    }
-    if (indenter) indenter->close();
+    auto attempt = [&failed](auto&& close_one) {
+      try {
+        close_one();
+      } catch (const std::exception&) {
+        if (!failed) failed = std::current_exception();
+      }
+    };
+    attempt([&] { if (load) load->close(); });
+    attempt([&] { if (indenter) indenter->close(); });
+    attempt([&] { if (breaks) breaks->close(); });
     if (failed) std::rethrow_exception(failed);
   }
   void add_to_summary(nlohmann::ordered_json& json) const {
@@ -166,7 +177,7 @@ RunOutcome run_scene(const Scene& scene, Assembly& assembly, const RunRequest& r
     ObserverList observers;
     observers.add(*recorder);
     for (RunObserver* o : request.observers) observers.add(*o);
-    features.open(dir, assembly, from, observers);
+    features.open(dir, scene, assembly, from, observers);
     if (request.snapshots_every_ms > 0) {
       snapshots = std::make_unique<SnapshotWriter>(dir, sim, request.snapshots_every_ms * 1e-3, scene.name, from);
       observers.add(*snapshots);

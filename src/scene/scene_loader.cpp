@@ -4,7 +4,9 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <type_traits>
 
+#include "core/units.hpp"
 #include "scene/assemble.hpp"
 #include "scene/toml_reader.hpp"
 
@@ -60,23 +62,51 @@ void read_law_keys(TableReader& t, LennardJonesSpec& lj, const MaterialSpec&, do
            "exactly one of youngs_modulus_GPa and G");
 }
 
-// E and the strengths of the linear and the cohesive law (and the cohesive law's G_F).
+// E and the strengths of the linear and the cohesive law (the cohesive law's G_F; the linear law's
+// G, which may stand for its tensile strength).
 template <class Spec>
 void read_modulus_and_strengths(TableReader& t, Spec& s) {
   s.youngs_modulus_GPa = t.required_number("youngs_modulus_GPa", open_closed(0, 1e4));
-  s.tensile_strength_MPa = t.required_number("tensile_strength_MPa", open_closed(0, 1e6));
-  if constexpr (requires { s.fracture_energy_J_m2; })
+  if constexpr (std::is_same_v<Spec, CohesiveSpec>) {
+    s.tensile_strength_MPa = t.required_number("tensile_strength_MPa", open_closed(0, 1e6));
     s.fracture_energy_J_m2 = t.required_number("fracture_energy_J_m2", open_closed(0, 1e9));
+  } else {
+    s.tensile_strength_MPa = t.optional_number("tensile_strength_MPa", open_closed(0, 1e6));
+    s.fracture_energy_J_m2 = t.optional_number("fracture_energy_J_m2", open_closed(0, 1e9));
+  }
   s.compressive_strength_MPa = t.number("compressive_strength_MPa", s.compressive_strength_MPa, closed(0, 1e6));
-  if (s.tensile_strength_MPa * 1e-3 >= s.youngs_modulus_GPa)
-    t.fail("tensile_strength_MPa", show(s.tensile_strength_MPa), "below youngs_modulus_GPa (failure strain < 1)");
+  const std::optional<double> strength = s.tensile_strength_MPa;
+  if (strength && *strength * 1e-3 >= s.youngs_modulus_GPa)
+    t.fail("tensile_strength_MPa", show(*strength), "below youngs_modulus_GPa (failure strain < 1)");
   if (s.compressive_strength_MPa * 1e-3 >= s.youngs_modulus_GPa)
     t.fail("compressive_strength_MPa", show(s.compressive_strength_MPa),
            "below youngs_modulus_GPa (failure strain < 1)");
 }
 
-void read_law_keys(TableReader& t, LinearBrittleSpec& lb, const MaterialSpec&, double) {
+// docs/model.md 3.2: a linear bond has one failure strain, from sigma_TS or from G; the two would
+// agree only at the spacing r0 = E G / sigma_TS^2, so exactly one is given.
+void read_law_keys(TableReader& t, LinearBrittleSpec& lb, const MaterialSpec& material, double spacing_cm) {
   read_modulus_and_strengths(t, lb);
+  if (lb.tensile_strength_MPa && lb.fracture_energy_J_m2) {
+    const double E = lb.youngs_modulus_GPa * units::dyn_per_cm2_per_GPa;
+    const double sigma = *lb.tensile_strength_MPa * units::dyn_per_cm2_per_MPa;
+    t.fail("fracture_energy_J_m2", "(with tensile_strength_MPa)",
+           "exactly one of tensile_strength_MPa and fracture_energy_J_m2 (a linear bond has one failure strain; the two "
+           "agree only at lattice.spacing_cm = E G / sigma_TS^2 = " +
+               show(E * *lb.fracture_energy_J_m2 * units::erg_per_cm2_per_J_per_m2 / (sigma * sigma)) + ")");
+  }
+  if (!lb.tensile_strength_MPa && !lb.fracture_energy_J_m2)
+    t.fail("tensile_strength_MPa", "(missing)", "exactly one of tensile_strength_MPa and fracture_energy_J_m2");
+  if (!lb.fracture_energy_J_m2) return;
+  // The failure strain sqrt(G / (E r0)) grows as sqrt(G): below 1 for G below G / strain^2.
+  MaterialSpec made = material;
+  made.law = lb;
+  const LinearBrittleLaw law = material_from_spec(made, spacing_cm).law.get<LinearBrittleLaw>();
+  const double strain = law.rt / law.r0 - 1.0;
+  if (!(strain < 1.0))
+    t.fail("fracture_energy_J_m2", show(*lb.fracture_energy_J_m2),
+           "(0, " + show(*lb.fracture_energy_J_m2 / (strain * strain)) + ") at lattice.spacing_cm = " + show(spacing_cm) +
+               " (a failure strain sqrt(G / (E r0)) below 1)");
 }
 
 void read_law_keys(TableReader& t, CohesiveSpec& c, const MaterialSpec& material, double spacing_cm) {
@@ -288,12 +318,49 @@ NotchSpec read_notch(TableReader& t, const Extent& e, double spacing, double row
   return n;
 }
 
+// A patch along an edge: x_cm on a top or bottom edge, y_cm on a left or right one, [min, max].
+template <class Patch>
+void read_range_along_edge(TableReader& t, Patch& p) {
+  const bool horizontal = p.edge == Edge::Top || p.edge == Edge::Bottom;
+  const char* key = horizontal ? "x_cm" : "y_cm";
+  const char* other = horizontal ? "y_cm" : "x_cm";
+  if (t.has(other))
+    t.fail(other, show(t.required_pair(other, closed(-kBig, kBig))),
+           std::string("only with edge ") + (horizontal ? "\"left\" or \"right\"" : "\"top\" or \"bottom\""));
+  auto& range = horizontal ? p.x_cm : p.y_cm;
+  range = t.optional_pair(key, closed(-kBig, kBig));
+  if (range && (*range)[1] < (*range)[0]) t.fail(key, show(*range), "[min, max] with min <= max");
+}
+
 GripSpec read_grip(TableReader& t) {
   GripSpec g;
+  g.line = t.line();
   g.edge = t.required_choice("edge", kEdgeNames);
+  read_range_along_edge(t, g);
   g.velocity_cm_s = t.required_pair("velocity_cm_s", closed(-1e7, 1e7));
+  g.hold_tangential = t.boolean("hold_tangential", g.hold_tangential);
+  const bool horizontal = g.edge == Edge::Top || g.edge == Edge::Bottom;
+  if (!g.hold_tangential && g.velocity_cm_s[horizontal ? 0 : 1] != 0.0)
+    t.fail("velocity_cm_s", show(g.velocity_cm_s),
+           std::string("0 along the edge (") + (horizontal ? "x" : "y") + ") with hold_tangential = false");
   t.finish();
   return g;
+}
+
+TractionSpec read_traction(TableReader& t, double end_ms) {
+  TractionSpec s;
+  s.line = t.line();
+  s.edge = t.required_choice("edge", kEdgeNames);
+  read_range_along_edge(t, s);
+  s.traction_MPa = t.required_pair("traction_MPa", closed(-1e6, 1e6));
+  if (s.traction_MPa[0] == 0.0 && s.traction_MPa[1] == 0.0)
+    t.fail("traction_MPa", show(s.traction_MPa), "a non-zero traction");
+  s.from_ms = t.number("from_ms", s.from_ms, closed(0, end_ms));
+  s.until_ms = t.optional_number("until_ms", closed(0, kBig));
+  if (s.until_ms && !(*s.until_ms > s.from_ms))
+    t.fail("until_ms", show(*s.until_ms), "after from_ms = " + show(s.from_ms));
+  t.finish();
+  return s;
 }
 
 // The particles a support or the load acts on: an edge, optionally only those with x in x_cm
@@ -447,6 +514,7 @@ OutputSpec read_output(TableReader t, double end_ms) {
     t.fail("snapshots_every_ms", show(o.snapshots_every_ms),
            "0 (none) or at least output.sample_interval_ms = " + show(o.sample_interval_ms));
   o.checkpoint_every_ms = t.number("checkpoint_every_ms", o.checkpoint_every_ms, closed(0, kBig));
+  o.breaks = t.boolean("breaks", o.breaks);
   if (const auto size = t.optional_pair("frame_size", closed(150, 8192))) {
     if ((*size)[0] != std::floor((*size)[0]) || (*size)[1] != std::floor((*size)[1]) || (*size)[0] < 200)
       t.fail("frame_size", show(*size), "[width, height] in whole pixels, width in [200, 8192], height in [150, 8192]");
@@ -532,6 +600,7 @@ Scene parse_scene(const std::string& text, const std::string& path) {
   s.contact = read_contact(top.table("contact"));
   s.interface = read_interface(top.table("interface"));
   s.time = read_time(top.table("time"));
+  for (TableReader& t : top.tables("traction")) s.tractions.push_back(read_traction(t, s.time.end_ms));
   s.damping = read_damping(top.table("damping"));
   s.initial = read_initial(top.table("initial"));
   s.stop = read_stop(top.table("stop"));
