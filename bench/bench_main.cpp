@@ -473,6 +473,17 @@ int main(int argc, char** argv) {
       if (r.broken != 0) throw std::runtime_error("bench: beam_bare broke bonds before 1.0 ms");
       return r;
     });
+    // Each beam to 3 ms, loaded, before its first break (checked): the bare beam, the two
+    // retrofitted ones (three bond groups: the beam's, the layer's, the interface's) and the
+    // nu = 0.2 beam (angular springs), against the plate's rate.
+    for (const char* beam : {"beam_bare", "beam_retrofit_top", "beam_retrofit_bottom", "beam_bare_nu020"}) {
+      const std::string name = std::string(beam) + "_run_3ms";
+      maybe(name, [&] {
+        Result r = whole_run(name, experiment(beam), threads, 3.0);
+        if (r.broken != 0) throw std::runtime_error("bench: " + std::string(beam) + " broke bonds before 3 ms");
+        return r;
+      });
+    }
     maybe("lattice_1e5_run", [&] { return whole_run("lattice_1e5_run", lattice_scene(1e5), threads, 0.05); });
     maybe("lattice_1e6_run", [&] { return whole_run("lattice_1e6_run", lattice_scene(1e6), threads, 0.01); });
     maybe("lattice_1e6_run_single", [&] {

@@ -29,9 +29,9 @@ struct RowFrame {
 // partner. It counts the bonds that broke and the intact bonds shorter than the compression
 // guard allows (a min reduction over doubles would not vectorise), and for a law with a history
 // the bonds whose history grew.
-template <class T, class Kernel, class Test>
+template <class T, class Kernel, class Test, class Mask>
 void bond_row(const Kernel& kernel, const Test& test, const RowFrame<T>& f, const double* __restrict x,
-              const double* __restrict y, std::uint8_t* __restrict alive, T* __restrict fbx, T* __restrict fby,
+              const double* __restrict y, Mask* __restrict alive, T* __restrict fbx, T* __restrict fby,
               [[maybe_unused]] T* __restrict history, int& broke, int& compressed, int& grew) {
   int newly_broken = 0;
   int too_short = 0;
@@ -66,7 +66,7 @@ void bond_row(const Kernel& kernel, const Test& test, const RowFrame<T>& f, cons
       b.inv = 1.0f / std::sqrt(r2f);
       b.e_over_r = c / (r2f + f.r0 * r2f * b.inv);
     }
-    const int was = alive[i];
+    const int was = static_cast<int>(alive[i]);
     const int keep = was & static_cast<int>(test.intact(b.r2, i));
     if constexpr (detail::is_single<T>) b.inv *= static_cast<float>(keep);
     T f_over_r;
@@ -86,13 +86,46 @@ void bond_row(const Kernel& kernel, const Test& test, const RowFrame<T>& f, cons
     f_over_r *= static_cast<T>(keep);
     fbx[i] = f_over_r * dx;
     fby[i] = f_over_r * dy;
-    alive[i] = static_cast<std::uint8_t>(keep);
+    alive[i] = static_cast<Mask>(keep);
     newly_broken += was - keep;
     too_short += keep & static_cast<int>(b.r2 < f.guard2);
   }
   broke += newly_broken;
   compressed += too_short;
   if constexpr (Kernel::has_history) grew += grown;
+}
+
+// The widest vector this build targets, in bytes: a loop over the byte mask takes that many
+// bonds an iteration.
+#if defined(__AVX512F__)
+inline constexpr int kVectorBytes = 64;
+#elif defined(__AVX__)
+inline constexpr int kVectorBytes = 32;
+#else
+inline constexpr int kVectorBytes = 16;
+#endif
+
+// A row's bonds through bond_row: the whole iterations of the byte mask's vector as they are,
+// the rest (up to kVectorBytes - 1 bonds, 62 of a beam's 254) with the mask widened to the
+// lane width of T in a local copy, so that they too run in vectors of T instead of one by one
+// in the loop's scalar remainder. Each bond's arithmetic is the same in any lane, so the bits
+// are those of one loop over the row.
+template <class T, class Kernel, class Test>
+void bond_row_split(const Kernel& kernel, const Test& test, const RowFrame<T>& f, const double* x, const double* y,
+                    std::uint8_t* alive, T* fbx, T* fby, T* history, int& broke, int& compressed, int& grew) {
+  const int bulk = f.n - f.n % kVectorBytes;
+  RowFrame<T> head = f;
+  head.n = bulk;
+  if (bulk > 0) bond_row(kernel, test, head, x, y, alive, fbx, fby, history, broke, compressed, grew);
+  if (bulk == f.n) return;
+  using Lane = std::conditional_t<detail::is_single<T>, std::int32_t, std::int64_t>;
+  std::array<Lane, kVectorBytes> wide;
+  RowFrame<T> tail = f;
+  tail.n = f.n - bulk;
+  for (int i = 0; i < tail.n; ++i) wide[static_cast<std::size_t>(i)] = alive[bulk + i];
+  bond_row(kernel, test.from(bulk), tail, x + bulk, y + bulk, wide.data(), fbx + bulk, fby + bulk,
+           history ? history + bulk : nullptr, broke, compressed, grew);
+  for (int i = 0; i < tail.n; ++i) alive[bulk + i] = static_cast<std::uint8_t>(wide[static_cast<std::size_t>(i)]);
 }
 
 }  // namespace
@@ -209,7 +242,7 @@ void AxialBonds::sweep_row(const Failure& failure, const Kernel& kernel, const S
     const auto [bx, by] = rows(d, j);
     T* history = nullptr;
     if constexpr (Kernel::has_history) history = history_rows<T>()[static_cast<std::size_t>(d)].data() + local(k);
-    bond_row(kernel, failure.row(d, local(k)), frame, s.x.data() + k, s.y.data() + k, alive_[d].data() + local(k),
+    bond_row_split(kernel, failure.row(d, local(k)), frame, s.x.data() + k, s.y.data() + k, alive_[d].data() + local(k),
              bx + first, by + first, history, broke, compressed, grew);
   }
   row_breaks_[static_cast<std::size_t>(j - row_begin_)] = broke;

@@ -29,6 +29,12 @@ struct BondFailure {
       if constexpr (Compression) return within & (r2 >= compression2);
       else return within;
     }
+    // The same test from slot i0 of the row on.
+    Row from(int i0) const {
+      Row r = *this;
+      if constexpr (OwnTension) r.own += i0;
+      return r;
+    }
   };
   Row row(int d, std::size_t first_slot) const {
     return {tension2, compression2, OwnTension ? own_tension2[static_cast<std::size_t>(d)] + first_slot : nullptr};
