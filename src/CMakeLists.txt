@@ -8,6 +8,7 @@ add_library(hlpm_core STATIC
   core/materials.cpp
   core/body.cpp
   core/axial_bonds.cpp
+  core/row_pass.cpp
   core/angular_springs.cpp
   core/contact.cpp
   core/rigid_tools.cpp

@@ -31,6 +31,7 @@ hlpm_test(test_core SOURCES
   core/test_leapfrog.cpp
   core/test_stable_step.cpp
   core/test_bonds.cpp
+  core/test_bond_rows.cpp
   core/test_crack_tracker.cpp
   core/test_disjoint_sets.cpp
   core/test_wave_speeds.cpp

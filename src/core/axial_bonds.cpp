@@ -530,54 +530,40 @@ void AxialBonds::add_forces(ForceContext& ctx) {
   finish_evaluation(ctx);
 }
 
-void AxialBonds::step_alone(ForceContext& ctx, Advance* advance, bool onto) {
-  State& s = ctx.state;
-  const int nx = lattice_.nx;
+template <class T>
+auto AxialBonds::ring_rows(ForceRows<T>& force_rows) {
+  const auto nx = static_cast<std::size_t>(lattice_.nx);
+  for (auto* ring : {&force_rows.ring_x, &force_rows.ring_y})
+    for (auto& row : *ring)
+      for (auto& d : row)
+        if (d.size() != nx) d.assign(nx, T(0));
+  return [&force_rows](int d, int j) {
+    const std::size_t r = static_cast<std::size_t>(j & 1);
+    return std::pair<T*, T*>{force_rows.ring_x[r][static_cast<std::size_t>(d)].data(),
+                             force_rows.ring_y[r][static_cast<std::size_t>(d)].data()};
+  };
+}
+
+void AxialBonds::begin_pass(bool every_row_kept) {
+  every_row_pass_ = every_row_kept;
+  // The kernel, the failure test and the precision are chosen once per pass, as per evaluation.
   with_kernel([&](const auto& failure, const auto& kernel, auto& force_rows) {
-    using T = typename std::remove_reference_t<decltype(force_rows.all_x[0])>::value_type;
     ensure_zero_rows(force_rows);
-    if (runs_in_parallel(lattice_.size())) {
-      // Every row swept first, then each row summed, kicked and drifted by whichever thread:
-      // the drift writes the next arrays, so no row's sweep sees a moved particle.
-      auto full = every_row(force_rows);
-      const int rows = row_end_ - row_begin_;
-#pragma omp parallel
-      {
-#pragma omp for schedule(static)
-        for (int r = 0; r < rows; ++r) sweep_row(failure, kernel, s, row_begin_ + r, full);
-        // Each thread counts its runaways apart; the integer total is the same for any split.
-        Advance mine;
-        if (advance) {
-          mine = *advance;
-          mine.runaway = 0;
-        }
-#pragma omp for schedule(static)
-        for (int t = 0; t < lattice_.ny; ++t) gather_row(t, s, advance ? &mine : nullptr, onto, force_rows, full);
-        if (advance) {
-#pragma omp atomic
-          advance->runaway += mine.runaway;
-        }
-      }
-      return;
-    }
-    for (auto* ring : {&force_rows.ring_x, &force_rows.ring_y})
-      for (auto& row : *ring)
-        for (auto& d : row)
-          if (d.size() != static_cast<std::size_t>(nx)) d.assign(static_cast<std::size_t>(nx), T(0));
-    // Row t's bond forces and row t-1's, the only ones row t's total needs.
-    auto ring = [&force_rows](int d, int j) {
-      const std::size_t r = static_cast<std::size_t>(j & 1);
-      return std::pair<T*, T*>{force_rows.ring_x[r][static_cast<std::size_t>(d)].data(),
-                               force_rows.ring_y[r][static_cast<std::size_t>(d)].data()};
+    auto pass = [this, failure, kernel](auto rows) {
+      sweep_pass_ = [this, failure, kernel, rows](const State& s, int t) { sweep_row(failure, kernel, s, t, rows); };
     };
-    for (int t = 0; t < lattice_.ny; ++t) {
-      if (t >= row_begin_ && t < row_end_) sweep_row(failure, kernel, s, t, ring);
-      // Row t's force is final: no later row's bonds add to it. Its kick and drift go to the
-      // next state's arrays, so the bonds of row t+1 still see the positions of this step.
-      gather_row(t, s, advance, onto, force_rows, ring);
-    }
+    if (every_row_kept) pass(every_row(force_rows));
+    else pass(ring_rows(force_rows));
   });
-  finish_evaluation(ctx);
+}
+
+void AxialBonds::gather(int t, State& s, Advance* advance, bool accumulate) {
+  auto in = [&](auto& force_rows) {
+    if (every_row_pass_) gather_row(t, s, advance, accumulate, force_rows, every_row(force_rows));
+    else gather_row(t, s, advance, accumulate, force_rows, ring_rows(force_rows));
+  };
+  if (precision_ == Precision::Single) in(rows_single_);
+  else in(rows_double_);
 }
 
 void AxialBonds::finish_evaluation(ForceContext& ctx) {

@@ -1,6 +1,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -12,13 +13,14 @@
 #include "core/effect.hpp"
 #include "core/lattice.hpp"
 #include "core/precision.hpp"
+#include "core/row_pass.hpp"
 
 namespace hlpm {
 
 // Axial bonds of one law (one material, or one interface pair). The bonds of a lattice
 // direction form one slot per particle, so a row's bonds stream through memory with the
 // partner at a fixed offset; one loop, written once, serves every law.
-class AxialBonds final : public Effect {
+class AxialBonds final : public Effect, public RowPass {
  public:
   // members[d][k] = 1 for each bond slot of this group. max_compression bounds the
   // compression (1 - r/r0) the stable step is computed for. With scatter, each bond breaks at
@@ -34,8 +36,12 @@ class AxialBonds final : public Effect {
   void add_forces(ForceContext& ctx) override;
   // On one thread row by row (the forces of row t are final once rows t-1 and t are swept);
   // on several, every row swept and then each summed and advanced.
-  bool can_step_alone() const override { return true; }
-  void step_alone(ForceContext& ctx, Advance* advance, bool onto) override;
+  RowPass* row_pass() override { return this; }
+  void begin_pass(bool every_row) override;
+  std::array<int, 2> owner_rows() const override { return {row_begin_, row_end_}; }
+  void sweep(const State& s, int t) override { sweep_pass_(s, t); }
+  void gather(int t, State& s, Advance* advance, bool accumulate) override;
+  void end_pass(ForceContext& ctx) override { finish_evaluation(ctx); }
   double potential_energy(const State& s) const override;
   double max_frequency_squared() const override;
   bool over_compressed() const override { return over_compressed_; }
@@ -97,6 +103,10 @@ class AxialBonds final : public Effect {
   // The rows(d, j) accessor of every row's bond forces, allocated on its first use.
   template <class T>
   auto every_row(ForceRows<T>& force_rows);
+  // The rows(d, j) accessor of the last two rows' bond forces (j and j - 1), allocated on its
+  // first use.
+  template <class T>
+  auto ring_rows(ForceRows<T>& force_rows);
 
   // Break events, the compression flag and the dissipated energy of the evaluation just swept.
   void finish_evaluation(ForceContext& ctx);
@@ -143,6 +153,10 @@ class AxialBonds final : public Effect {
   std::vector<double> row_dissipated_, row_dissipating_;
   ForceRows<double> rows_double_;
   ForceRows<float> rows_single_;
+  // The row pass under way: whether it keeps every row's forces, and its sweep of one row
+  // through the law's kernel and the failure test chosen at its start.
+  bool every_row_pass_ = false;
+  std::function<void(const State&, int)> sweep_pass_;
   std::vector<int> row_breaks_;
   std::vector<int> row_compressed_;
   bool over_compressed_ = false;

@@ -12,6 +12,8 @@
 
 namespace hlpm {
 
+class RowPass;
+
 // A bond that broke during a force evaluation (docs/model.md 3.1: permanently, once r > rd).
 struct BreakEvent {
   std::uint32_t slot = 0;  // direction * grid size + owning particle
@@ -23,7 +25,7 @@ struct BreakEvent {
   bool compressive = false;  // it broke shorter than its rest length (crushed)
 };
 
-// The kick and drift of a step, for an effect that advances the state itself (step_alone):
+// The kick and drift of a step, for the bonds' row pass that advances the state itself (RowPass):
 // the simulation's leapfrog, written to the next arrays.
 struct Advance {
   KickDrift leapfrog;
@@ -42,7 +44,7 @@ struct ForceContext {
 
 // When an effect's forces are evaluated within a step. Effects whose forces depend on the
 // positions alone and on no break (fixed rigid tools) come first, so that the bonds' single
-// pass (step_alone) can add onto them and advance each row at once; then the bonds; then the
+// pass (RowPass) can add onto them and advance each row at once; then the bonds; then the
 // effects that read the break events of the same evaluation (angular springs die with their
 // bonds, contact acts between particles that just lost one); damping, which reads only
 // velocities, comes last. Effects of one phase keep the order they were assembled in.
@@ -80,14 +82,11 @@ class Effect {
   // True while this effect adds no force unless a bond breaks in the evaluation (contact on an
   // intact lattice): the bonds may then step alone, the step redone as usual if one breaks.
   virtual bool idle_without_breaks() const { return false; }
-  // True when, as a simulation's bonds, it can compute every particle's force (from zero, or
-  // onto what the Positions effects put there) and advance each particle as soon as its force
-  // is final: one pass over memory instead of four (docs/model.md 2). The bits are those of
-  // add_forces and the leapfrog.
-  virtual bool can_step_alone() const { return false; }
-  // The forces of every particle, onto fx, fy with onto (else from zero); with advance, also
-  // the kick and drift into its arrays.
-  virtual void step_alone(ForceContext& /*ctx*/, Advance* /*advance*/, bool /*onto*/) {}
+  // Its row pass when, as one of a simulation's bond groups, it can compute every particle's
+  // force a row at a time and let each row be advanced as soon as its force is final: one pass
+  // over memory instead of four (docs/model.md 2, RowPass); nullptr when it cannot. The bits
+  // are those of add_forces and the leapfrog.
+  virtual RowPass* row_pass() { return nullptr; }
   // The force this effect's fixed external tools (one-sided supports) exerted on the body at
   // the last evaluation, added to reaction, dyn; effects without such tools add nothing.
   virtual void add_support_reaction(std::array<double, 2>& /*reaction*/) const {}

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/parallel.hpp"
+#include "core/row_pass.hpp"
 #include "core/stable_step.hpp"
 
 namespace hlpm {
@@ -57,18 +58,24 @@ void Simulation::set_ramp_velocities(bool record_previous) {
 
 void Simulation::allow_step_alone(bool on) {
   options_.step_alone = on;
-  // One bonds effect that can step alone, only Positions effects before it (their forces go
-  // first, the pass adds onto them) and only AfterBreaks effects after it.
+  // Bond groups that all have a row pass, only Positions effects before them (their forces go
+  // first, the pass adds onto them) and only AfterBreaks effects after them.
   bonds_ = 0;
   while (bonds_ < effects_.size() && effects_[bonds_]->phase() == EffectPhase::Positions) ++bonds_;
-  stepping_alone_ = on && bonds_ < effects_.size() && effects_[bonds_]->phase() == EffectPhase::Bonds &&
-                    effects_[bonds_]->can_step_alone();
-  for (std::size_t i = bonds_ + 1; i < effects_.size(); ++i)
+  bonds_end_ = bonds_;
+  row_passes_.clear();
+  while (bonds_end_ < effects_.size() && effects_[bonds_end_]->phase() == EffectPhase::Bonds) {
+    if (RowPass* pass = effects_[bonds_end_]->row_pass()) row_passes_.push_back(pass);
+    ++bonds_end_;
+  }
+  stepping_alone_ = on && bonds_end_ > bonds_ && row_passes_.size() == bonds_end_ - bonds_;
+  for (std::size_t i = bonds_end_; i < effects_.size(); ++i)
     stepping_alone_ = stepping_alone_ && effects_[i]->phase() == EffectPhase::AfterBreaks;
+  if (!stepping_alone_) row_passes_.clear();
 }
 
 bool Simulation::others_idle() const {
-  for (std::size_t i = bonds_ + 1; i < effects_.size(); ++i)
+  for (std::size_t i = bonds_end_; i < effects_.size(); ++i)
     if (!effects_[i]->idle_without_breaks()) return false;
   return true;
 }
@@ -146,8 +153,7 @@ void Simulation::step(bool measure) {
   book(measure);
   // The pass's advance stands unless the guard shortened the step or a break woke effects
   // after the bonds, whose forces it did not have.
-  const bool advanced =
-      evaluation.advanced && !step_changed && (bonds_ + 1 == effects_.size() || breaks_.empty());
+  const bool advanced = evaluation.advanced && !step_changed && (bonds_end_ == effects_.size() || breaks_.empty());
   const std::int64_t runaway = advanced ? take_next_state(evaluation) : advance();
   if (runaway > 0) report_runaway(leapfrog().vmax);
   dissipated_ += evaluation.dissipated;
@@ -168,25 +174,28 @@ Simulation::Evaluation Simulation::evaluate(bool measure) {
   ForceContext ctx{s, breaks_, dt_};
   Evaluation out;
   // The bonds step alone (a plate's, a beam's until it breaks): forces, kick and drift in one
-  // pass into the next arrays, onto the forces of the Positions effects (a beam's rollers)
-  // evaluated first; a sample's step, or a step the guard shortens, takes the usual kick and
-  // drift (advance) instead, from the state the pass left untouched.
-  // The effects after the bonds (contact on an intact lattice) add nothing unless a bond
-  // breaks; when one does, they add their forces to the pass's and the step takes the usual
-  // kick and drift.
+  // pass into the next arrays, the bond groups row by row together, onto the forces of the
+  // Positions effects (a beam's rollers) evaluated first; a sample's step, or a step the guard
+  // shortens, takes the usual kick and drift (advance) instead, from the state the pass left
+  // untouched. The effects after the bonds (contact on an intact lattice) add nothing unless a
+  // bond breaks; when one does, they add their forces to the pass's and the step takes the
+  // usual kick and drift.
   if (stepping_alone_ && others_idle()) {
     const std::size_t n = s.size();
     for (auto* a : {&next_x_, &next_y_, &next_vx_, &next_vy_})
       if (a->size() != n) a->assign(n, 0.0);
     Advance advance{leapfrog(), next_x_.data(), next_y_.data(), next_vx_.data(), next_vy_.data(), 0};
-    if (bonds_ > 0) {
+    // Several groups add onto one another from zero, as their add_forces do.
+    const bool onto = bonds_ > 0 || row_passes_.size() > 1;
+    if (onto) {
       std::fill(s.fx.begin(), s.fx.end(), 0.0);
       std::fill(s.fy.begin(), s.fy.end(), 0.0);
       add_forces(0, bonds_, ctx, out.dissipated);
     }
-    effects_[bonds_]->step_alone(ctx, measure ? nullptr : &advance, bonds_ > 0);
-    out.dissipated += effects_[bonds_]->dissipated_last_step();
-    if (!breaks_.empty()) add_forces(bonds_ + 1, effects_.size(), ctx, out.dissipated);
+    run_row_pass(row_passes_, body_.lattice.ny, ctx, measure ? nullptr : &advance, onto,
+                 runs_in_parallel(body_.lattice.size()));
+    for (std::size_t i = bonds_; i < bonds_end_; ++i) out.dissipated += effects_[i]->dissipated_last_step();
+    if (!breaks_.empty()) add_forces(bonds_end_, effects_.size(), ctx, out.dissipated);
     out.advanced = !measure;
     out.runaway = advance.runaway;
   } else {

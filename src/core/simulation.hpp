@@ -51,8 +51,8 @@ struct SimulationOptions {
   bool adaptive = false;
   double step_fraction = 1.0;
   double compression_limit = 0.5;
-  // A simulation whose first effect can step alone (Effect::can_step_alone) does, while its
-  // other effects are idle (Effect::idle_without_breaks); off, every
+  // A simulation whose bond groups all have a row pass (Effect::row_pass) steps them alone,
+  // while its other effects are idle (Effect::idle_without_breaks); off, every
   // step takes the separate force, kick and drift passes. Both give the same bits (tested).
   bool step_alone = true;
 };
@@ -78,7 +78,7 @@ class Simulation {
   int step_changes() const { return step_changes_; }
   double compression_allowance() const { return compression_; }
 
-  // Whether a one-effect simulation may step alone (SimulationOptions::step_alone): the same
+  // Whether the bond groups may step alone (SimulationOptions::step_alone): the same
   // bits either way, so this only chooses the passes (tests compare the two).
   void allow_step_alone(bool on);
   bool steps_alone() const { return stepping_alone_; }
@@ -153,7 +153,10 @@ class Simulation {
   State state_;
   std::vector<BreakEvent> breaks_;
   bool stepping_alone_ = false;
-  std::size_t bonds_ = 0;  // the effect that steps alone (after the Positions effects)
+  // The bond groups that step alone, effects [bonds_, bonds_end_) (after the Positions
+  // effects), and their row passes.
+  std::size_t bonds_ = 0, bonds_end_ = 0;
+  std::vector<RowPass*> row_passes_;
   std::vector<std::size_t> ramped_;     // indices of the motions that are not constant
   std::vector<double> ramp_previous_;  // their held components' velocities before this step
   std::vector<double> next_x_, next_y_, next_vx_, next_vy_;  // the step_alone pass writes here

@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "support.hpp"
+#include "../beam/beam_scenes.hpp"
 
 using namespace hlpm;
 using namespace hlpm::test;
@@ -172,4 +173,44 @@ TEST_CASE("a ramped load moves the same bits stepping alone, along its profile",
   CHECK(worst_balance > 0);
   CHECK(worst_balance < 1e-4);
   CHECK(breaks > 0);
+}
+
+TEST_CASE("a layered beam's three bond groups step alone together, with the bits of the separate passes",
+          "[core][step]") {
+  // The beam's bonds, the layer's and the interface's: one row pass, each group adding onto the
+  // ones before it, the last that reaches a row advancing it. Loaded fast, so that bonds of two
+  // groups break within the run and the contact wakes.
+  std::string text = beam_test::small_beam(true, true);
+  const std::string slow = "velocity_cm_s = [0.0, -50.0]";
+  text.replace(text.find(slow), slow.size(), "velocity_cm_s = [0.0, -500.0]");
+  const Scene scene = parse_scene(text, "small_layered_beam.toml");
+  FusedAndSplit pair(scene);
+  Simulation& a = *pair.fused.simulation;
+  Simulation& b = *pair.split.simulation;
+  REQUIRE(a.steps_alone());
+  int groups = 0;
+  for (const auto& e : a.effects()) groups += e->phase() == EffectPhase::Bonds;
+  REQUIRE(groups == 3);
+  const std::size_t breaks = step_both_until(a, b, scene.time.end_ms * 1e-3, [&](bool measure, std::size_t) {
+    if (!measure) return;
+    REQUIRE(a.energy().kinetic == b.energy().kinetic);
+    REQUIRE(a.energy().potential == b.energy().potential);
+    REQUIRE(a.energy().dissipated == b.energy().dissipated);
+  });
+  CHECK(same_bits(a.state().x, b.state().x));
+  CHECK(same_bits(a.state().y, b.state().y));
+  CHECK(same_bits(a.state().vx, b.state().vx));
+  CHECK(same_bits(a.state().vy, b.state().vy));
+  CHECK(breaks > 10);
+  // The beam's bonds and the interface's broke (the layer's held).
+  int broke = 0;
+  bool interface_broke = false;
+  for (const auto& e : a.effects())
+    if (const auto* g = dynamic_cast<const AxialBonds*>(e.get())) {
+      const bool some = g->intact_count() < g->bond_count();
+      broke += some;
+      interface_broke = interface_broke || (some && g->name().rfind("interface_bonds", 0) == 0);
+    }
+  CHECK(broke >= 2);
+  CHECK(interface_broke);
 }
