@@ -113,7 +113,12 @@ inline constexpr int kVectorBytes = 16;
 template <class T, class Kernel, class Test>
 void bond_row_split(const Kernel& kernel, const Test& test, const RowFrame<T>& f, const double* x, const double* y,
                     std::uint8_t* alive, T* fbx, T* fby, T* history, int& broke, int& compressed, int& grew) {
-  const int bulk = f.n - f.n % kVectorBytes;
+  // A rest shorter than one vector of T stays in the loop's scalar remainder (the plate's rows
+  // of 320 and 321 bonds): the second loop would cost more than it saves.
+  const int rest = f.n % kVectorBytes;
+  if (rest * static_cast<int>(sizeof(T)) < kVectorBytes)
+    return bond_row(kernel, test, f, x, y, alive, fbx, fby, history, broke, compressed, grew);
+  const int bulk = f.n - rest;
   RowFrame<T> head = f;
   head.n = bulk;
   if (bulk > 0) bond_row(kernel, test, head, x, y, alive, fbx, fby, history, broke, compressed, grew);
@@ -531,12 +536,16 @@ void AxialBonds::add_forces(ForceContext& ctx) {
 }
 
 template <class T>
-auto AxialBonds::ring_rows(ForceRows<T>& force_rows) {
+void AxialBonds::ensure_ring_rows(ForceRows<T>& force_rows) const {
   const auto nx = static_cast<std::size_t>(lattice_.nx);
   for (auto* ring : {&force_rows.ring_x, &force_rows.ring_y})
     for (auto& row : *ring)
       for (auto& d : row)
         if (d.size() != nx) d.assign(nx, T(0));
+}
+
+template <class T>
+auto AxialBonds::ring_rows(ForceRows<T>& force_rows) {
   return [&force_rows](int d, int j) {
     const std::size_t r = static_cast<std::size_t>(j & 1);
     return std::pair<T*, T*>{force_rows.ring_x[r][static_cast<std::size_t>(d)].data(),
@@ -552,8 +561,12 @@ void AxialBonds::begin_pass(bool every_row_kept) {
     auto pass = [this, failure, kernel](auto rows) {
       sweep_pass_ = [this, failure, kernel, rows](const State& s, int t) { sweep_row(failure, kernel, s, t, rows); };
     };
-    if (every_row_kept) pass(every_row(force_rows));
-    else pass(ring_rows(force_rows));
+    if (every_row_kept) {
+      pass(every_row(force_rows));
+    } else {
+      ensure_ring_rows(force_rows);
+      pass(ring_rows(force_rows));
+    }
   });
 }
 

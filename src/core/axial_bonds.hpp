@@ -103,10 +103,12 @@ class AxialBonds final : public Effect, public RowPass {
   // The rows(d, j) accessor of every row's bond forces, allocated on its first use.
   template <class T>
   auto every_row(ForceRows<T>& force_rows);
-  // The rows(d, j) accessor of the last two rows' bond forces (j and j - 1), allocated on its
-  // first use.
+  // The rows(d, j) accessor of the last two rows' bond forces (j and j - 1), allocated by
+  // ensure_ring_rows.
   template <class T>
   auto ring_rows(ForceRows<T>& force_rows);
+  template <class T>
+  void ensure_ring_rows(ForceRows<T>& force_rows) const;
 
   // Break events, the compression flag and the dissipated energy of the evaluation just swept.
   void finish_evaluation(ForceContext& ctx);
