@@ -122,7 +122,6 @@ void bond_row_split(const Kernel& kernel, const Test& test, const RowFrame<T>& f
   RowFrame<T> head = f;
   head.n = bulk;
   if (bulk > 0) bond_row(kernel, test, head, x, y, alive, fbx, fby, history, broke, compressed, grew);
-  if (bulk == f.n) return;
   using Lane = std::conditional_t<detail::is_single<T>, std::int32_t, std::int64_t>;
   std::array<Lane, kVectorBytes> wide;
   RowFrame<T> tail = f;
@@ -247,8 +246,8 @@ void AxialBonds::sweep_row(const Failure& failure, const Kernel& kernel, const S
     const auto [bx, by] = rows(d, j);
     T* history = nullptr;
     if constexpr (Kernel::has_history) history = history_rows<T>()[static_cast<std::size_t>(d)].data() + local(k);
-    bond_row_split(kernel, failure.row(d, local(k)), frame, s.x.data() + k, s.y.data() + k, alive_[d].data() + local(k),
-             bx + first, by + first, history, broke, compressed, grew);
+    bond_row_split(kernel, failure.row(d, local(k)), frame, s.x.data() + k, s.y.data() + k,
+                   alive_[d].data() + local(k), bx + first, by + first, history, broke, compressed, grew);
   }
   row_breaks_[static_cast<std::size_t>(j - row_begin_)] = broke;
   row_compressed_[static_cast<std::size_t>(j - row_begin_)] = compressed;
