@@ -9,6 +9,7 @@ add_library(hlpm_core STATIC
   core/body.cpp
   core/hole_field.cpp
   core/axial_bonds.cpp
+  core/row_pass.cpp
   core/angular_springs.cpp
   core/contact.cpp
   core/rigid_tools.cpp

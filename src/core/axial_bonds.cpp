@@ -29,9 +29,9 @@ struct RowFrame {
 // partner. It counts the bonds that broke and the intact bonds shorter than the compression
 // guard allows (a min reduction over doubles would not vectorise), and for a law with a history
 // the bonds whose history grew.
-template <class T, class Kernel, class Test>
+template <class T, class Kernel, class Test, class Mask>
 void bond_row(const Kernel& kernel, const Test& test, const RowFrame<T>& f, const double* __restrict x,
-              const double* __restrict y, std::uint8_t* __restrict alive, T* __restrict fbx, T* __restrict fby,
+              const double* __restrict y, Mask* __restrict alive, T* __restrict fbx, T* __restrict fby,
               [[maybe_unused]] T* __restrict history, int& broke, int& compressed, int& grew) {
   int newly_broken = 0;
   int too_short = 0;
@@ -66,7 +66,7 @@ void bond_row(const Kernel& kernel, const Test& test, const RowFrame<T>& f, cons
       b.inv = 1.0f / std::sqrt(r2f);
       b.e_over_r = c / (r2f + f.r0 * r2f * b.inv);
     }
-    const int was = alive[i];
+    const int was = static_cast<int>(alive[i]);
     const int keep = was & static_cast<int>(test.intact(b.r2, i));
     if constexpr (detail::is_single<T>) b.inv *= static_cast<float>(keep);
     T f_over_r;
@@ -86,13 +86,50 @@ void bond_row(const Kernel& kernel, const Test& test, const RowFrame<T>& f, cons
     f_over_r *= static_cast<T>(keep);
     fbx[i] = f_over_r * dx;
     fby[i] = f_over_r * dy;
-    alive[i] = static_cast<std::uint8_t>(keep);
+    alive[i] = static_cast<Mask>(keep);
     newly_broken += was - keep;
     too_short += keep & static_cast<int>(b.r2 < f.guard2);
   }
   broke += newly_broken;
   compressed += too_short;
   if constexpr (Kernel::has_history) grew += grown;
+}
+
+// The widest vector this build targets, in bytes: a loop over the byte mask takes that many
+// bonds an iteration.
+#if defined(__AVX512F__)
+inline constexpr int kVectorBytes = 64;
+#elif defined(__AVX__)
+inline constexpr int kVectorBytes = 32;
+#else
+inline constexpr int kVectorBytes = 16;
+#endif
+
+// A row's bonds through bond_row: the whole iterations of the byte mask's vector as they are,
+// the rest (up to kVectorBytes - 1 bonds, 62 of a beam's 254) with the mask widened to the
+// lane width of T in a local copy, so that they too run in vectors of T instead of one by one
+// in the loop's scalar remainder. Each bond's arithmetic is the same in any lane, so the bits
+// are those of one loop over the row.
+template <class T, class Kernel, class Test>
+void bond_row_split(const Kernel& kernel, const Test& test, const RowFrame<T>& f, const double* x, const double* y,
+                    std::uint8_t* alive, T* fbx, T* fby, T* history, int& broke, int& compressed, int& grew) {
+  // A rest shorter than one vector of T stays in the loop's scalar remainder (the plate's rows
+  // of 320 and 321 bonds): the second loop would cost more than it saves.
+  const int rest = f.n % kVectorBytes;
+  if (rest * static_cast<int>(sizeof(T)) < kVectorBytes)
+    return bond_row(kernel, test, f, x, y, alive, fbx, fby, history, broke, compressed, grew);
+  const int bulk = f.n - rest;
+  RowFrame<T> head = f;
+  head.n = bulk;
+  if (bulk > 0) bond_row(kernel, test, head, x, y, alive, fbx, fby, history, broke, compressed, grew);
+  using Lane = std::conditional_t<detail::is_single<T>, std::int32_t, std::int64_t>;
+  std::array<Lane, kVectorBytes> wide;
+  RowFrame<T> tail = f;
+  tail.n = f.n - bulk;
+  for (int i = 0; i < tail.n; ++i) wide[static_cast<std::size_t>(i)] = alive[bulk + i];
+  bond_row(kernel, test.from(bulk), tail, x + bulk, y + bulk, wide.data(), fbx + bulk, fby + bulk,
+           history ? history + bulk : nullptr, broke, compressed, grew);
+  for (int i = 0; i < tail.n; ++i) alive[bulk + i] = static_cast<std::uint8_t>(wide[static_cast<std::size_t>(i)]);
 }
 
 }  // namespace
@@ -209,8 +246,8 @@ void AxialBonds::sweep_row(const Failure& failure, const Kernel& kernel, const S
     const auto [bx, by] = rows(d, j);
     T* history = nullptr;
     if constexpr (Kernel::has_history) history = history_rows<T>()[static_cast<std::size_t>(d)].data() + local(k);
-    bond_row(kernel, failure.row(d, local(k)), frame, s.x.data() + k, s.y.data() + k, alive_[d].data() + local(k),
-             bx + first, by + first, history, broke, compressed, grew);
+    bond_row_split(kernel, failure.row(d, local(k)), frame, s.x.data() + k, s.y.data() + k,
+                   alive_[d].data() + local(k), bx + first, by + first, history, broke, compressed, grew);
   }
   row_breaks_[static_cast<std::size_t>(j - row_begin_)] = broke;
   row_compressed_[static_cast<std::size_t>(j - row_begin_)] = compressed;
@@ -497,54 +534,48 @@ void AxialBonds::add_forces(ForceContext& ctx) {
   finish_evaluation(ctx);
 }
 
-void AxialBonds::step_alone(ForceContext& ctx, Advance* advance, bool onto) {
-  State& s = ctx.state;
-  const int nx = lattice_.nx;
+template <class T>
+void AxialBonds::ensure_ring_rows(ForceRows<T>& force_rows) const {
+  const auto nx = static_cast<std::size_t>(lattice_.nx);
+  for (auto* ring : {&force_rows.ring_x, &force_rows.ring_y})
+    for (auto& row : *ring)
+      for (auto& d : row)
+        if (d.size() != nx) d.assign(nx, T(0));
+}
+
+template <class T>
+auto AxialBonds::ring_rows(ForceRows<T>& force_rows) {
+  return [&force_rows](int d, int j) {
+    const std::size_t r = static_cast<std::size_t>(j & 1);
+    return std::pair<T*, T*>{force_rows.ring_x[r][static_cast<std::size_t>(d)].data(),
+                             force_rows.ring_y[r][static_cast<std::size_t>(d)].data()};
+  };
+}
+
+void AxialBonds::begin_pass(bool every_row_kept) {
+  every_row_pass_ = every_row_kept;
+  // The kernel, the failure test and the precision are chosen once per pass, as per evaluation.
   with_kernel([&](const auto& failure, const auto& kernel, auto& force_rows) {
-    using T = typename std::remove_reference_t<decltype(force_rows.all_x[0])>::value_type;
     ensure_zero_rows(force_rows);
-    if (runs_in_parallel(lattice_.size())) {
-      // Every row swept first, then each row summed, kicked and drifted by whichever thread:
-      // the drift writes the next arrays, so no row's sweep sees a moved particle.
-      auto full = every_row(force_rows);
-      const int rows = row_end_ - row_begin_;
-#pragma omp parallel
-      {
-#pragma omp for schedule(static)
-        for (int r = 0; r < rows; ++r) sweep_row(failure, kernel, s, row_begin_ + r, full);
-        // Each thread counts its runaways apart; the integer total is the same for any split.
-        Advance mine;
-        if (advance) {
-          mine = *advance;
-          mine.runaway = 0;
-        }
-#pragma omp for schedule(static)
-        for (int t = 0; t < lattice_.ny; ++t) gather_row(t, s, advance ? &mine : nullptr, onto, force_rows, full);
-        if (advance) {
-#pragma omp atomic
-          advance->runaway += mine.runaway;
-        }
-      }
-      return;
-    }
-    for (auto* ring : {&force_rows.ring_x, &force_rows.ring_y})
-      for (auto& row : *ring)
-        for (auto& d : row)
-          if (d.size() != static_cast<std::size_t>(nx)) d.assign(static_cast<std::size_t>(nx), T(0));
-    // Row t's bond forces and row t-1's, the only ones row t's total needs.
-    auto ring = [&force_rows](int d, int j) {
-      const std::size_t r = static_cast<std::size_t>(j & 1);
-      return std::pair<T*, T*>{force_rows.ring_x[r][static_cast<std::size_t>(d)].data(),
-                               force_rows.ring_y[r][static_cast<std::size_t>(d)].data()};
+    auto pass = [this, failure, kernel](auto rows) {
+      sweep_pass_ = [this, failure, kernel, rows](const State& s, int t) { sweep_row(failure, kernel, s, t, rows); };
     };
-    for (int t = 0; t < lattice_.ny; ++t) {
-      if (t >= row_begin_ && t < row_end_) sweep_row(failure, kernel, s, t, ring);
-      // Row t's force is final: no later row's bonds add to it. Its kick and drift go to the
-      // next state's arrays, so the bonds of row t+1 still see the positions of this step.
-      gather_row(t, s, advance, onto, force_rows, ring);
+    if (every_row_kept) {
+      pass(every_row(force_rows));
+    } else {
+      ensure_ring_rows(force_rows);
+      pass(ring_rows(force_rows));
     }
   });
-  finish_evaluation(ctx);
+}
+
+void AxialBonds::gather(int t, State& s, Advance* advance, bool accumulate) {
+  auto in = [&](auto& force_rows) {
+    if (every_row_pass_) gather_row(t, s, advance, accumulate, force_rows, every_row(force_rows));
+    else gather_row(t, s, advance, accumulate, force_rows, ring_rows(force_rows));
+  };
+  if (precision_ == Precision::Single) in(rows_single_);
+  else in(rows_double_);
 }
 
 void AxialBonds::finish_evaluation(ForceContext& ctx) {
