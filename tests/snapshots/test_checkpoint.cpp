@@ -3,6 +3,7 @@
 // readers that are not hlpm's (h5dump, h5py, an XML parser).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -360,4 +361,34 @@ TEST_CASE("A run with a striker stopped by SIGINT and resumed writes what an uni
   require_same_run(tmp.path / "full", part, {"indenter.csv", "crack_tip.csv", "cracks.csv", "energy.csv"});
   const std::string a = read_file(tmp.path / "full/summary.json"), b = read_file(part / "summary.json");
   CHECK(a.substr(a.find("\"indenter\"")) == b.substr(b.find("\"indenter\"")));
+}
+
+TEST_CASE("A run that records its breaks, stopped by SIGINT and resumed, writes the same breaks.csv",
+          "[checkpoint][breaks]") {
+  // breaks.csv is appended as bonds break (docs/outputs.md); on resume it is cut back to the
+  // checkpoint's breaks. The CI branching plate at a smaller step, so that the signal finds it
+  // running with breaks behind it and ahead of it.
+  TempDir tmp("sigint-breaks");
+  const fs::path scene = tmp.path / "glass.toml";
+  std::string text = ci_scene("ci_branching_glass");
+  const std::string step = "step_fraction = 0.9";
+  REQUIRE(text.find(step) != std::string::npos);
+  text.replace(text.find(step), step.size(), "step_fraction = 0.02");
+  write_file(scene, text);
+  const std::string opts = "--snapshots-every 0.01";
+  REQUIRE(run_shell(hlpm_cmd() + " run " + scene.string() + " --out " + (tmp.path / "full").string() +
+                    " --quiet --threads 1 " + opts) == 0);
+  const auto lines = [](const fs::path& f) {
+    const std::string t = read_file(f);
+    return std::count(t.begin(), t.end(), '\n');
+  };
+  const auto all = lines(tmp.path / "full" / "breaks.csv");
+  const fs::path part = tmp.path / "part";
+  REQUIRE(run_and_signal(scene, part, 40, "INT", opts) == 130);
+  const auto before = lines(part / "breaks.csv");
+  INFO(before << " of " << all << " lines of breaks.csv written when stopped");
+  REQUIRE(before > 1);
+  REQUIRE(before < all);
+  REQUIRE(run_shell(split_threads() + hlpm_cmd() + " run --resume " + part.string() + " --quiet --threads 2") == 0);
+  require_same_run(tmp.path / "full", part, {"breaks.csv", "crack_tip.csv", "cracks.csv", "energy.csv"});
 }
