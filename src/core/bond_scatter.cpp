@@ -1,6 +1,7 @@
 #include "core/bond_scatter.hpp"
 
 #include <cmath>
+#include <numbers>
 
 namespace hlpm {
 
@@ -13,7 +14,7 @@ std::uint64_t splitmix64(std::uint64_t z) {
   return z ^ (z >> 31);
 }
 
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 
 }  // namespace
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "core/bond_scatter.hpp"
 
@@ -9,7 +10,7 @@ namespace hlpm {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 
 // The circles placed so far (and the obstacles) in a grid of square cells at least as wide as
 // the largest distance at which two circles can conflict, so a candidate is checked against
