@@ -71,6 +71,60 @@ void apply_options_json(const std::string& text, RunOptions& o) {
       if (j["precision"].get<std::string>() == n.name) o.precision = n.value;
 }
 
+// --resume DIR: the checkpoint says which scene and options the run had; options gains them.
+int open_resume(RunOptions& options, std::optional<Archive>& resume, CheckpointHeader& resumed) {
+  const fs::path checkpoint = fs::path(options.resume) / "checkpoint.h5";
+  if (!fs::exists(checkpoint)) {
+    std::cerr << "hlpm: " << checkpoint.string() << ": no checkpoint to resume from\n";
+    return kExitBadInput;
+  }
+  try {
+    resume = read_checkpoint(checkpoint, resumed);
+    apply_options_json(resumed.options_json, options);
+  } catch (const std::exception& e) {
+    std::cerr << "hlpm: " << checkpoint.string() << ": " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  if (options.scene.empty())
+    options.scene = fs::exists(resumed.scene_path) ? resumed.scene_path : (fs::path(options.resume) / "scene.toml").string();
+  options.out = options.resume;
+  return kExitOk;
+}
+
+// The run's end as the user sees it: the exit code (docs/outputs.md#when-a-run-stops-early),
+// the frames, checkpoints and snapshots it wrote and their share of its time.
+int report_outcome(const RunOutcome& run, const RunOptions& options, const fs::path& dir, bool with_frames,
+                   double snapshots_ms, Progress& progress) {
+  int rc = kExitOk;
+  if (run.output_failed) {
+    std::cerr << "\nhlpm: " << run.facts.failure << "\n";
+    rc = kExitSimulationFailed;
+  } else if (run.facts.status == "failed") {
+    std::cerr << "\nhlpm: simulation failed: " << run.facts.failure << "\n";
+    rc = kExitSimulationFailed;
+  } else if (run.facts.status == "interrupted") {
+    rc = stop_exit_code();
+    if (!options.quiet) std::cerr << "\nhlpm: stopped; continue with: hlpm run --resume " << dir.string() << "\n";
+  }
+  if (!run.output_failed) progress.finish();
+  const double wall = run.facts.wall_time_s;
+  if (with_frames) report_frames(run, options);
+  if (run.checkpoints.count > 0 && !options.quiet)
+    std::fprintf(stderr, "hlpm: %zu checkpoints in %.3f s (%.2f%% of the run's wall time) -> %s\n",
+                 run.checkpoints.count, run.checkpoints.seconds, wall > 0 ? 100.0 * run.checkpoints.seconds / wall : 0.0,
+                 (dir / "checkpoint.h5").string().c_str());
+  if (snapshots_ms > 0 && !options.quiet)
+    std::fprintf(stderr, "hlpm: %zu snapshots in %.3f s (%.2f%% of the run's wall time), %.1f MB -> %s\n",
+                 run.snapshots.count, run.snapshots.seconds, wall > 0 ? 100.0 * run.snapshots.seconds / wall : 0.0,
+                 static_cast<double>(run.snapshots.bytes) / 1e6, (dir / "snapshots.h5").string().c_str());
+  if (!run.summary_error.empty()) {
+    std::cerr << "hlpm: " << run.summary_error << "\n";
+    return kExitSimulationFailed;
+  }
+  if (!options.quiet) std::cerr << "hlpm: " << run.facts.status << ": " << dir.string() << "\n";
+  return rc;
+}
+
 }  // namespace
 
 int run_command(const RunOptions& given) {
@@ -78,26 +132,10 @@ int run_command(const RunOptions& given) {
   // run; from the first file on (scene.toml).
   std::signal(SIGXFSZ, SIG_IGN);
   RunOptions options = given;
-  // --resume DIR: the checkpoint says which scene and options the run had.
   std::optional<Archive> resume;
   CheckpointHeader resumed;
-  if (!options.resume.empty()) {
-    const fs::path checkpoint = fs::path(options.resume) / "checkpoint.h5";
-    if (!fs::exists(checkpoint)) {
-      std::cerr << "hlpm: " << checkpoint.string() << ": no checkpoint to resume from\n";
-      return kExitBadInput;
-    }
-    try {
-      resume = read_checkpoint(checkpoint, resumed);
-      apply_options_json(resumed.options_json, options);
-    } catch (const std::exception& e) {
-      std::cerr << "hlpm: " << checkpoint.string() << ": " << e.what() << "\n";
-      return kExitBadInput;
-    }
-    if (options.scene.empty())
-      options.scene = fs::exists(resumed.scene_path) ? resumed.scene_path : (fs::path(options.resume) / "scene.toml").string();
-    options.out = options.resume;
-  }
+  if (!options.resume.empty())
+    if (const int rc = open_resume(options, resume, resumed)) return rc;
 
   Scene scene;
   Assembly assembly;
@@ -170,34 +208,7 @@ int run_command(const RunOptions& given) {
     std::cerr << "\nhlpm: " << options.resume << ": " << run.resume_mismatch << "\n";
     return kExitBadInput;
   }
-  int rc = kExitOk;
-  if (run.output_failed) {
-    std::cerr << "\nhlpm: " << run.facts.failure << "\n";
-    rc = kExitSimulationFailed;
-  } else if (run.facts.status == "failed") {
-    std::cerr << "\nhlpm: simulation failed: " << run.facts.failure << "\n";
-    rc = kExitSimulationFailed;
-  } else if (run.facts.status == "interrupted") {
-    rc = stop_exit_code();
-    if (!options.quiet) std::cerr << "\nhlpm: stopped; continue with: hlpm run --resume " << dir.string() << "\n";
-  }
-  if (!run.output_failed) progress.finish();
-  const double wall = run.facts.wall_time_s;
-  if (frames) report_frames(run, options);
-  if (run.checkpoints.count > 0 && !options.quiet)
-    std::fprintf(stderr, "hlpm: %zu checkpoints in %.3f s (%.2f%% of the run's wall time) -> %s\n",
-                 run.checkpoints.count, run.checkpoints.seconds, wall > 0 ? 100.0 * run.checkpoints.seconds / wall : 0.0,
-                 (dir / "checkpoint.h5").string().c_str());
-  if (snapshots_ms > 0 && !options.quiet)
-    std::fprintf(stderr, "hlpm: %zu snapshots in %.3f s (%.2f%% of the run's wall time), %.1f MB -> %s\n",
-                 run.snapshots.count, run.snapshots.seconds, wall > 0 ? 100.0 * run.snapshots.seconds / wall : 0.0,
-                 static_cast<double>(run.snapshots.bytes) / 1e6, (dir / "snapshots.h5").string().c_str());
-  if (!run.summary_error.empty()) {
-    std::cerr << "hlpm: " << run.summary_error << "\n";
-    return kExitSimulationFailed;
-  }
-  if (!options.quiet) std::cerr << "hlpm: " << run.facts.status << ": " << dir.string() << "\n";
-  return rc;
+  return report_outcome(run, options, dir, frames.has_value(), snapshots_ms, progress);
 }
 
 }  // namespace hlpm::cli
