@@ -78,17 +78,8 @@ Precision parse_precision(const std::string& text) {
     if (text == n.name) return n.value;
   throw CLI::ValidationError("--precision", text + ": one of double, single");
 }
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{"hlpm: dynamic fracture with the hybrid lattice particle model"};
-  app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("hlpm ") + hlpm_version());
-  app.footer("Exit codes: 0 done; 1 a simulation failed or an output could not be written (compare: out of\n"
-             "tolerance); 2 bad input; 130/143 stopped by SIGINT/SIGTERM. `hlpm COMMAND --help` for each command.\n"
-             "Documentation: README.md and docs/ in the source tree.");
-
-  RunOptions run;
+// `hlpm run`: its options and exit codes.
+CLI::App* add_run_options(CLI::App& app, RunOptions& run) {
   CLI::App* run_cmd = app.add_subcommand("run", "Run a scene (a file, or a predefined experiment's name)");
   run_cmd->add_option("scene", run.scene, "Scene file or experiment name (with --resume: optional, checked)");
   run_cmd->add_option("--out", run.out, "Run directory (default: out/<scene name>; never replaced without --force)");
@@ -141,8 +132,11 @@ int main(int argc, char** argv) {
                   "far are kept, summary.json says why); 2 bad input (scene, options, run directory, a resume the\n"
                   "checkpoint does not fit); 130/143 stopped by SIGINT/SIGTERM after a checkpoint: continue with\n"
                   "`hlpm run --resume DIR`.");
+  return run_cmd;
+}
 
-  RenderOptions ren;
+// `hlpm render`: its options and exit codes.
+CLI::App* add_render_options(CLI::App& app, RenderOptions& ren) {
   CLI::App* ren_cmd = app.add_subcommand("render", "Render a frame of a finished run from its snapshots.h5");
   ren_cmd->add_option("run", ren.run, "Run directory")->required();
   ren_cmd->add_option("--time", ren.time_ms, "Simulated time, ms: the snapshot nearest to it")->required()
@@ -157,8 +151,11 @@ int main(int argc, char** argv) {
   ren_cmd->add_flag("--force", ren.force, "Replace an existing PNG");
   ren_cmd->footer("Exit codes: 0 written; 2 the frame could not be made (no snapshots, an existing PNG without\n"
                   "--force, a scene or renderer error).");
+  return ren_cmd;
+}
 
-  CalibrateOptions cal;
+// `hlpm calibrate`: its options and exit codes.
+CLI::App* add_calibrate_options(CLI::App& app, CalibrateOptions& cal) {
   CLI::App* cal_cmd = app.add_subcommand("calibrate", "Print the calibrated material constants and stable steps");
   cal_cmd->add_option("scene", cal.scene, "Scene whose materials to calibrate (default: the paper's three)");
   cal_cmd->add_flag("--json", cal.json, "Print JSON");
@@ -170,9 +167,11 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"paper", "lattice-exact"}));
 
   cal_cmd->footer("Exit codes: 0 done; 1 the virtual test's simulation failed; 2 bad input (scene, material).");
-  app.add_subcommand("list", "List the predefined experiments")->footer("Exit codes: 0 done; 2 no experiments directory.");
+  return cal_cmd;
+}
 
-  CompareOptions cmp;
+// `hlpm compare`: its options and exit codes.
+CLI::App* add_compare_options(CLI::App& app, CompareOptions& cmp) {
   CLI::App* cmp_cmd = app.add_subcommand("compare", "Compare a run directory with a reference run within tolerances");
   cmp_cmd->add_option("run", cmp.run, "Run directory")->required();
   cmp_cmd->add_option("reference", cmp.reference, "Reference run directory")->required();
@@ -181,8 +180,11 @@ int main(int argc, char** argv) {
       ->type_name("DIR");
   cmp_cmd->footer("Exit codes: 0 within tolerance; 1 out of tolerance (each failure on an `out of tolerance:` line);\n"
                   "2 bad input (a missing or unreadable file, a bad tolerance file, mismatched runs).");
+  return cmp_cmd;
+}
 
-  StudyOptions study;
+// `hlpm study`: its options and exit codes.
+CLI::App* add_study_options(CLI::App& app, StudyOptions& study) {
   CLI::App* study_cmd = app.add_subcommand(
       "study", "Accuracy against cost: the scene over time-step fractions and lattice spacings");
   study_cmd->add_option("scene", study.scene, "Scene file or experiment name")->required();
@@ -228,8 +230,11 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"double", "single"}));
   study_cmd->footer("Exit codes: 0 every run completed; 1 a run failed or an output could not be written; 2 bad\n"
                     "input; 130/143 stopped by SIGINT/SIGTERM (the runs so far are kept).");
+  return study_cmd;
+}
 
-  SweepOptions sw;
+// `hlpm sweep`: its options and exit codes.
+CLI::App* add_sweep_options(CLI::App& app, SweepOptions& sw) {
   CLI::App* sw_cmd = app.add_subcommand(
       "sweep", "The scene over values of its numeric keys (product or zip, seeds), a run directory each");
   sw_cmd->add_option("scene", sw.scene, "Scene file or experiment name (not with --collect)");
@@ -269,6 +274,38 @@ int main(int argc, char** argv) {
                  "(docs/sweeps.md).\n"
                  "Exit codes: 0 every run completed; 1 a run failed; 2 bad input (a key that leads nowhere, a value\n"
                  "out of range: the first such point is named); 130/143 stopped (the same command continues).");
+  return sw_cmd;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"hlpm: dynamic fracture with the hybrid lattice particle model"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("hlpm ") + hlpm_version());
+  app.footer("Exit codes: 0 done; 1 a simulation failed or an output could not be written (compare: out of\n"
+             "tolerance); 2 bad input; 130/143 stopped by SIGINT/SIGTERM. `hlpm COMMAND --help` for each command.\n"
+             "Documentation: README.md and docs/ in the source tree.");
+
+  RunOptions run;
+  CLI::App* run_cmd = add_run_options(app, run);
+
+  RenderOptions ren;
+  CLI::App* ren_cmd = add_render_options(app, ren);
+
+  CalibrateOptions cal;
+  CLI::App* cal_cmd = add_calibrate_options(app, cal);
+
+  app.add_subcommand("list", "List the predefined experiments")->footer("Exit codes: 0 done; 2 no experiments directory.");
+
+  CompareOptions cmp;
+  CLI::App* cmp_cmd = add_compare_options(app, cmp);
+
+  StudyOptions study;
+  CLI::App* study_cmd = add_study_options(app, study);
+
+  SweepOptions sw;
+  CLI::App* sw_cmd = add_sweep_options(app, sw);
 
   try {
     app.parse(argc, argv);
