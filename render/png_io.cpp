@@ -137,14 +137,15 @@ bool write_rows(MemorySink& sink, const Rows& image, int level, ErrorText& err) 
   return true;
 }
 
-// Encodes the rows into bytes (cleared first). Throws RenderError naming path.
+// Encodes the rows into bytes (cleared first). Throws RenderError naming path (when given).
 void encode(const std::filesystem::path& path, const Rows& rows, int level, std::vector<std::uint8_t>& bytes) {
   bytes.clear();
   MemorySink sink{&bytes};
   ErrorText err;
   const bool ok = write_rows(sink, rows, level, err);
   if (!ok || sink.failed)
-    throw RenderError(path.string() + ": writing PNG failed: " + (ok ? "out of memory" : std::string("libpng: ") + err.message));
+    throw RenderError((path.empty() ? std::string() : path.string() + ": ") + "writing PNG failed: " +
+                      (ok ? "out of memory" : std::string("libpng: ") + err.message));
 }
 
 }  // namespace
@@ -169,7 +170,7 @@ void encode_indexed_png(const IndexedImage& image, const Rgb* palette, int colou
   out.colours = colours;
   out.bit_depth = 8;  // one index a byte, as drawn: nothing to pack
   out.mem_level = 6;
-  encode("frame", out, compression_level, bytes);
+  encode({}, out, compression_level, bytes);  // the caller names the file
 }
 
 void write_png(const std::filesystem::path& path, const Image& image, int compression_level) {
